@@ -1,0 +1,108 @@
+// The configuration of one silo experiment. Defaults are the paper's (SPEC.md); every value can be
+// changed by the front ends, and every front end goes through validate() before using a Config.
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace clogbox {
+
+// Grain shapes: a disk or a regular polygon. The enum value is the number of vertices (0 = disk);
+// 8 is Box2D 2.4's b2_maxPolygonVertices.
+enum class Shape : int {
+  kDisk = 0,
+  kTriangle = 3,
+  kSquare = 4,
+  kPentagon = 5,
+  kHexagon = 6,
+  kHeptagon = 7,
+  kOctagon = 8
+};
+
+// How polygons are sized relative to the disk of diameter d (SPEC.md, "Grains").
+enum class SizeCriterion { kArea, kCircumdiameter, kPerimeter };
+
+// How avalanches are produced (SPEC.md, "One avalanche" and "Other protocols").
+enum class Protocol { kRefill, kUnclog, kTap };
+
+int vertex_count(Shape shape);  // 0 for the disk
+std::string shape_name(Shape shape);
+std::optional<Shape> parse_shape(std::string_view name);
+const std::vector<Shape>& all_shapes();  // disk, triangle ... octagon
+std::string shape_names_joined();        // "disk triangle square ..." for error messages
+
+std::string criterion_name(SizeCriterion c);
+std::optional<SizeCriterion> parse_criterion(std::string_view name);
+std::string protocol_name(Protocol p);
+std::optional<Protocol> parse_protocol(std::string_view name);
+
+struct Config {
+  // Grains.
+  Shape shape = Shape::kDisk;
+  SizeCriterion criterion = SizeCriterion::kArea;
+  int grains = 2000;
+  double density = 0.01;     // kg/m^2 (material density of the 2D grains)
+  double friction = 0.5;     // Coulomb coefficient, grain-grain and grain-wall
+  double restitution = 0.05; // grain-grain and grain-wall
+  double grain_size = 0.01;  // d in metres: the disk's diameter, the length unit
+  double gravity = 9.8;      // m/s^2, along -y
+
+  // Silo, in units of d.
+  double width = 20.0;
+  double height = 180.0;
+  double aperture = 3.5;  // D, centred in the flat base
+
+  // Integrator: dt = dt_factor * sqrt(d/g); Box2D solver iterations.
+  double dt_factor = 0.025;
+  int velocity_iterations = 20;
+  int position_iterations = 20;
+
+  // Protocol.
+  Protocol protocol = Protocol::kRefill;
+  double clog_timeout = 5.0;  // s of simulated time with no grain passing -> the run ends
+  // Settling ends when every grain is slower than settle_speed (units of sqrt(g d)), checked
+  // after at least settle_min_time; a run still moving at settle_max_time is "unsettled".
+  double settle_speed = 0.01;
+  double settle_min_time = 0.2;   // s
+  double settle_max_time = 20.0;  // s
+  // Discharge is given up (outcome "timeout") after this much simulated time; it only guards
+  // against a silo that never clogs nor empties (grains rolling forever on the flat base).
+  double max_discharge_time = 600.0;  // s
+
+  // Approximate end of the clog window (issue 5): off by default. When on, the window closes as
+  // soon as every grain in the silo has been slower than quiescence_speed (units of sqrt(g d))
+  // for quiescence_time seconds. The exact end (every body asleep) is always on.
+  bool quiescence_shortcut = false;
+  double quiescence_speed = 1e-3;
+  double quiescence_time = 0.5;
+
+  // unclog protocol: avalanches per fill.
+  int avalanches = 10;
+  // tap protocol: number of taps and peak acceleration of each half-sine pulse (units of g).
+  int taps = 0;
+  double tap_intensity = 2.0;
+  double tap_duration = 0.05;  // s, length of one half-sine pulse
+
+  uint64_t seed = 1;  // base seed of a batch, or the seed of a single run
+
+  // Derived quantities (not settable).
+  double tau() const;           // sqrt(d/g), s
+  double dt() const;            // time step, s
+  double gravity_units() const; // g/d, the gravity in Box2D units (d/s^2)
+};
+
+struct ConfigError {
+  std::string field;    // the flag / config key, e.g. "aperture"
+  std::string message;  // what is wrong and what is allowed, naming the value
+};
+
+// Every problem of the configuration, by field name. Empty when the configuration is usable.
+std::vector<ConfigError> validate(const Config& config);
+
+// "field: message" lines joined by "; ", for one-line error reports.
+std::string format_errors(const std::vector<ConfigError>& errors);
+
+}  // namespace clogbox

@@ -1,0 +1,1 @@
+# Filled in by the off-screen rendering work (issue 3).

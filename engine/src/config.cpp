@@ -1,0 +1,185 @@
+// Names of the enums and the one validate() every front end goes through.
+#include "clogbox/config.h"
+
+#include <cmath>
+#include <sstream>
+
+#include "clogbox/geometry.h"
+
+namespace clogbox {
+
+namespace {
+
+struct ShapeName {
+  Shape shape;
+  const char* name;
+};
+constexpr ShapeName kShapeNames[] = {
+    {Shape::kDisk, "disk"},         {Shape::kTriangle, "triangle"}, {Shape::kSquare, "square"},
+    {Shape::kPentagon, "pentagon"}, {Shape::kHexagon, "hexagon"},   {Shape::kHeptagon, "heptagon"},
+    {Shape::kOctagon, "octagon"}};
+
+std::string num(double v) {
+  std::ostringstream os;
+  os << v;
+  return os.str();
+}
+
+}  // namespace
+
+int vertex_count(Shape shape) { return static_cast<int>(shape); }
+
+std::string shape_name(Shape shape) {
+  for (const auto& s : kShapeNames)
+    if (s.shape == shape) return s.name;
+  return "unknown";
+}
+
+std::optional<Shape> parse_shape(std::string_view name) {
+  for (const auto& s : kShapeNames)
+    if (name == s.name) return s.shape;
+  return std::nullopt;
+}
+
+const std::vector<Shape>& all_shapes() {
+  static const std::vector<Shape> shapes = [] {
+    std::vector<Shape> v;
+    for (const auto& s : kShapeNames) v.push_back(s.shape);
+    return v;
+  }();
+  return shapes;
+}
+
+std::string shape_names_joined() {
+  std::string out;
+  for (const auto& s : kShapeNames) {
+    if (!out.empty()) out += ", ";
+    out += s.name;
+  }
+  return out;
+}
+
+std::string criterion_name(SizeCriterion c) {
+  switch (c) {
+    case SizeCriterion::kArea: return "area";
+    case SizeCriterion::kCircumdiameter: return "circumdiameter";
+    case SizeCriterion::kPerimeter: return "perimeter";
+  }
+  return "unknown";
+}
+
+std::optional<SizeCriterion> parse_criterion(std::string_view name) {
+  for (auto c : {SizeCriterion::kArea, SizeCriterion::kCircumdiameter, SizeCriterion::kPerimeter})
+    if (name == criterion_name(c)) return c;
+  return std::nullopt;
+}
+
+std::string protocol_name(Protocol p) {
+  switch (p) {
+    case Protocol::kRefill: return "refill";
+    case Protocol::kUnclog: return "unclog";
+    case Protocol::kTap: return "tap";
+  }
+  return "unknown";
+}
+
+std::optional<Protocol> parse_protocol(std::string_view name) {
+  for (auto p : {Protocol::kRefill, Protocol::kUnclog, Protocol::kTap})
+    if (name == protocol_name(p)) return p;
+  return std::nullopt;
+}
+
+double Config::tau() const { return std::sqrt(grain_size / gravity); }
+double Config::dt() const { return dt_factor * tau(); }
+double Config::gravity_units() const { return gravity / grain_size; }
+
+std::vector<ConfigError> validate(const Config& c) {
+  std::vector<ConfigError> errors;
+  auto fail = [&](const char* field, std::string message) {
+    errors.push_back({field, std::move(message)});
+  };
+  // NaN fails every comparison, so each check is written as "accept only if in range".
+  auto in_range = [](double v, double lo, double hi) { return std::isfinite(v) && v >= lo && v <= hi; };
+
+  if (vertex_count(c.shape) != 0 && (vertex_count(c.shape) < 3 || vertex_count(c.shape) > 8))
+    fail("shape", "unknown shape; allowed: " + shape_names_joined());
+  if (!(c.grains >= 1 && c.grains <= 200000))
+    fail("grains", std::to_string(c.grains) + " grains; allowed: 1 to 200000");
+  if (!in_range(c.density, 1e-9, 1e9) || c.density <= 0)
+    fail("density", num(c.density) + " kg/m^2; allowed: a positive number");
+  if (!in_range(c.friction, 0, 10))
+    fail("friction", num(c.friction) + "; allowed: 0 to 10");
+  if (!in_range(c.restitution, 0, 1))
+    fail("restitution", num(c.restitution) + "; allowed: 0 to 1");
+  if (!in_range(c.grain_size, 1e-6, 1e3))
+    fail("grain-size", num(c.grain_size) + " m; allowed: 1e-6 to 1000 m");
+  if (!in_range(c.gravity, 1e-6, 1e6))
+    fail("gravity", num(c.gravity) + " m/s^2; allowed: a positive number up to 1e6");
+
+  const GrainGeometry g = make_grain_geometry(c.shape, c.criterion);
+  const double grain_width = 2 * g.circumradius;
+  if (!in_range(c.width, 2.0, 1000.0))
+    fail("width", num(c.width) + " d; allowed: 2 to 1000 d");
+  if (!in_range(c.height, 2.0, 10000.0))
+    fail("height", num(c.height) + " d; allowed: 2 to 10000 d");
+  if (!std::isfinite(c.aperture) || c.aperture <= 0)
+    fail("aperture", num(c.aperture) + " d; allowed: greater than 0 and less than the width");
+  else if (std::isfinite(c.width) && c.aperture > c.width - 2 * grain_width)
+    fail("aperture", num(c.aperture) + " d is too wide for a silo " + num(c.width) +
+                         " d wide; allowed: up to width - 2 grain widths = " +
+                         num(c.width - 2 * grain_width) + " d");
+  if (!in_range(c.dt_factor, 1e-5, 0.5))
+    fail("dt-factor", num(c.dt_factor) + "; allowed: 1e-5 to 0.5 (units of sqrt(d/g))");
+  if (!(c.velocity_iterations >= 1 && c.velocity_iterations <= 1000))
+    fail("velocity-iterations", std::to_string(c.velocity_iterations) + "; allowed: 1 to 1000");
+  if (!(c.position_iterations >= 1 && c.position_iterations <= 1000))
+    fail("position-iterations", std::to_string(c.position_iterations) + "; allowed: 1 to 1000");
+  if (!in_range(c.clog_timeout, 1e-3, 1e5))
+    fail("clog-timeout", num(c.clog_timeout) + " s; allowed: 0.001 to 100000 s");
+  if (!in_range(c.settle_speed, 1e-9, 10))
+    fail("settle-speed", num(c.settle_speed) + "; allowed: 1e-9 to 10 (units of sqrt(g d))");
+  if (!in_range(c.settle_min_time, 0, 1e5))
+    fail("settle-min-time", num(c.settle_min_time) + " s; allowed: 0 to 100000 s");
+  if (!in_range(c.settle_max_time, 1e-3, 1e5) || c.settle_max_time < c.settle_min_time)
+    fail("settle-max-time", num(c.settle_max_time) +
+                                " s; allowed: 0.001 to 100000 s and at least settle-min-time");
+  if (!in_range(c.max_discharge_time, 1e-3, 1e7) || c.max_discharge_time < c.clog_timeout)
+    fail("max-discharge-time", num(c.max_discharge_time) +
+                                   " s; allowed: at least clog-timeout, up to 1e7 s");
+  if (!in_range(c.quiescence_speed, 1e-12, 1))
+    fail("quiescence-speed", num(c.quiescence_speed) + "; allowed: 1e-12 to 1 (units of sqrt(g d))");
+  if (!in_range(c.quiescence_time, 0, 1e5))
+    fail("quiescence-time", num(c.quiescence_time) + " s; allowed: 0 to 100000 s");
+  if (!(c.avalanches >= 1 && c.avalanches <= 1000000))
+    fail("avalanches", std::to_string(c.avalanches) + "; allowed: 1 to 1000000");
+  if (!(c.taps >= 0 && c.taps <= 100000))
+    fail("taps", std::to_string(c.taps) + "; allowed: 0 to 100000");
+  if (!in_range(c.tap_intensity, 0, 1000))
+    fail("tap-intensity", num(c.tap_intensity) + "; allowed: 0 to 1000 (units of g)");
+  if (!in_range(c.tap_duration, 1e-4, 10))
+    fail("tap-duration", num(c.tap_duration) + " s; allowed: 0.0001 to 10 s");
+
+  // More grains than can ever be placed: the fill extends the walls upward, but a column
+  // more than 50 times the silo's height is not a silo any more.
+  if (std::isfinite(c.width) && std::isfinite(c.height) && c.width >= 2 && c.height >= 2 &&
+      c.grains >= 1) {
+    // Random placement reaches at most ~55% for disks and less for polygons; 0.3 is safe.
+    const double capacity = 0.3 * c.width * (50 * c.height) / g.area;
+    if (c.grains > capacity)
+      fail("grains", std::to_string(c.grains) + " grains cannot be placed in a silo " +
+                         num(c.width) + " d wide (walls extended to 50 x height); allowed: up to " +
+                         std::to_string(static_cast<long long>(capacity)));
+  }
+  return errors;
+}
+
+std::string format_errors(const std::vector<ConfigError>& errors) {
+  std::string out;
+  for (const auto& e : errors) {
+    if (!out.empty()) out += "; ";
+    out += e.field + ": " + e.message;
+  }
+  return out;
+}
+
+}  // namespace clogbox

@@ -1,0 +1,14 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# One test program per front of the code; one file per engine module inside it.
+file(GLOB CLOGBOX_ENGINE_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/engine/*.cpp)
+add_executable(clogbox_engine_tests ${CLOGBOX_ENGINE_TESTS})
+target_link_libraries(clogbox_engine_tests PRIVATE clogbox_engine box2d::box2d GTest::gtest_main)
+gtest_discover_tests(clogbox_engine_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+
+foreach(part render cli viewer)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${part}/CMakeLists.txt)
+    add_subdirectory(${part})
+  endif()
+endforeach()
