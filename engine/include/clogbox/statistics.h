@@ -18,11 +18,12 @@ struct AvalancheSample {
 struct Proportion {
   int64_t successes = 0;
   int64_t trials = 0;
-  double value = 0;  // successes / trials (0 when trials == 0)
-  double low = 0, high = 0;
+  double value = 0;          // successes / trials (0 when trials == 0)
+  double low = 0, high = 0;  // [0, 1] when trials == 0: nothing is known
 };
 
 // Wilson score interval for k successes in n trials at normal quantile z (1.96 -> 95%).
+// Throws std::invalid_argument unless 0 <= successes <= trials.
 Proportion wilson_interval(int64_t successes, int64_t trials, double z = 1.959963984540054);
 
 // J_N = #(uncensored avalanches with s < N) / #(all avalanches, censored included).
@@ -36,35 +37,56 @@ std::map<int, int64_t> size_counts(const std::vector<AvalancheSample>& avalanche
 enum class Binning { kLinear, kLog };
 
 struct DistributionBin {
-  double low = 0, high = 0;  // [low, high) in s
-  double centre = 0;         // arithmetic centre (linear) or geometric centre (log)
+  double low = 0, high = 0;  // [low, high) in s; the edges are integers
+  double centre = 0;         // mean (linear) or geometric mean (log) of the first and last size
   int64_t count = 0;         // uncensored avalanches in the bin
   double fraction = 0;       // count / all avalanches (censored included): sum over bins <= 1
   double density = 0;        // fraction / (number of integer sizes in the bin)
+  int sizes() const { return static_cast<int>(high - low); }  // integer sizes in the bin
 };
 
-// Normalised n_s over bins. Linear bins have width `width` starting at s = 0; log bins have
-// `per_decade` bins per decade starting at s = 1. Sizes are integers, so each bin's density
-// divides by the number of integers it holds.
+// Normalised n_s over bins, from the first bin up to the one holding the largest uncensored size
+// (empty bins included, with density 0; an empty list or an all-censored list gives no bins).
+// Linear bins have width `width` (in [1, 1e9]) starting at s = 0, their edges rounded up to
+// integers. Log bins have `per_decade` (in (0, 1000]) bins per decade starting at s = 1: the edges
+// 10^(k/per_decade) are rounded up to integers and repeated edges dropped, so every bin holds at
+// least one size and the small-s bins have width 1. s = 0 is not in any log bin. Because sizes are
+// integers, a bin's density divides its fraction by the number of integers it holds, so with width
+// 1 the density is n_s / #(all avalanches). Throws std::invalid_argument on a bad width or
+// per_decade.
 std::vector<DistributionBin> size_distribution(const std::vector<AvalancheSample>& avalanches,
                                                Binning binning, double width_or_per_decade);
 
-// Exponential tail n_s ~ exp(-s / scale) for s >= s_min, fitted by maximum likelihood with right
-// censoring: scale = sum over tail avalanches of (s - s_min) / #(uncensored tail avalanches).
-// `scale_error` is the asymptotic standard error scale / sqrt(#uncensored).
+// Exponential tail n_s ~ exp(-s / scale) for s >= s_min. The sizes are integers, so the model is
+// the geometric law P(s) = (1 - q) q^(s - s_min) for s >= s_min, with q = exp(-1 / scale), fitted
+// by maximum likelihood with right censoring: an uncensored avalanche contributes P(s), a censored
+// one (known only to be >= c) contributes P(S >= c) = q^(c - s_min). Maximising gives
+//   q = T / (T + U),  T = sum over tail avalanches of (s - s_min),  U = #(uncensored in the tail),
+// so scale = -1 / ln q = 1 / ln(1 + U / T), which tends to T / U (the continuous exponential's
+// estimate with censoring) for long tails. The standard error comes from the observed Fisher
+// information at the maximum, Var(q) = q (1 - q)^2 / U, carried to scale by the delta method:
+//   scale_error = scale^2 (1 - q) / sqrt(q U)  (~ scale / sqrt(U) for long tails).
+// Censored avalanches with a lower bound below s_min are left out (they may or may not be in the
+// tail). The fit is not ok without an uncensored tail avalanche or with T = 0 (no decay seen).
 struct TailFit {
   int s_min = 0;
-  int64_t samples = 0;      // avalanches with s >= s_min (censored included)
+  int64_t samples = 0;  // avalanches with s >= s_min (censored included)
   int64_t uncensored = 0;
-  double scale = 0;         // decay length in grains (0 when it cannot be fitted)
+  double scale = 0;  // decay length in grains (0 when it cannot be fitted)
   double scale_error = 0;
-  double rate = 0;          // 1 / scale
+  double rate = 0;           // 1 / scale
+  double q = 0;              // exp(-1 / scale), the geometric ratio n_{s+1} / n_s
+  double tail_fraction = 0;  // samples / #(all avalanches): the weight of the tail
   bool ok = false;
+  // The fitted normalised n_s at size s >= s_min, on the scale of DistributionBin::density:
+  // tail_fraction (1 - q) q^(s - s_min). 0 when !ok or s < s_min.
+  double density(double s) const;
 };
 TailFit fit_exponential_tail(const std::vector<AvalancheSample>& avalanches, int s_min);
 
-// The default tail start: the median size of the uncensored avalanches (the distributions' heads
-// are shaped by the grains released when the aperture opens, not by the exponential).
+// The default tail start: the median size of the uncensored avalanches, rounded up (the
+// distributions' heads are shaped by the grains released when the aperture opens, not by the
+// exponential). 0 when there is no uncensored avalanche.
 int default_tail_start(const std::vector<AvalancheSample>& avalanches);
 
 // Per-(shape, D) numbers the summary reports.
@@ -72,8 +94,8 @@ struct SummaryInput {
   int64_t runs = 0;       // every run, unsettled included
   int64_t unsettled = 0;  // never discharged; excluded from everything below
   std::vector<AvalancheSample> avalanches;
-  std::vector<int> arch_sizes;      // of the clogs
-  std::vector<double> flow_rates;   // grains per second, of avalanches with s > 0
+  std::vector<int> arch_sizes;     // of the clogs
+  std::vector<double> flow_rates;  // grains per second, of avalanches with s > 0
 };
 
 struct Summary {
@@ -82,11 +104,14 @@ struct Summary {
   double mean_arch = 0;             // over clogs
   double mean_flow_rate = 0;
   std::map<int, Proportion> jamming;  // N -> J_N
-  TailFit tail;
+  TailFit tail;                       // from default_tail_start()
 };
+// `runs` is max(input.runs, unsettled + avalanches): a caller that leaves it 0 still gets a count.
 Summary summarize(const SummaryInput& input, const std::vector<int>& ns);
 
+// 0 for an empty list (the summary's "no data" value).
 double mean(const std::vector<double>& v);
+// Middle value, or the mean of the two middle values; 0 for an empty list.
 double median(std::vector<double> v);
 
 }  // namespace clogbox
