@@ -14,10 +14,10 @@ struct ShapeName {
   Shape shape;
   const char* name;
 };
-constexpr ShapeName kShapeNames[] = {
-    {Shape::kDisk, "disk"},         {Shape::kTriangle, "triangle"}, {Shape::kSquare, "square"},
-    {Shape::kPentagon, "pentagon"}, {Shape::kHexagon, "hexagon"},   {Shape::kHeptagon, "heptagon"},
-    {Shape::kOctagon, "octagon"}};
+constexpr ShapeName kShapeNames[] = {{Shape::kDisk, "disk"},       {Shape::kTriangle, "triangle"},
+                                     {Shape::kSquare, "square"},   {Shape::kPentagon, "pentagon"},
+                                     {Shape::kHexagon, "hexagon"}, {Shape::kHeptagon, "heptagon"},
+                                     {Shape::kOctagon, "octagon"}};
 
 std::string num(double v) {
   std::ostringstream os;
@@ -61,9 +61,12 @@ std::string shape_names_joined() {
 
 std::string criterion_name(SizeCriterion c) {
   switch (c) {
-    case SizeCriterion::kArea: return "area";
-    case SizeCriterion::kCircumdiameter: return "circumdiameter";
-    case SizeCriterion::kPerimeter: return "perimeter";
+    case SizeCriterion::kArea:
+      return "area";
+    case SizeCriterion::kCircumdiameter:
+      return "circumdiameter";
+    case SizeCriterion::kPerimeter:
+      return "perimeter";
   }
   return "unknown";
 }
@@ -76,9 +79,12 @@ std::optional<SizeCriterion> parse_criterion(std::string_view name) {
 
 std::string protocol_name(Protocol p) {
   switch (p) {
-    case Protocol::kRefill: return "refill";
-    case Protocol::kUnclog: return "unclog";
-    case Protocol::kTap: return "tap";
+    case Protocol::kRefill:
+      return "refill";
+    case Protocol::kUnclog:
+      return "unclog";
+    case Protocol::kTap:
+      return "tap";
   }
   return "unknown";
 }
@@ -99,7 +105,9 @@ std::vector<ConfigError> validate(const Config& c) {
     errors.push_back({field, std::move(message)});
   };
   // NaN fails every comparison, so each check is written as "accept only if in range".
-  auto in_range = [](double v, double lo, double hi) { return std::isfinite(v) && v >= lo && v <= hi; };
+  auto in_range = [](double v, double lo, double hi) {
+    return std::isfinite(v) && v >= lo && v <= hi;
+  };
 
   if (vertex_count(c.shape) != 0 && (vertex_count(c.shape) < 3 || vertex_count(c.shape) > 8))
     fail("shape", "unknown shape; allowed: " + shape_names_joined());
@@ -107,10 +115,8 @@ std::vector<ConfigError> validate(const Config& c) {
     fail("grains", std::to_string(c.grains) + " grains; allowed: 1 to 200000");
   if (!in_range(c.density, 1e-9, 1e9) || c.density <= 0)
     fail("density", num(c.density) + " kg/m^2; allowed: a positive number");
-  if (!in_range(c.friction, 0, 10))
-    fail("friction", num(c.friction) + "; allowed: 0 to 10");
-  if (!in_range(c.restitution, 0, 1))
-    fail("restitution", num(c.restitution) + "; allowed: 0 to 1");
+  if (!in_range(c.friction, 0, 10)) fail("friction", num(c.friction) + "; allowed: 0 to 10");
+  if (!in_range(c.restitution, 0, 1)) fail("restitution", num(c.restitution) + "; allowed: 0 to 1");
   if (!in_range(c.grain_size, 1e-6, 1e3))
     fail("grain-size", num(c.grain_size) + " m; allowed: 1e-6 to 1000 m");
   if (!in_range(c.gravity, 1e-6, 1e6))
@@ -118,8 +124,7 @@ std::vector<ConfigError> validate(const Config& c) {
 
   const GrainGeometry g = make_grain_geometry(c.shape, c.criterion);
   const double grain_width = 2 * g.circumradius;
-  if (!in_range(c.width, 2.0, 1000.0))
-    fail("width", num(c.width) + " d; allowed: 2 to 1000 d");
+  if (!in_range(c.width, 2.0, 1000.0)) fail("width", num(c.width) + " d; allowed: 2 to 1000 d");
   if (!in_range(c.height, 2.0, 10000.0))
     fail("height", num(c.height) + " d; allowed: 2 to 10000 d");
   if (!std::isfinite(c.aperture) || c.aperture <= 0)
@@ -141,13 +146,14 @@ std::vector<ConfigError> validate(const Config& c) {
   if (!in_range(c.settle_min_time, 0, 1e5))
     fail("settle-min-time", num(c.settle_min_time) + " s; allowed: 0 to 100000 s");
   if (!in_range(c.settle_max_time, 1e-3, 1e5) || c.settle_max_time < c.settle_min_time)
-    fail("settle-max-time", num(c.settle_max_time) +
-                                " s; allowed: 0.001 to 100000 s and at least settle-min-time");
+    fail("settle-max-time",
+         num(c.settle_max_time) + " s; allowed: 0.001 to 100000 s and at least settle-min-time");
   if (!in_range(c.max_discharge_time, 1e-3, 1e7) || c.max_discharge_time < c.clog_timeout)
-    fail("max-discharge-time", num(c.max_discharge_time) +
-                                   " s; allowed: at least clog-timeout, up to 1e7 s");
+    fail("max-discharge-time",
+         num(c.max_discharge_time) + " s; allowed: at least clog-timeout, up to 1e7 s");
   if (!in_range(c.quiescence_speed, 1e-12, 1))
-    fail("quiescence-speed", num(c.quiescence_speed) + "; allowed: 1e-12 to 1 (units of sqrt(g d))");
+    fail("quiescence-speed",
+         num(c.quiescence_speed) + "; allowed: 1e-12 to 1 (units of sqrt(g d))");
   if (!in_range(c.quiescence_time, 0, 1e5))
     fail("quiescence-time", num(c.quiescence_time) + " s; allowed: 0 to 100000 s");
   if (!(c.avalanches >= 1 && c.avalanches <= 1000000))

@@ -44,11 +44,11 @@ struct Config {
   Shape shape = Shape::kDisk;
   SizeCriterion criterion = SizeCriterion::kArea;
   int grains = 2000;
-  double density = 0.01;     // kg/m^2 (material density of the 2D grains)
-  double friction = 0.5;     // Coulomb coefficient, grain-grain and grain-wall
-  double restitution = 0.05; // grain-grain and grain-wall
-  double grain_size = 0.01;  // d in metres: the disk's diameter, the length unit
-  double gravity = 9.8;      // m/s^2, along -y
+  double density = 0.01;      // kg/m^2 (material density of the 2D grains)
+  double friction = 0.5;      // Coulomb coefficient, grain-grain and grain-wall
+  double restitution = 0.05;  // grain-grain and grain-wall
+  double grain_size = 0.01;   // d in metres: the disk's diameter, the length unit
+  double gravity = 9.8;       // m/s^2, along -y
 
   // Silo, in units of d.
   double width = 20.0;
@@ -89,9 +89,9 @@ struct Config {
   uint64_t seed = 1;  // base seed of a batch, or the seed of a single run
 
   // Derived quantities (not settable).
-  double tau() const;           // sqrt(d/g), s
-  double dt() const;            // time step, s
-  double gravity_units() const; // g/d, the gravity in Box2D units (d/s^2)
+  double tau() const;            // sqrt(d/g), s
+  double dt() const;             // time step, s
+  double gravity_units() const;  // g/d, the gravity in Box2D units (d/s^2)
 };
 
 struct ConfigError {

@@ -38,19 +38,19 @@ struct Segment {
 };
 
 struct Frame {
-  GrainGeometry geometry;          // the one grain shape of this silo
-  std::vector<GrainState> grains;  // every grain still in the world
-  std::vector<Segment> walls;      // side walls and base segments, as they are now
-  double width = 20, height = 180; // silo box, in d
-  double wall_top = 180;           // side walls may be extended above height for the fill
-  double aperture = 3.5;           // D, centred at x = width / 2
+  GrainGeometry geometry;           // the one grain shape of this silo
+  std::vector<GrainState> grains;   // every grain still in the world
+  std::vector<Segment> walls;       // side walls and base segments, as they are now
+  double width = 20, height = 180;  // silo box, in d
+  double wall_top = 180;            // side walls may be extended above height for the fill
+  double aperture = 3.5;            // D, centred at x = width / 2
   bool aperture_open = false;
-  double base_offset = 0;          // vertical displacement of the box (tap protocol)
+  double base_offset = 0;  // vertical displacement of the box (tap protocol)
   Phase phase = Phase::kEmpty;
-  double time = 0;                 // simulated seconds since the aperture opened (or fill start)
-  int passed = 0;                  // grains that have passed the aperture
-  int total_grains = 0;            // N
-  std::vector<int> arch;           // grain ids of the arch, left to right (after a clog)
+  double time = 0;        // simulated seconds since the aperture opened (or fill start)
+  int passed = 0;         // grains that have passed the aperture
+  int total_grains = 0;   // N
+  std::vector<int> arch;  // grain ids of the arch, left to right (after a clog)
 };
 
 }  // namespace clogbox

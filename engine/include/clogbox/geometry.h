@@ -14,10 +14,10 @@ struct Vec2 {
 
 struct GrainGeometry {
   Shape shape = Shape::kDisk;
-  int vertices = 0;              // 0 for the disk
-  double circumradius = 0.5;     // R_n (the disk's radius for the disk)
-  double inradius = 0.5;         // apothem (the radius for the disk)
-  double area = 0;               // exact area of the ideal shape
+  int vertices = 0;           // 0 for the disk
+  double circumradius = 0.5;  // R_n (the disk's radius for the disk)
+  double inradius = 0.5;      // apothem (the radius for the disk)
+  double area = 0;            // exact area of the ideal shape
   double perimeter = 0;
   std::vector<Vec2> local_vertices;  // counter-clockwise, body frame, one vertex on +x axis
 };

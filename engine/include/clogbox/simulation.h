@@ -25,10 +25,10 @@ struct Packing {
     float x, y, angle;  // Box2D's own floats, stored bit for bit
   };
   std::vector<Body> bodies;
-  bool settled = false;     // false when settling hit settle_max_time
-  double fill_height = 0;   // top of the highest grain placed by the fill, in d
-  double wall_top = 0;      // side walls' top (>= height when the fill had to go above it)
-  double settle_time = 0;   // simulated seconds of settling
+  bool settled = false;    // false when settling hit settle_max_time
+  double fill_height = 0;  // top of the highest grain placed by the fill, in d
+  double wall_top = 0;     // side walls' top (>= height when the fill had to go above it)
+  double settle_time = 0;  // simulated seconds of settling
   int64_t settle_steps = 0;
   double packing_fraction_before_tap = 0;  // tap protocol only (0 otherwise)
   double packing_fraction = 0;             // of the packing as stored
@@ -36,10 +36,10 @@ struct Packing {
 
 // The blocking arch found after a clog (SPEC.md, "The arch").
 struct Arch {
-  std::vector<int> path;   // shortest left-base -> right-base path of grain ids, before trimming
-  std::vector<int> grains; // the arch proper, left to right
-  double span = 0;         // horizontal extent of the arch grains' centres, in d
-  double com_height = 0;   // height of the arch grains' centre of mass above the base, in d
+  std::vector<int> path;    // shortest left-base -> right-base path of grain ids, before trimming
+  std::vector<int> grains;  // the arch proper, left to right
+  double span = 0;          // horizontal extent of the arch grains' centres, in d
+  double com_height = 0;    // height of the arch grains' centre of mass above the base, in d
 };
 
 enum class Outcome { kClogged, kDischarged, kUnsettled, kTimedOut };
@@ -49,23 +49,23 @@ const char* outcome_name(Outcome outcome);
 struct RunResult {
   Outcome outcome = Outcome::kUnsettled;
   uint64_t seed = 0;
-  int size = 0;            // s: grains that passed (a lower bound when censored)
-  bool censored = false;   // discharged or timed out: s >= size
-  int remaining = 0;       // grains left in the silo at the end
-  Arch arch;               // empty unless clogged
-  double duration = 0;     // simulated seconds from opening to the end of the clog window
-  double flow_time = 0;    // simulated seconds from opening to the last grain passing
-  double flow_rate = 0;    // grains per second over the avalanche (size / flow_time)
-  bool window_ended_asleep = false;     // the clog window closed early, every body asleep
+  int size = 0;                      // s: grains that passed (a lower bound when censored)
+  bool censored = false;             // discharged or timed out: s >= size
+  int remaining = 0;                 // grains left in the silo at the end
+  Arch arch;                         // empty unless clogged
+  double duration = 0;               // simulated seconds from opening to the end of the clog window
+  double flow_time = 0;              // simulated seconds from opening to the last grain passing
+  double flow_rate = 0;              // grains per second over the avalanche (size / flow_time)
+  bool window_ended_asleep = false;  // the clog window closed early, every body asleep
   bool window_ended_quiescent = false;  // ... by the optional quiescence shortcut
   int64_t discharge_steps = 0;
-  Packing packing_info;    // fill/settle facts (bodies not kept)
-  uint64_t state_hash = 0; // FNV-1a of the final grain transforms and the end step
+  Packing packing_info;     // fill/settle facts (bodies not kept)
+  uint64_t state_hash = 0;  // FNV-1a of the final grain transforms and the end step
   // unclog protocol
-  int avalanche_index = 0; // position in the sequence of avalanches of one fill
+  int avalanche_index = 0;  // position in the sequence of avalanches of one fill
   bool first_of_fill = true;
   int perturbation_tries = 0;
-  double wall_seconds = 0; // real time spent, informative only (never hashed)
+  double wall_seconds = 0;  // real time spent, informative only (never hashed)
 };
 
 // Fill a new silo from `seed` and settle it with the aperture closed (and tap it for the tap
@@ -88,25 +88,25 @@ class Simulation {
   Simulation(const Simulation&) = delete;
   Simulation& operator=(const Simulation&) = delete;
 
-  void fill();                     // place the grains at random (kEmpty -> kSettling)
-  void load(const Packing& p);     // place a stored packing (-> kSettled)
-  void open_aperture();            // kSettled or kSettling -> kDischarging (t = 0)
-  void step();                     // one time step; no-op in a final phase
+  void fill();                  // place the grains at random (kEmpty -> kSettling)
+  void load(const Packing& p);  // place a stored packing (-> kSettled)
+  void open_aperture();         // kSettled or kSettling -> kDischarging (t = 0)
+  void step();                  // one time step; no-op in a final phase
   // Steps until the phase is final or `max_steps` steps were taken; returns the steps taken.
   int64_t advance(int64_t max_steps);
 
   Phase phase() const;
   const Config& config() const;
   uint64_t seed() const;
-  double time() const;             // s since opening (or since fill before opening)
+  double time() const;  // s since opening (or since fill before opening)
   double time_since_last_pass() const;
   int passed() const;
-  int in_silo() const;             // grains whose centre has not passed (N - passed)
-  int64_t step_count() const;      // steps since the start of this phase
-  Frame frame() const;             // everything a renderer needs, now
-  Packing packing() const;         // the current state as a packing
-  const RunResult& result() const; // filled in when the phase becomes final
-  uint64_t state_hash() const;     // FNV-1a over every grain's transform bits
+  int in_silo() const;              // grains whose centre has not passed (N - passed)
+  int64_t step_count() const;       // steps since the start of this phase
+  Frame frame() const;              // everything a renderer needs, now
+  Packing packing() const;          // the current state as a packing
+  const RunResult& result() const;  // filled in when the phase becomes final
+  uint64_t state_hash() const;      // FNV-1a over every grain's transform bits
 
  private:
   struct Impl;

@@ -1,0 +1,110 @@
+#include "fill.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "random.h"
+
+namespace clogbox {
+
+namespace {
+
+constexpr int kMaxTriesPerGrain = 2000;
+
+// Uniform grid of cells at least one circumdiameter wide: two grains can only overlap if their
+// cells are neighbours. Rows are added as the fill climbs above the box.
+class Grid {
+ public:
+  Grid(double width, double cell) : cell_(cell), cols_(std::max(1, int(std::ceil(width / cell)))) {}
+  void insert(int id, double x, double y) { cell_ref(col(x), row(y)).push_back(id); }
+  template <typename F>
+  bool any_near(double x, double y, F&& overlaps) {
+    const int c = col(x), r = row(y);
+    for (int rr = std::max(0, r - 1); rr <= r + 1; ++rr)
+      for (int cc = std::max(0, c - 1); cc <= std::min(cols_ - 1, c + 1); ++cc) {
+        if (rr >= int(rows_.size())) continue;
+        for (int id : rows_[rr][cc])
+          if (overlaps(id)) return true;
+      }
+    return false;
+  }
+
+ private:
+  int col(double x) const { return std::clamp(int(std::floor(x / cell_)), 0, cols_ - 1); }
+  int row(double y) const { return std::max(0, int(std::floor(y / cell_))); }
+  std::vector<int>& cell_ref(int c, int r) {
+    while (int(rows_.size()) <= r) rows_.emplace_back(cols_);
+    return rows_[r][c];
+  }
+  double cell_;
+  int cols_;
+  std::vector<std::vector<std::vector<int>>> rows_;
+};
+
+}  // namespace
+
+FillResult random_fill(const Config& config, const GrainGeometry& geometry, const b2Shape& shape,
+                       uint64_t seed) {
+  Rng rng(seed);
+  FillResult result;
+  result.grains.reserve(config.grains);
+  const double R = geometry.circumradius;
+  const double r_in = geometry.inradius;
+  const bool disk = geometry.vertices == 0;
+  // Polygons carry Box2D's skin: keep that much clear of the walls so nothing starts in contact.
+  const double margin = disk ? 1e-3 : b2_polygonRadius + 1e-3;
+  const double reach = 2 * R + 2 * margin;  // beyond this centre distance nothing can overlap
+  const double W = config.width;
+  Grid grid(W, reach);
+
+  // Inside the box: every vertex (or the disk) clear of the side walls and of the base.
+  auto inside = [&](double x, double y, double angle) {
+    if (disk) return x >= R + margin && x <= W - R - margin && y >= R + margin;
+    const double c = std::cos(angle), s = std::sin(angle);
+    for (const Vec2& v : geometry.local_vertices) {
+      const double vx = x + c * v.x - s * v.y, vy = y + s * v.x + c * v.y;
+      if (vx < margin || vx > W - margin || vy < margin) return false;
+    }
+    return true;
+  };
+  auto overlaps = [&](const Placement& p, int other) {
+    const Placement& q = result.grains[other];
+    const double dx = p.x - q.x, dy = p.y - q.y, d2 = dx * dx + dy * dy;
+    if (d2 >= reach * reach) return false;
+    if (disk) return d2 < 1.0 + 1e-6;
+    if (d2 < 4 * r_in * r_in) return true;  // inscribed circles overlap: certainly
+    b2Transform a, b;
+    a.Set(b2Vec2(p.x, p.y), p.angle);
+    b.Set(b2Vec2(q.x, q.y), q.angle);
+    return b2TestOverlap(&shape, 0, &shape, 0, a, b);
+  };
+
+  constexpr double kTwoPi = 6.283185307179586;
+  double band_low = 0, band_high = config.height;
+  const double band_step = std::max(5.0, config.height / 10);
+  double top = 0;
+  while (int(result.grains.size()) < config.grains) {
+    bool placed = false;
+    for (int t = 0; t < kMaxTriesPerGrain && !placed; ++t) {
+      ++result.attempts;
+      // Draw in the float precision Box2D will use, so the placement tested is the one simulated.
+      Placement p{float(rng.uniform(0, W)), float(rng.uniform(band_low, band_high)),
+                  float(rng.uniform(0, kTwoPi))};
+      if (!inside(p.x, p.y, p.angle)) continue;
+      if (grid.any_near(p.x, p.y, [&](int other) { return overlaps(p, other); })) continue;
+      grid.insert(int(result.grains.size()), p.x, p.y);
+      result.grains.push_back(p);
+      top = std::max(top, double(p.y) + R);
+      placed = true;
+    }
+    if (!placed) {  // this band is full: open the next one above it
+      band_low = band_high;
+      band_high += band_step;
+    }
+  }
+  result.fill_height = top;
+  result.wall_top = std::max(config.height, top + 1.0);
+  return result;
+}
+
+}  // namespace clogbox

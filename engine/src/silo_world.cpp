@@ -1,0 +1,109 @@
+#include "silo_world.h"
+
+namespace clogbox {
+
+SiloWorld::SiloWorld(const Config& config, double wall_top)
+    : config_(config),
+      geometry_(make_grain_geometry(config.shape, config.criterion)),
+      wall_top_(wall_top),
+      dt_(static_cast<float>(config.dt())) {
+  // One Box2D length unit is one grain diameter (SPEC.md, "Units"), so gravity is g/d.
+  world_ = std::make_unique<b2World>(b2Vec2(0.0f, -static_cast<float>(config.gravity_units())));
+  world_->SetContinuousPhysics(true);  // keeps fast grains from tunnelling through the walls
+
+  b2BodyDef box_def;
+  // The tap protocol moves the box, so it is kinematic there; otherwise static.
+  box_def.type = config.protocol == Protocol::kTap ? b2_kinematicBody : b2_staticBody;
+  box_ = world_->CreateBody(&box_def);
+  const float w = static_cast<float>(config.width);
+  const float top = static_cast<float>(wall_top);
+  add_segment({0.0f, 0.0f}, {0.0f, top}, WallPart::kLeftWall);
+  add_segment({w, 0.0f}, {w, top}, WallPart::kRightWall);
+  base_ = add_segment({0.0f, 0.0f}, {w, 0.0f}, WallPart::kBase);
+
+  if (geometry_.vertices == 0) {
+    circle_.m_radius = static_cast<float>(geometry_.circumradius);
+  } else {
+    b2Vec2 v[b2_maxPolygonVertices];
+    for (int i = 0; i < geometry_.vertices; ++i)
+      v[i].Set(static_cast<float>(geometry_.local_vertices[i].x),
+               static_cast<float>(geometry_.local_vertices[i].y));
+    polygon_.Set(v, geometry_.vertices);
+  }
+}
+
+const b2Shape& SiloWorld::grain_shape() const {
+  if (geometry_.vertices == 0) return circle_;
+  return polygon_;
+}
+
+b2Fixture* SiloWorld::add_segment(b2Vec2 a, b2Vec2 b, WallPart part) {
+  b2EdgeShape edge;
+  edge.SetTwoSided(a, b);
+  b2FixtureDef def;
+  def.shape = &edge;
+  def.friction = static_cast<float>(config_.friction);
+  def.restitution = static_cast<float>(config_.restitution);
+  def.userData.pointer = static_cast<uintptr_t>(part);
+  return box_->CreateFixture(&def);
+}
+
+b2Body* SiloWorld::add_grain(int id, float x, float y, float angle) {
+  b2BodyDef def;
+  def.type = b2_dynamicBody;
+  def.position.Set(x, y);
+  def.angle = angle;
+  def.userData.pointer = static_cast<uintptr_t>(id) + 1;  // 0 means "not a grain"
+  b2Body* body = world_->CreateBody(&def);
+  b2FixtureDef fd;
+  fd.shape = &grain_shape();
+  // Density per d^2 so that masses come out in kg; the dynamics do not depend on it.
+  fd.density = static_cast<float>(config_.density * config_.grain_size * config_.grain_size);
+  fd.friction = static_cast<float>(config_.friction);
+  fd.restitution = static_cast<float>(config_.restitution);
+  body->CreateFixture(&fd);
+  return body;
+}
+
+void SiloWorld::remove_grain(b2Body* body) { world_->DestroyBody(body); }
+
+int SiloWorld::grain_id(const b2Body* body) {
+  return static_cast<int>(const_cast<b2Body*>(body)->GetUserData().pointer) -
+         1;  // 2.4 has no const getter
+}
+
+WallPart SiloWorld::wall_part(const b2Fixture* fixture) {
+  return static_cast<WallPart>(const_cast<b2Fixture*>(fixture)->GetUserData().pointer);
+}
+
+void SiloWorld::open_aperture() {
+  if (open_) return;
+  box_->DestroyFixture(base_);
+  base_ = nullptr;
+  const float w = static_cast<float>(config_.width);
+  const float half = static_cast<float>(config_.aperture / 2);
+  const float c = w / 2;
+  add_segment({0.0f, 0.0f}, {c - half, 0.0f}, WallPart::kBaseLeft);
+  add_segment({c + half, 0.0f}, {w, 0.0f}, WallPart::kBaseRight);
+  open_ = true;
+  // Grains resting on the base may be asleep; they must feel the base vanish.
+  for (b2Body* b = world_->GetBodyList(); b; b = b->GetNext())
+    if (b->GetType() == b2_dynamicBody) b->SetAwake(true);
+}
+
+std::vector<b2Vec2> SiloWorld::wall_segments() const {
+  std::vector<b2Vec2> out;
+  const b2Vec2 offset = box_->GetPosition();
+  for (const b2Fixture* f = box_->GetFixtureList(); f; f = f->GetNext()) {
+    const auto* edge = static_cast<const b2EdgeShape*>(f->GetShape());
+    out.push_back(edge->m_vertex1 + offset);
+    out.push_back(edge->m_vertex2 + offset);
+  }
+  return out;
+}
+
+void SiloWorld::step() {
+  world_->Step(dt_, config_.velocity_iterations, config_.position_iterations);
+}
+
+}  // namespace clogbox

@@ -1,0 +1,61 @@
+// The Box2D world of one silo, in units of d: the box (side walls and a base that is one segment
+// while closed and two once the aperture opens) and the grains. Knows nothing of phases or rules.
+#pragma once
+
+#include <box2d/box2d.h>
+
+#include <memory>
+#include <vector>
+
+#include "clogbox/config.h"
+#include "clogbox/geometry.h"
+
+namespace clogbox {
+
+// What a fixture of the box is, stored in its user data.
+enum class WallPart : uintptr_t { kNone = 0, kLeftWall, kRightWall, kBase, kBaseLeft, kBaseRight };
+
+class SiloWorld {
+ public:
+  SiloWorld(const Config& config, double wall_top);
+  SiloWorld(const SiloWorld&) = delete;
+  SiloWorld& operator=(const SiloWorld&) = delete;
+
+  b2World& world() { return *world_; }
+  const b2World& world() const { return *world_; }
+  const Config& config() const { return config_; }
+  const GrainGeometry& geometry() const { return geometry_; }
+  const b2Shape& grain_shape() const;
+
+  // Creates grain `id` at rest. Ids are assigned by the caller in fill order.
+  b2Body* add_grain(int id, float x, float y, float angle);
+  void remove_grain(b2Body* body);
+  static int grain_id(const b2Body* body);  // -1 for the box
+  static WallPart wall_part(const b2Fixture* fixture);
+
+  void open_aperture();
+  bool aperture_open() const { return open_; }
+  double wall_top() const { return wall_top_; }
+  b2Body* box() { return box_; }
+  const b2Body* box() const { return box_; }
+  // Side walls and base as segments (for frames): x0,y0,x1,y1 each.
+  std::vector<b2Vec2> wall_segments() const;
+
+  void step();
+
+ private:
+  b2Fixture* add_segment(b2Vec2 a, b2Vec2 b, WallPart part);
+
+  Config config_;
+  GrainGeometry geometry_;
+  double wall_top_;
+  std::unique_ptr<b2World> world_;
+  b2Body* box_ = nullptr;
+  b2Fixture* base_ = nullptr;
+  bool open_ = false;
+  b2PolygonShape polygon_;
+  b2CircleShape circle_;
+  float dt_;
+};
+
+}  // namespace clogbox
