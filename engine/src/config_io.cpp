@@ -1,0 +1,296 @@
+// The field table behind every config flag and config-file key, and JSON config files.
+#include "clogbox/config_io.h"
+
+#include <charconv>
+#include <cstdint>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <variant>
+
+namespace clogbox {
+
+namespace {
+
+using Member = std::variant<double Config::*, int Config::*, uint64_t Config::*, bool Config::*,
+                            Shape Config::*, SizeCriterion Config::*, Protocol Config::*>;
+
+struct Field {
+  ConfigFieldInfo info;
+  Member member;
+};
+
+// One row per settable field; names are validate()'s field names.
+const std::vector<Field>& fields() {
+  using F = FieldType;
+  static const std::vector<Field> table = {
+      {{"shape", F::kShape, "grain shape: " + shape_names_joined()}, &Config::shape},
+      {{"criterion", F::kCriterion, "polygon size criterion: area, circumdiameter, perimeter"},
+       &Config::criterion},
+      {{"grains", F::kInteger, "number of grains N"}, &Config::grains},
+      {{"density", F::kReal, "material density, kg/m^2"}, &Config::density},
+      {{"friction", F::kReal, "Coulomb friction coefficient, grain-grain and grain-wall"},
+       &Config::friction},
+      {{"restitution", F::kReal, "restitution coefficient, 0 to 1"}, &Config::restitution},
+      {{"grain-size", F::kReal, "disk diameter d in metres (the length unit)"},
+       &Config::grain_size},
+      {{"gravity", F::kReal, "gravity, m/s^2 (along -y)"}, &Config::gravity},
+      {{"width", F::kReal, "silo width W, in d"}, &Config::width},
+      {{"height", F::kReal, "silo height H, in d"}, &Config::height},
+      {{"aperture", F::kReal, "aperture width D, in d"}, &Config::aperture},
+      {{"dt-factor", F::kReal, "time step in units of sqrt(d/g)"}, &Config::dt_factor},
+      {{"velocity-iterations", F::kInteger, "Box2D velocity iterations per step"},
+       &Config::velocity_iterations},
+      {{"position-iterations", F::kInteger, "Box2D position iterations per step"},
+       &Config::position_iterations},
+      {{"protocol", F::kProtocol, "avalanche protocol: refill, unclog, tap"}, &Config::protocol},
+      {{"clog-timeout", F::kReal, "seconds with no grain passing that end a run"},
+       &Config::clog_timeout},
+      {{"settle-speed", F::kReal, "settled when every grain is slower, units of sqrt(g d)"},
+       &Config::settle_speed},
+      {{"settle-min-time", F::kReal, "seconds of settling before the check starts"},
+       &Config::settle_min_time},
+      {{"settle-max-time", F::kReal, "seconds after which a run is recorded unsettled"},
+       &Config::settle_max_time},
+      {{"max-discharge-time", F::kReal, "seconds after which a discharge is a timeout"},
+       &Config::max_discharge_time},
+      {{"quiescence-shortcut", F::kBool, "end the clog window once every grain is quiescent"},
+       &Config::quiescence_shortcut},
+      {{"quiescence-speed", F::kReal, "quiescence threshold, units of sqrt(g d)"},
+       &Config::quiescence_speed},
+      {{"quiescence-time", F::kReal, "seconds every grain must stay quiescent"},
+       &Config::quiescence_time},
+      {{"avalanches", F::kInteger, "unclog protocol: avalanches per fill"}, &Config::avalanches},
+      {{"taps", F::kInteger, "tap protocol: number of taps before opening"}, &Config::taps},
+      {{"tap-intensity", F::kReal, "tap protocol: peak acceleration, units of g"},
+       &Config::tap_intensity},
+      {{"tap-duration", F::kReal, "tap protocol: half-sine pulse length, s"},
+       &Config::tap_duration},
+      {{"seed", F::kUnsigned, "seed of a run, or base seed of a batch"}, &Config::seed},
+  };
+  return table;
+}
+
+const Field* find_field(std::string_view name) {
+  for (const auto& f : fields())
+    if (f.info.name == name) return &f;
+  return nullptr;
+}
+
+std::string quoted(std::string_view text) {
+  // Appending (not "'" + std::string) dodges a GCC 12 -Wrestrict false positive.
+  std::string out;
+  out.reserve(text.size() + 2);
+  out += '\'';
+  out.append(text);
+  out += '\'';
+  return out;
+}
+
+}  // namespace
+
+std::string format_double(double v) {
+  char buf[64];
+  auto res = std::to_chars(buf, buf + sizeof buf, v);
+  return std::string(buf, res.ptr);
+}
+
+std::optional<double> parse_double(std::string_view text) {
+  double v = 0;
+  // from_chars rejects a leading '+', which people type; accept it by hand.
+  if (!text.empty() && text.front() == '+') text.remove_prefix(1);
+  auto res = std::from_chars(text.data(), text.data() + text.size(), v);
+  if (text.empty() || res.ec != std::errc() || res.ptr != text.data() + text.size())
+    return std::nullopt;
+  return v;
+}
+
+std::optional<int64_t> parse_int(std::string_view text) {
+  int64_t v = 0;
+  if (!text.empty() && text.front() == '+') text.remove_prefix(1);
+  auto res = std::from_chars(text.data(), text.data() + text.size(), v);
+  if (text.empty() || res.ec != std::errc() || res.ptr != text.data() + text.size())
+    return std::nullopt;
+  return v;
+}
+
+std::optional<uint64_t> parse_uint(std::string_view text) {
+  uint64_t v = 0;
+  if (!text.empty() && text.front() == '+') text.remove_prefix(1);
+  auto res = std::from_chars(text.data(), text.data() + text.size(), v);
+  if (text.empty() || res.ec != std::errc() || res.ptr != text.data() + text.size())
+    return std::nullopt;
+  return v;
+}
+
+const std::vector<ConfigFieldInfo>& config_fields() {
+  static const std::vector<ConfigFieldInfo> infos = [] {
+    std::vector<ConfigFieldInfo> v;
+    for (const auto& f : fields()) v.push_back(f.info);
+    return v;
+  }();
+  return infos;
+}
+
+const ConfigFieldInfo* find_config_field(std::string_view name) {
+  const Field* f = find_field(name);
+  return f ? &f->info : nullptr;
+}
+
+std::optional<std::string> set_config_field(Config& config, std::string_view name,
+                                            std::string_view text) {
+  const Field* f = find_field(name);
+  if (!f) return "unknown setting " + quoted(name);
+  const std::string v = quoted(text);
+  struct Setter {
+    Config& c;
+    std::string_view text;
+    const std::string& v;
+    std::optional<std::string> operator()(double Config::*m) const {
+      auto x = parse_double(text);
+      if (!x) return v + " is not a number";
+      c.*m = *x;
+      return std::nullopt;
+    }
+    std::optional<std::string> operator()(int Config::*m) const {
+      auto x = parse_int(text);
+      if (!x || *x < INT32_MIN || *x > INT32_MAX) return v + " is not an integer";
+      c.*m = static_cast<int>(*x);
+      return std::nullopt;
+    }
+    std::optional<std::string> operator()(uint64_t Config::*m) const {
+      auto x = parse_uint(text);
+      if (!x) return v + " is not an integer from 0 to 18446744073709551615";
+      c.*m = *x;
+      return std::nullopt;
+    }
+    std::optional<std::string> operator()(bool Config::*m) const {
+      if (text == "true" || text == "1" || text == "on" || text == "yes") {
+        c.*m = true;
+      } else if (text == "false" || text == "0" || text == "off" || text == "no") {
+        c.*m = false;
+      } else {
+        return v + " is not a boolean; allowed: true, false";
+      }
+      return std::nullopt;
+    }
+    std::optional<std::string> operator()(Shape Config::*m) const {
+      auto x = parse_shape(text);
+      if (!x) return "unknown shape " + v + "; allowed: " + shape_names_joined();
+      c.*m = *x;
+      return std::nullopt;
+    }
+    std::optional<std::string> operator()(SizeCriterion Config::*m) const {
+      auto x = parse_criterion(text);
+      if (!x) return "unknown criterion " + v + "; allowed: area, circumdiameter, perimeter";
+      c.*m = *x;
+      return std::nullopt;
+    }
+    std::optional<std::string> operator()(Protocol Config::*m) const {
+      auto x = parse_protocol(text);
+      if (!x) return "unknown protocol " + v + "; allowed: refill, unclog, tap";
+      c.*m = *x;
+      return std::nullopt;
+    }
+  };
+  return std::visit(Setter{config, text, v}, f->member);
+}
+
+std::string get_config_field(const Config& config, std::string_view name) {
+  const Field* f = find_field(name);
+  if (!f) return "";
+  struct Getter {
+    const Config& c;
+    std::string operator()(double Config::*m) const { return format_double(c.*m); }
+    std::string operator()(int Config::*m) const { return std::to_string(c.*m); }
+    std::string operator()(uint64_t Config::*m) const { return std::to_string(c.*m); }
+    std::string operator()(bool Config::*m) const { return c.*m ? "true" : "false"; }
+    std::string operator()(Shape Config::*m) const { return shape_name(c.*m); }
+    std::string operator()(SizeCriterion Config::*m) const { return criterion_name(c.*m); }
+    std::string operator()(Protocol Config::*m) const { return protocol_name(c.*m); }
+  };
+  return std::visit(Getter{config}, f->member);
+}
+
+std::string config_to_json(const Config& config, int indent) {
+  nlohmann::ordered_json j = nlohmann::ordered_json::object();
+  for (const auto& f : fields()) {
+    std::visit(
+        [&](auto m) {
+          using T = std::remove_cvref_t<decltype(config.*m)>;
+          if constexpr (std::is_same_v<T, Shape> || std::is_same_v<T, SizeCriterion> ||
+                        std::is_same_v<T, Protocol>)
+            j[f.info.name] = get_config_field(config, f.info.name);
+          else
+            j[f.info.name] = config.*m;
+        },
+        f.member);
+  }
+  return j.dump(indent);
+}
+
+Config config_from_json(std::string_view text, const std::string& source, const Config& base) {
+  nlohmann::json j;
+  try {
+    j = nlohmann::json::parse(text.begin(), text.end());
+  } catch (const nlohmann::json::parse_error& e) {
+    // nlohmann's message starts with its own "[json.exception.parse_error.101] "; keep the rest.
+    std::string what = e.what();
+    auto pos = what.find("] ");
+    throw ConfigFileError(
+        source + ": not valid JSON: " + (pos == std::string::npos ? what : what.substr(pos + 2)));
+  }
+  if (!j.is_object()) throw ConfigFileError(source + ": must be a JSON object of settings");
+  Config c = base;
+  for (const auto& [key, value] : j.items()) {
+    const Field* f = find_field(key);
+    if (!f) throw ConfigFileError(source + ": unknown key '" + key + "'; allowed keys: see --help");
+    auto wrong = [&](const char* wanted) {
+      return ConfigFileError(source + ": key '" + key + "' must be " + wanted + ", not " +
+                             value.dump());
+    };
+    std::optional<std::string> err;
+    switch (f->info.type) {
+      case FieldType::kReal:
+        if (!value.is_number()) throw wrong("a number");
+        err = set_config_field(c, key, format_double(value.get<double>()));
+        break;
+      case FieldType::kInteger:
+        if (!value.is_number_integer()) throw wrong("an integer");
+        err = set_config_field(c, key, std::to_string(value.get<int64_t>()));
+        break;
+      case FieldType::kUnsigned:
+        if (!value.is_number_unsigned()) throw wrong("a non-negative integer");
+        err = set_config_field(c, key, std::to_string(value.get<uint64_t>()));
+        break;
+      case FieldType::kBool:
+        if (!value.is_boolean()) throw wrong("true or false");
+        err = set_config_field(c, key, value.get<bool>() ? "true" : "false");
+        break;
+      default:
+        if (!value.is_string()) throw wrong("a string");
+        err = set_config_field(c, key, value.get<std::string>());
+        break;
+    }
+    if (err) throw ConfigFileError(source + ": key '" + key + "': " + *err);
+  }
+  return c;
+}
+
+Config load_config_file(const std::string& path, const Config& base) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw ConfigFileError(path + ": cannot read the config file");
+  std::ostringstream ss;
+  ss << in.rdbuf();
+  return config_from_json(ss.str(), path, base);
+}
+
+std::vector<std::string> config_differences(const Config& a, const Config& b) {
+  std::vector<std::string> out;
+  for (const auto& f : fields())
+    if (get_config_field(a, f.info.name) != get_config_field(b, f.info.name))
+      out.push_back(f.info.name);
+  return out;
+}
+
+}  // namespace clogbox

@@ -1,0 +1,60 @@
+// `clogbox run`: one avalanche, printed as a JSON object on stdout.
+#include <chrono>
+#include <cstdio>
+#include <memory>
+
+#include "commands.h"
+#include "result_json.h"
+#include "clogbox/simulation.h"
+
+namespace clogbox::cli {
+
+namespace {
+
+struct RunOptions {
+  ConfigOptions config;
+  int64_t run_index = -1;
+  bool compact = false;
+};
+
+double seconds_since(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+void run_command(const RunOptions& o) {
+  const Config config = resolve_config(o.config);
+  // --run-index reproduces one line of a batch journal: the batch derives every run's seed
+  // from its base seed, the shape and the run index.
+  const uint64_t seed =
+      o.run_index >= 0 ? derive_run_seed(config.seed, config.shape, o.run_index) : config.seed;
+  RunTimings timings;
+  auto t0 = std::chrono::steady_clock::now();
+  // Settle and discharge separately (this is what run_avalanche does) to time both halves.
+  const Packing packing = settle_packing(config, seed);
+  timings.settle_wall_s = seconds_since(t0);
+  t0 = std::chrono::steady_clock::now();
+  RunResult result = discharge_packing(config, packing, seed);
+  timings.discharge_wall_s = seconds_since(t0);
+  const std::string text = run_result_json(config, result, timings, o.compact ? -1 : 2);
+  std::printf("%s\n", text.c_str());
+  std::fflush(stdout);
+}
+
+}  // namespace
+
+void add_run_command(CLI::App& app) {
+  auto options = std::make_shared<RunOptions>();
+  CLI::App* sub = app.add_subcommand(
+      "run",
+      "Run one avalanche (fill, settle, open, discharge until the clog rule decides) and print "
+      "it as JSON: configuration, seed, outcome, s, arch, timings.");
+  add_config_flags(*sub, options->config);
+  sub->add_option("--run-index", options->run_index,
+                  "use the seed a batch gives run R: derive_run_seed(--seed, --shape, R)")
+      ->type_name("R")
+      ->check(CLI::NonNegativeNumber);
+  sub->add_flag("--compact", options->compact, "print the JSON on one line");
+  sub->callback([options] { run_command(*options); });
+}
+
+}  // namespace clogbox::cli

@@ -1,0 +1,60 @@
+// How the clogbox program is put together: main.cpp calls one add_<name>_command() per subcommand
+// (no static-initialisation registration), and every subcommand that builds a Config takes the
+// same flags through add_config_flags(). Errors the user can fix are thrown as UsageError: main
+// prints them as one line on stderr and exits with code 2.
+#pragma once
+
+#include <CLI/CLI.hpp>
+#include <memory>
+#include <stdexcept>
+#include <string>
+#include <string_view>
+#include <utility>
+#include <vector>
+
+#include "clogbox/config.h"
+
+namespace clogbox::cli {
+
+// Exit code of every error in the user's input (flags, config file, journals given to --resume).
+inline constexpr int kUsageExitCode = 2;
+
+struct UsageError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+// --config FILE plus one flag per Config field (--shape, --aperture, --grain-size, ...), named as
+// the config file's keys and validate()'s fields. Flags override the file, which overrides the
+// defaults (the paper's).
+struct ConfigOptions {
+  std::string config_file;
+  // (field, text) of the flags given, applied over the config file.
+  std::vector<std::pair<std::string, std::string>> overrides;
+  bool was_set(std::string_view field) const;
+};
+
+void add_config_flags(CLI::App& app, ConfigOptions& options);
+
+// defaults < --config file < flags. Throws UsageError naming the file and key, or the flag and
+// value. With `check`, also runs validate() and throws its errors (every one, on one line).
+Config resolve_config(const ConfigOptions& options, bool check = true);
+
+// Throws UsageError if validate(config) finds anything; `context` prefixes the message
+// (e.g. "square at D = 9").
+void check_config(const Config& config, const std::string& context = "");
+
+class BatchPlugin;  // batch_plugin.h
+
+// The subcommands. Each adds itself (flags, help, callback) to `app`.
+void add_run_command(CLI::App& app);
+void add_batch_command(CLI::App& app, std::vector<std::shared_ptr<BatchPlugin>> plugins);
+void add_stats_command(CLI::App& app);
+
+// Rendering commands (headless/cmd_snapshot.cpp, headless/cmd_figure1.cpp). main.cpp calls
+// them when CMake found the files: CLOGBOX_HAS_SNAPSHOT / CLOGBOX_HAS_FIGURE1.
+void add_snapshot_command(CLI::App& app);
+void add_figure1_command(CLI::App& app);
+// `batch --snapshots K` (defined with the snapshot command, CLOGBOX_HAS_SNAPSHOT).
+std::shared_ptr<BatchPlugin> make_snapshot_batch_plugin();
+
+}  // namespace clogbox::cli

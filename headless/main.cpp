@@ -1,0 +1,54 @@
+// clogbox: the command-line program. Each subcommand lives in its own cmd_<name>.cpp and is added
+// here explicitly; errors in the user's input exit with code 2 and a one-line message.
+#include <CLI/CLI.hpp>
+#include <cstdio>
+#include <exception>
+#include <memory>
+#include <vector>
+
+#include "batch_plugin.h"
+#include "clogbox/config_io.h"
+#include "commands.h"
+
+int main(int argc, char** argv) {
+  using namespace clogbox::cli;
+  CLI::App app{"clogbox " CLOGBOX_VERSION
+               ": clogging of grains in a 2D silo (Box2D). Lengths in grain diameters d, times "
+               "in seconds."};
+  app.name("clogbox");
+  app.set_version_flag("--version", CLOGBOX_VERSION);
+  app.require_subcommand(1);
+
+  std::vector<std::shared_ptr<BatchPlugin>> batch_plugins;
+#ifdef CLOGBOX_HAS_SNAPSHOT
+  batch_plugins.push_back(make_snapshot_batch_plugin());
+#endif
+
+  add_run_command(app);
+  add_batch_command(app, batch_plugins);
+  add_stats_command(app);
+#ifdef CLOGBOX_HAS_SNAPSHOT
+  add_snapshot_command(app);
+#endif
+#ifdef CLOGBOX_HAS_FIGURE1
+  add_figure1_command(app);
+#endif
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    // --help and --version are "errors" with code 0; every real parse error exits 2.
+    const int code = app.exit(e);
+    return code == 0 ? 0 : kUsageExitCode;
+  } catch (const UsageError& e) {
+    std::fprintf(stderr, "clogbox: error: %s\n", e.what());
+    return kUsageExitCode;
+  } catch (const clogbox::ConfigFileError& e) {
+    std::fprintf(stderr, "clogbox: error: %s\n", e.what());
+    return kUsageExitCode;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "clogbox: failed: %s\n", e.what());
+    return 1;
+  }
+  return 0;
+}
