@@ -5,6 +5,8 @@ include(GoogleTest)
 file(GLOB CLOGBOX_ENGINE_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/engine/*.cpp)
 add_executable(clogbox_engine_tests ${CLOGBOX_ENGINE_TESTS})
 target_link_libraries(clogbox_engine_tests PRIVATE clogbox_engine box2d::box2d GTest::gtest_main)
+# Unit tests reach the engine's internal modules (fill, arch) as well as its public API.
+target_include_directories(clogbox_engine_tests PRIVATE ${PROJECT_SOURCE_DIR}/engine/src)
 gtest_discover_tests(clogbox_engine_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 
 foreach(part render cli viewer)
