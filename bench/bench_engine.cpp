@@ -1,0 +1,235 @@
+// Engine cost against bare Box2D, in the same process and run (issue 2, item 6).
+//   step/<shape>:       one engine step of a settled 2000-grain silo discharging, vs the same
+//                       scene built and stepped with bare Box2D calls
+//   avalanche/<shape>:  a whole discharge (open, flow, clog window) through the engine vs a bare
+//                       Box2D loop applying the same rules with the minimum of bookkeeping
+//   batch/threads:      avalanches per second with 1 and 2 worker threads
+// Ratios are printed after the Google Benchmark table.
+#include <benchmark/benchmark.h>
+#include <box2d/box2d.h>
+
+#include <cmath>
+#include <cstdio>
+#include <map>
+#include <mutex>
+#include <string>
+
+#include "clogbox/batch.h"
+#include "clogbox/geometry.h"
+#include "clogbox/simulation.h"
+
+using namespace clogbox;
+
+namespace {
+
+std::map<std::string, double> g_seconds;  // benchmark name -> seconds per iteration
+std::mutex g_mutex;
+void record(const std::string& name, double seconds) {
+  std::lock_guard<std::mutex> lock(g_mutex);
+  g_seconds[name] = seconds;
+}
+
+Config paper_config(Shape shape) {
+  Config c;  // the paper's silo: 2000 grains, 20 x 180 d
+  c.shape = shape;
+  c.aperture = 3.5;
+  return c;
+}
+
+// A medium silo for whole avalanches, so the benchmark finishes in minutes on 2 cores.
+Config avalanche_config(Shape shape) {
+  Config c = paper_config(shape);
+  c.grains = 600;
+  c.height = 60;
+  c.clog_timeout = 2.0;
+  return c;
+}
+
+const Packing& settled(const Config& c) {
+  static std::map<std::pair<int, int>, Packing> cache;
+  auto key = std::make_pair(int(c.shape), c.grains);
+  auto it = cache.find(key);
+  if (it == cache.end()) it = cache.emplace(key, settle_packing(c, 1)).first;
+  return it->second;
+}
+
+// The same scene as SiloWorld, built with bare Box2D calls.
+struct BareWorld {
+  b2World world;
+  std::vector<b2Body*> bodies;
+  b2Body* box;
+  explicit BareWorld(const Config& c, const Packing& p)
+      : world(b2Vec2(0, -float(c.gravity_units()))) {
+    b2BodyDef bd;
+    box = world.CreateBody(&bd);
+    const float w = float(c.width), top = float(std::max(p.wall_top, c.height));
+    const float half = float(c.aperture / 2), xc = w / 2;
+    auto edge = [&](b2Vec2 a, b2Vec2 b) {
+      b2EdgeShape e;
+      e.SetTwoSided(a, b);
+      b2FixtureDef fd;
+      fd.shape = &e;
+      fd.friction = float(c.friction);
+      fd.restitution = float(c.restitution);
+      box->CreateFixture(&fd);
+    };
+    edge({0, 0}, {0, top});
+    edge({w, 0}, {w, top});
+    edge({0, 0}, {xc - half, 0});
+    edge({xc + half, 0}, {w, 0});
+    const GrainGeometry g = make_grain_geometry(c.shape, c.criterion);
+    b2PolygonShape poly;
+    b2CircleShape circle;
+    circle.m_radius = 0.5f;
+    if (g.vertices) {
+      b2Vec2 v[b2_maxPolygonVertices];
+      for (int i = 0; i < g.vertices; ++i)
+        v[i].Set(float(g.local_vertices[i].x), float(g.local_vertices[i].y));
+      poly.Set(v, g.vertices);
+    }
+    for (const Packing::Body& pb : p.bodies) {
+      b2BodyDef d;
+      d.type = b2_dynamicBody;
+      d.position.Set(pb.x, pb.y);
+      d.angle = pb.angle;
+      b2Body* b = world.CreateBody(&d);
+      b2FixtureDef fd;
+      fd.shape = g.vertices ? static_cast<b2Shape*>(&poly) : &circle;
+      fd.density = float(c.density * c.grain_size * c.grain_size);
+      fd.friction = float(c.friction);
+      fd.restitution = float(c.restitution);
+      b->CreateFixture(&fd);
+      bodies.push_back(b);
+    }
+  }
+  void step(const Config& c) {
+    world.Step(float(c.dt()), c.velocity_iterations, c.position_iterations);
+  }
+};
+
+// The protocol's discharge with bare Box2D: count grains crossing the base, drop them below,
+// stop after clog_timeout without a pass (or when everything sleeps, as the engine does).
+int64_t bare_discharge(const Config& c, const Packing& p) {
+  BareWorld bw(c, p);
+  std::vector<char> passed(bw.bodies.size(), 0);
+  const int64_t window = int64_t(std::ceil(c.clog_timeout / c.dt() - 1e-9));
+  int64_t step = 0, last = 0;
+  for (;;) {
+    bw.step(c);
+    ++step;
+    bool awake = false;
+    for (size_t i = 0; i < bw.bodies.size(); ++i) {
+      b2Body* b = bw.bodies[i];
+      if (!b) continue;
+      const float y = b->GetPosition().y;
+      if (!passed[i] && y < 0) passed[i] = 1, last = step;
+      if (y < -3) {
+        bw.world.DestroyBody(b);
+        bw.bodies[i] = nullptr;
+      } else if (!passed[i] && b->IsAwake()) {
+        awake = true;
+      }
+    }
+    if (step - last >= window || !awake) return step;
+  }
+}
+
+void BM_StepEngine(benchmark::State& state, Shape shape) {
+  const Config c = paper_config(shape);
+  Simulation sim(c, 1);
+  sim.load(settled(c));
+  sim.open_aperture();
+  for (auto _ : state) sim.step();
+}
+
+void BM_StepBare(benchmark::State& state, Shape shape) {
+  const Config c = paper_config(shape);
+  BareWorld bw(c, settled(c));
+  for (auto _ : state) bw.step(c);
+}
+
+void BM_AvalancheEngine(benchmark::State& state, Shape shape) {
+  const Config c = avalanche_config(shape);
+  const Packing& p = settled(c);
+  int64_t steps = 0;
+  for (auto _ : state) steps = discharge_packing(c, p, 1).discharge_steps;
+  state.counters["steps"] = double(steps);
+}
+
+void BM_AvalancheBare(benchmark::State& state, Shape shape) {
+  const Config c = avalanche_config(shape);
+  const Packing& p = settled(c);
+  int64_t steps = 0;
+  for (auto _ : state) steps = bare_discharge(c, p);
+  state.counters["steps"] = double(steps);
+}
+
+void BM_BatchThroughput(benchmark::State& state) {
+  Config c = avalanche_config(Shape::kDisk);
+  c.grains = 300;
+  c.height = 30;
+  c.clog_timeout = 1.0;
+  Sweep sweep{{Shape::kDisk}, {2.5}, 8};
+  const auto units = plan_work(sweep, ShardSpec{});
+  for (auto _ : state) run_batch(c, units, int(state.range(0)), BatchCallbacks{});
+  state.counters["avalanches/s"] =
+      benchmark::Counter(double(count_runs(units)), benchmark::Counter::kIsIterationInvariantRate);
+}
+
+struct Collector : benchmark::ConsoleReporter {
+  void ReportRuns(const std::vector<Run>& runs) override {
+    for (const Run& r : runs) record(r.benchmark_name(), r.GetAdjustedRealTime());
+    ConsoleReporter::ReportRuns(runs);
+  }
+};
+
+void print_ratio(const char* label, const std::string& num, const std::string& den) {
+  if (!g_seconds.count(num) || !g_seconds.count(den)) return;
+  std::printf("%-34s %.3f\n", label, g_seconds[num] / g_seconds[den]);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  const Shape shapes[] = {Shape::kDisk, Shape::kSquare, Shape::kTriangle};
+  for (Shape s : shapes) {
+    const std::string n = shape_name(s);
+    benchmark::RegisterBenchmark(("step/engine/" + n).c_str(), BM_StepEngine, s)
+        ->Unit(benchmark::kMillisecond)
+        ->MinTime(2.0);
+    benchmark::RegisterBenchmark(("step/bare/" + n).c_str(), BM_StepBare, s)
+        ->Unit(benchmark::kMillisecond)
+        ->MinTime(2.0);
+  }
+  for (Shape s : shapes) {
+    const std::string n = shape_name(s);
+    benchmark::RegisterBenchmark(("avalanche/engine/" + n).c_str(), BM_AvalancheEngine, s)
+        ->Unit(benchmark::kSecond)
+        ->Iterations(2);
+    benchmark::RegisterBenchmark(("avalanche/bare/" + n).c_str(), BM_AvalancheBare, s)
+        ->Unit(benchmark::kSecond)
+        ->Iterations(2);
+  }
+  benchmark::RegisterBenchmark("batch/threads", BM_BatchThroughput)
+      ->Arg(1)
+      ->Arg(2)
+      ->Unit(benchmark::kSecond)
+      ->Iterations(1)
+      ->UseRealTime();
+  benchmark::Initialize(&argc, argv);
+  Collector reporter;
+  benchmark::RunSpecifiedBenchmarks(&reporter);
+  std::printf("\nRatios (engine / bare Box2D; lower is better, 1.00 = no overhead)\n");
+  for (Shape s : shapes) {
+    const std::string n = shape_name(s);
+    print_ratio(("step " + n).c_str(), "step/engine/" + n, "step/bare/" + n);
+    print_ratio(("avalanche " + n).c_str(), "avalanche/engine/" + n + "/iterations:2",
+                "avalanche/bare/" + n + "/iterations:2");
+  }
+  if (g_seconds.count("batch/threads/1/iterations:1/real_time") &&
+      g_seconds.count("batch/threads/2/iterations:1/real_time"))
+    std::printf("%-34s %.3f\n", "batch throughput 2 threads / 1",
+                g_seconds["batch/threads/1/iterations:1/real_time"] /
+                    g_seconds["batch/threads/2/iterations:1/real_time"]);
+  benchmark::Shutdown();
+}
