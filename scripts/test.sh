@@ -1,0 +1,27 @@
+#!/usr/bin/env bash
+# Installs what is needed, builds, and runs every test: the Release build, the same tests under
+# AddressSanitizer + UndefinedBehaviorSanitizer, and a smoke batch of the command-line program.
+# This is what CI runs (.ci/run).
+set -euo pipefail
+root=$(cd "$(dirname "$0")/.." && pwd)
+cd "$root"
+scripts/install-deps.sh
+
+echo "== Release build and tests"
+scripts/build.sh build
+(cd build && ctest --output-on-failure -j"$(nproc)")
+
+echo "== ASan/UBSan build and tests"
+scripts/build.sh build-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCLOGBOX_SANITIZE=ON -DCLOGBOX_BENCH=OFF
+(cd build-asan && ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 \
+  ctest --output-on-failure -j"$(nproc)" -LE gui)
+
+echo "== Smoke batch (small silo, two shapes, two apertures)"
+out=$(mktemp -d)
+build/headless/clogbox batch --shapes disk,square --apertures 2:3:1 --runs 4 \
+  --grains 150 --width 10 --height 25 --clog-timeout 1 --out "$out/smoke"
+for f in runs.csv summary.csv distribution.csv metadata.json; do
+  test -s "$out/smoke/$f" || { echo "smoke batch did not write $f"; exit 1; }
+done
+rm -rf "$out"
+echo "all tests passed"
