@@ -1,0 +1,75 @@
+#include "avalanche_log.h"
+
+#include <algorithm>
+#include <sstream>
+
+namespace clogbox::viewer {
+
+std::string group_key(const Config& c) {
+  // Every field that changes what an avalanche looks like; the seed is deliberately absent.
+  std::ostringstream os;
+  os.precision(17);
+  os << shape_name(c.shape) << '|' << criterion_name(c.criterion) << '|' << c.aperture << '|'
+     << c.grains << '|' << c.width << '|' << c.height << '|' << c.friction << '|' << c.restitution
+     << '|' << c.density << '|' << c.grain_size << '|' << c.gravity << '|' << c.dt_factor << '|'
+     << c.velocity_iterations << '|' << c.position_iterations << '|' << c.clog_timeout << '|'
+     << protocol_name(c.protocol);
+  return os.str();
+}
+
+std::string group_label(const Config& c) {
+  std::ostringstream os;
+  os << shape_name(c.shape) << ", D = " << c.aperture;
+  return os.str();
+}
+
+namespace {
+
+void recompute(GroupStats& g) {
+  g.histogram = size_distribution(g.samples, Binning::kLog, kHistogramBinsPerDecade);
+  g.jamming.clear();
+  int max_s = 0;
+  double sum = 0;
+  for (const auto& s : g.samples) {
+    max_s = std::max(max_s, s.size);
+    sum += s.size;
+  }
+  g.mean_s = g.samples.empty() ? 0 : sum / static_cast<double>(g.samples.size());
+  // J_N is a step function of N that only changes just above each observed s; N up to max s + 1
+  // shows it reach its plateau.
+  for (int n = 1; n <= max_s + 1; ++n) g.jamming.push_back({n, jamming_probability(g.samples, n)});
+}
+
+}  // namespace
+
+void AvalancheLog::record(const Config& config, const RunResult& r) {
+  GroupStats& g = groups_[group_key(config)];
+  g.label = group_label(config);
+  ++g.runs;
+  if (r.outcome == Outcome::kUnsettled) {
+    ++g.unsettled;
+    return;
+  }
+  g.samples.push_back({r.size, r.censored});
+  g.last_size = r.size;
+  g.last_censored = r.censored;
+  if (r.outcome == Outcome::kClogged) {
+    ++g.clogs;
+    g.arch_sizes.push_back(static_cast<int>(r.arch.grains.size()));
+  }
+  if (r.censored) ++g.censored;
+  recompute(g);
+}
+
+const GroupStats* AvalancheLog::group(const Config& config) const {
+  auto it = groups_.find(group_key(config));
+  return it == groups_.end() ? nullptr : &it->second;
+}
+
+int64_t AvalancheLog::total_runs() const {
+  int64_t n = 0;
+  for (const auto& [key, g] : groups_) n += g.runs;
+  return n;
+}
+
+}  // namespace clogbox::viewer

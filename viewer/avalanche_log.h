@@ -1,0 +1,56 @@
+// The avalanches the viewer has recorded, grouped by (shape, D) and the rest of the configuration,
+// and the numbers the statistics panel shows for one group: n_s on log bins and J_N against N.
+// Pure data over clogbox/statistics.h; no GL.
+#pragma once
+
+#include <map>
+#include <string>
+#include <vector>
+
+#include "clogbox/config.h"
+#include "clogbox/simulation.h"
+#include "clogbox/statistics.h"
+
+namespace clogbox::viewer {
+
+// Which avalanches are comparable: everything in the configuration that changes the physics
+// (so the seed is left out: different seeds are the independent samples).
+std::string group_key(const Config& config);
+// "square, D = 3" for headings.
+std::string group_label(const Config& config);
+
+struct JPoint {
+  int n = 0;
+  Proportion j;
+};
+
+struct GroupStats {
+  std::string label;
+  int64_t runs = 0, clogs = 0, censored = 0, unsettled = 0;
+  std::vector<AvalancheSample> samples;  // in recording order
+  std::vector<int> arch_sizes;
+  int last_size = -1;  // s of the most recent avalanche (-1 before any)
+  bool last_censored = false;
+  // Derived, recomputed on every record(): what the plots draw.
+  std::vector<DistributionBin> histogram;  // log bins, normalised over all avalanches
+  std::vector<JPoint> jamming;             // J_N for N = 1 .. max s + 1
+  double mean_s = 0;
+};
+
+class AvalancheLog {
+ public:
+  // Records one finished run of `config` (unsettled runs count as runs, not avalanches).
+  void record(const Config& config, const RunResult& result);
+  const GroupStats* group(const Config& config) const;
+  size_t group_count() const { return groups_.size(); }
+  int64_t total_runs() const;
+  void clear() { groups_.clear(); }
+
+ private:
+  std::map<std::string, GroupStats> groups_;
+};
+
+// Bins per decade of the n_s histogram the panel draws.
+inline constexpr double kHistogramBinsPerDecade = 5;
+
+}  // namespace clogbox::viewer

@@ -1,0 +1,240 @@
+// clogbox-viewer: a GLFW window with Dear ImGui panels around the silo. The simulation steps on
+// its own thread (SimRunner); each UI frame draws the latest Frame snapshot with the render
+// library, exactly as the headless snapshots are drawn.
+#include <GLFW/glfw3.h>
+#include <imgui.h>
+
+#include <chrono>
+#include <cstdio>
+#include <iostream>
+#include <thread>
+
+#include "app.h"
+#include "clogbox/render/render.h"
+#include "clogbox/render/scene.h"
+#include "gl_callback.h"
+#include "layout.h"
+#include "options.h"
+#include "panels.h"
+#include "window.h"
+
+using namespace clogbox;
+using namespace clogbox::viewer;
+using Clock = std::chrono::steady_clock;
+
+namespace {
+
+// Grants the simulation thread this frame's steps, according to the speed setting.
+void pace_simulation(App& app, const Snapshot& snap, double frame_seconds) {
+  if (!app.running) return;
+  switch (app.speed_mode) {
+    case SpeedMode::kMax:
+      app.runner.set_unlimited(true);
+      return;
+    case SpeedMode::kStepsPerFrame:
+      app.runner.set_unlimited(false);
+      app.runner.grant(app.steps_per_frame, 2 * app.steps_per_frame);
+      return;
+    case SpeedMode::kRealTime: {
+      app.runner.set_unlimited(false);
+      app.step_debt += app.real_time_factor * frame_seconds / snap.running.dt();
+      const auto steps = static_cast<int64_t>(app.step_debt);
+      app.step_debt -= static_cast<double>(steps);
+      // Never more than two frames' worth outstanding: a slow simulation falls behind real time
+      // rather than queueing work the user would wait for after pressing Pause.
+      app.runner.grant(steps, std::max<int64_t>(2, 2 * steps));
+      return;
+    }
+  }
+}
+
+void handle_keys(App& app, const Snapshot& snap) {
+  if (ImGui::GetIO().WantTextInput) return;  // typing a value is not a command
+  if (ImGui::IsKeyPressed(GLFW_KEY_SPACE, false)) app.toggle_run();
+  if (ImGui::IsKeyPressed(GLFW_KEY_O, false)) app.open_aperture();
+  if (ImGui::IsKeyPressed(GLFW_KEY_N, false)) app.new_fill();
+  if (ImGui::IsKeyPressed(GLFW_KEY_S, false) && snap.has_frame) app.save_view_requested = true;
+  if (ImGui::IsKeyPressed(GLFW_KEY_A, false)) app.toggle_auto(snap.status.auto_mode);
+  if (ImGui::IsKeyPressed(GLFW_KEY_R, false)) app.view.show_silo();
+}
+
+// Wheel zoom and drag pan over the silo view (framebuffer pixels).
+void handle_mouse(App& app, const Rect& scene, float fb_scale, bool& dragging) {
+  const ImGuiIO& io = ImGui::GetIO();
+  const ImVec2 m = io.MousePos;
+  const bool inside = m.x >= scene.x && m.x < scene.x + scene.w && m.y >= scene.y &&
+                      m.y < scene.y + scene.h && !io.WantCaptureMouse;
+  if (inside && io.MouseWheel != 0)
+    app.view.zoom(render::Point{m.x * fb_scale, m.y * fb_scale}, io.MouseWheel);
+  if (ImGui::IsMouseClicked(ImGuiMouseButton_Left)) dragging = inside;
+  if (!ImGui::IsMouseDown(ImGuiMouseButton_Left)) dragging = false;
+  if (dragging && (io.MouseDelta.x != 0 || io.MouseDelta.y != 0))
+    app.view.pan(io.MouseDelta.x * fb_scale, io.MouseDelta.y * fb_scale);
+}
+
+bool shot_due(const ViewerOptions& o, const Snapshot& snap) {
+  const Status& s = snap.status;
+  if (!snap.has_frame || snap.filling) return false;
+  switch (o.screenshot_when) {
+    case ShotWhen::kSettling:
+      return s.phase == Phase::kSettling && s.time >= 0.25;
+    case ShotWhen::kSettled:
+      return s.phase == Phase::kSettled;
+    case ShotWhen::kDischarging:
+      return s.phase == Phase::kDischarging && s.passed >= std::max(3, s.total / 50);
+    case ShotWhen::kEnd:
+      return phase_is_final(s.phase);
+  }
+  return false;
+}
+
+void begin_panel(const char* name, const Rect& r) {
+  ImGui::SetNextWindowPos(ImVec2(r.x, r.y));
+  ImGui::SetNextWindowSize(ImVec2(r.w, r.h));
+  ImGui::Begin(name, nullptr,
+               ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoCollapse |
+                   ImGuiWindowFlags_NoSavedSettings | ImGuiWindowFlags_NoBringToFrontOnFocus);
+}
+
+std::string view_file_name(const Snapshot& snap) {
+  char name[160];
+  std::snprintf(name, sizeof name, "clogbox-%s-D%g-run%lld-%s.png",
+                shape_name(snap.running.shape).c_str(), snap.running.aperture,
+                static_cast<long long>(snap.status.run_index), phase_name(snap.status.phase));
+  return name;
+}
+
+int run(const ViewerOptions& options) {
+  Window window(options.window_width, options.window_height, "clogbox-viewer");
+  render::GlRenderer renderer;
+  GlCallbacks gl(renderer);
+  App app(options);
+  app.style.color = render::parse_color_mode(options.colour).value_or(render::ColorMode::kPlain);
+  if (options.zoom_aperture) app.view.show_aperture();
+  app.runner.set_auto_hold(app.auto_hold);
+  app.set_open_when_settled(options.auto_open);
+  if (options.auto_mode)
+    app.toggle_auto(false);
+  else
+    app.new_fill();
+  if (options.start_paused) app.toggle_run();
+
+  const auto start = Clock::now();
+  auto last_frame = start;
+  bool dragging = false, shot_taken = false;
+  int exit_code = -1;
+  for (int64_t frame_index = 0; !window.should_close() && exit_code < 0; ++frame_index) {
+    const auto frame_start = Clock::now();
+    const double frame_seconds = std::chrono::duration<double>(frame_start - last_frame).count();
+    last_frame = frame_start;
+
+    window.begin_frame();
+    const std::shared_ptr<const Snapshot> snap = app.runner.latest();
+    pace_simulation(app, *snap, std::min(frame_seconds, 0.1));
+    handle_keys(app, *snap);
+
+    const float fbs = window.framebuffer_scale();
+    const ImVec2 display = ImGui::GetIO().DisplaySize;
+    const Layout layout = layout_window(display.x, display.y, window.ui_scale());
+    handle_mouse(app, layout.scene, fbs, dragging);
+    gl.begin_frame(window.framebuffer_width(), window.framebuffer_height(), fbs);
+
+    begin_panel("silo: controls and parameters", layout.left);
+    draw_controls_panel(app, *snap);
+    if (ImGui::CollapsingHeader("parameters", ImGuiTreeNodeFlags_DefaultOpen))
+      draw_params_panel(app, *snap);
+    ImGui::End();
+    begin_panel("status and statistics", layout.right);
+    draw_status_panel(app, *snap, gl);
+    ImGui::End();
+
+    // The silo, through the same scene builder and GL backend as the headless snapshots.
+    render::Style style = app.style;
+    const float px = std::max(window.content_scale(), fbs);  // HiDPI: annotations stay readable
+    style.font_px *= px;
+    style.annotation_px *= px;
+    style.outline_px *= px;
+    const render::Viewport viewport{layout.scene.x * fbs, layout.scene.y * fbs,
+                                    layout.scene.w * fbs, layout.scene.h * fbs};
+    render::DrawList scene;
+    if (snap->has_frame) {
+      const render::Camera& camera = app.view.update(snap->frame, viewport, style);
+      if (app.save_view_requested) {
+        app.save_view_requested = false;
+        // The view as its own picture: render_frame_to_image draws through this framebuffer (it
+        // is redrawn below), supersampled like the headless snapshots.
+        render::Camera image_camera = camera;
+        image_camera.viewport = {0, 0, viewport.width, viewport.height};
+        render::RenderOptions ro;
+        ro.drawable_width = window.framebuffer_width();
+        ro.drawable_height = window.framebuffer_height();
+        ro.background = style.background;
+        const std::string path = view_file_name(*snap);
+        try {
+          const render::Image image = render::render_frame_to_image(
+              snap->frame, image_camera, style, static_cast<int>(viewport.width),
+              static_cast<int>(viewport.height), renderer, ro);
+          render::write_png(image, path);
+          app.ui_message = "saved " + path;
+        } catch (const std::exception& e) {
+          app.ui_message = std::string("Save PNG failed: ") + e.what();
+        }
+      }
+      render::build_scene(snap->frame, camera, style, scene);
+    }
+
+    window.clear(0.12f, 0.12f, 0.13f);
+    render::GlTarget target;
+    target.framebuffer_width = window.framebuffer_width();
+    target.framebuffer_height = window.framebuffer_height();
+    target.clear = false;
+    renderer.draw(scene, target);
+    window.render_ui();
+
+    // Automated checks: the whole window (panels included), once the moment has come.
+    if (!options.screenshot.empty() && !shot_taken && frame_index >= 2 &&
+        shot_due(options, *snap)) {
+      render::write_png(window.read_back_buffer(), options.screenshot);
+      shot_taken = true;
+      std::cout << "screenshot: " << options.screenshot << " (" << snap->status.phase_text << ")\n";
+      if (options.exit_after_screenshot) exit_code = 0;
+    }
+    if (options.exit_after_clog && phase_is_final(snap->status.phase) &&
+        (options.screenshot.empty() || shot_taken)) {
+      std::cout << "verdict: " << snap->status.verdict << '\n';
+      exit_code = snap->status.phase == Phase::kClogged ? 0 : 1;
+    }
+    if (options.timeout > 0 &&
+        std::chrono::duration<double>(Clock::now() - start).count() > options.timeout) {
+      std::cerr << "clogbox-viewer: --timeout " << options.timeout << " s reached while "
+                << snap->status.phase_text << '\n';
+      if (!options.screenshot.empty() && !shot_taken)
+        render::write_png(window.read_back_buffer(), options.screenshot);
+      exit_code = 1;
+    }
+    window.swap();
+    // Xvfb and some drivers ignore the swap interval: cap the loop at ~60 fps so the UI does not
+    // take the core the simulation thread needs.
+    const auto next = frame_start + std::chrono::microseconds(16667);
+    if (Clock::now() < next) std::this_thread::sleep_until(next);
+  }
+  renderer.release();
+  return exit_code < 0 ? 0 : exit_code;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  ViewerOptions options;
+  const ParseResult parsed = parse_options(argc, argv, options);
+  if (parsed.exit) {
+    (parsed.code == 0 ? std::cout : std::cerr) << parsed.message << '\n';
+    return parsed.code;
+  }
+  try {
+    return run(options);
+  } catch (const std::exception& e) {
+    std::cerr << "clogbox-viewer: " << e.what() << '\n';
+    return 1;
+  }
+}

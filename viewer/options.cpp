@@ -1,0 +1,108 @@
+#include "options.h"
+
+#include <CLI/CLI.hpp>
+#include <map>
+#include <utility>
+
+#include "clogbox/config_io.h"
+
+namespace clogbox::viewer {
+
+namespace {
+
+const std::map<std::string, ShotWhen> kShotWhen = {{"settling", ShotWhen::kSettling},
+                                                   {"settled", ShotWhen::kSettled},
+                                                   {"discharging", ShotWhen::kDischarging},
+                                                   {"end", ShotWhen::kEnd}};
+
+}  // namespace
+
+ParseResult parse_options(int argc, const char* const* argv, ViewerOptions& options) {
+  CLI::App app{"clogbox-viewer: watch grains clog a 2D silo (Box2D), one avalanche at a time"};
+  app.set_version_flag("--version", CLOGBOX_VERSION);
+
+  // The configuration flags are the engine's field table, so they match clogbox's own flags and
+  // config-file keys; values stay text until set_config_field() parses them (one error wording).
+  std::string config_file;
+  std::vector<std::pair<std::string, std::string>> overrides;
+  app.add_option("--config", config_file, "JSON configuration file; flags override it")
+      ->type_name("FILE")
+      ->group("Configuration");
+  for (const auto& field : config_fields()) {
+    const std::string flag = "--" + field.name;
+    if (field.type == FieldType::kBool) {
+      app.add_flag_function(
+             flag + ",!--no-" + field.name,
+             [&overrides, name = field.name](std::int64_t count) {
+               overrides.emplace_back(name, count > 0 ? "true" : "false");
+             },
+             field.help)
+          ->group("Configuration");
+    } else {
+      app.add_option_function<std::string>(
+             flag,
+             [&overrides, name = field.name](const std::string& text) {
+               overrides.emplace_back(name, text);
+             },
+             field.help)
+          ->group("Configuration");
+    }
+  }
+
+  std::string shot_when = "end";
+  std::string colour = options.colour;
+  app.add_flag("--auto-open", options.auto_open, "open the aperture as soon as the silo settles");
+  app.add_flag("--auto", options.auto_mode,
+               "start in Auto: refill, settle, open, clog, record, repeat");
+  app.add_option("--screenshot", options.screenshot, "save the whole window as PNG")
+      ->type_name("FILE");
+  app.add_option("--screenshot-when", shot_when, "settling, settled, discharging or end")
+      ->check(CLI::IsMember({"settling", "settled", "discharging", "end"}));
+  app.add_flag("--exit-after-clog", options.exit_after_clog,
+               "exit once the run has a verdict (after --screenshot); 0 if it clogged");
+  app.add_flag("--exit-after-screenshot", options.exit_after_screenshot,
+               "exit 0 once --screenshot is saved");
+  app.add_flag("--zoom-aperture", options.zoom_aperture, "start with the camera on the aperture");
+  app.add_option("--colour,--color", colour, "grain colouring: arch, speed or contacts")
+      ->check(CLI::IsMember({"arch", "speed", "contacts"}));
+  app.add_option("--window-width", options.window_width, "window width, screen pixels")
+      ->check(CLI::Range(200, 10000));
+  app.add_option("--window-height", options.window_height, "window height, screen pixels")
+      ->check(CLI::Range(200, 10000));
+  app.add_option("--timeout", options.timeout,
+                 "give up (exit 1) after this many wall-clock seconds; 0 = never")
+      ->check(CLI::NonNegativeNumber);
+  app.add_flag("--paused", options.start_paused, "start paused (the fill is placed, not stepped)");
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp&) {
+    return {true, 0, app.help()};
+  } catch (const CLI::CallForVersion&) {
+    return {true, 0, std::string("clogbox-viewer ") + CLOGBOX_VERSION};
+  } catch (const CLI::ParseError& e) {
+    return {true, 2, std::string("clogbox-viewer: ") + e.what()};
+  }
+  options.screenshot_when = kShotWhen.at(shot_when);
+  options.colour = colour;
+
+  Config config;
+  try {
+    if (!config_file.empty()) config = load_config_file(config_file, config);
+  } catch (const ConfigFileError& e) {
+    return {true, 2, std::string("clogbox-viewer: ") + e.what()};
+  }
+  for (const auto& [name, text] : overrides)
+    if (auto error = set_config_field(config, name, text))
+      return {true, 2, "clogbox-viewer: --" + name + ": " + *error};
+  if (auto errors = validate(config); !errors.empty()) {
+    std::string message = "clogbox-viewer: invalid configuration:";
+    for (const auto& e : errors) message += "\n  --" + e.field + ": " + e.message;
+    return {true, 2, message};
+  }
+  options.config = config;
+  if (options.exit_after_clog && !options.auto_mode) options.auto_open = true;
+  return {};
+}
+
+}  // namespace clogbox::viewer

@@ -1,0 +1,96 @@
+#include <imgui.h>
+
+#include "panels.h"
+
+namespace clogbox::viewer {
+
+namespace {
+
+bool button(const char* label, const char* key_hint, bool enabled = true) {
+  ImGui::BeginDisabled(!enabled);
+  const bool pressed = ImGui::Button(label);
+  ImGui::EndDisabled();
+  if (key_hint && ImGui::IsItemHovered(ImGuiHoveredFlags_AllowWhenDisabled))
+    ImGui::SetTooltip("key: %s", key_hint);
+  return pressed;
+}
+
+}  // namespace
+
+void draw_controls_panel(App& app, const Snapshot& snap) {
+  const Phase phase = snap.status.phase;
+  const bool can_open =
+      snap.status.has_silo && (phase == Phase::kSettled || phase == Phase::kSettling);
+
+  if (button("New fill", "N")) app.new_fill();
+  ImGui::SameLine();
+  if (button("Open aperture", "O", can_open)) app.open_aperture();
+  ImGui::SameLine();
+  if (button(app.running ? "Pause" : "Run", "space")) app.toggle_run();
+  ImGui::SameLine();
+  if (button("Step", nullptr)) app.step();
+  ImGui::SameLine();
+  if (button("Reset", nullptr)) app.reset();
+  if (ImGui::IsItemHovered()) ImGui::SetTooltip("drop the silo and the recorded avalanches");
+
+  bool auto_on = snap.status.auto_mode;
+  if (ImGui::Checkbox("Auto (A): refill, settle, open, clog, record, repeat", &auto_on))
+    app.toggle_auto(!auto_on);
+  bool open_settled = app.open_when_settled;
+  if (ImGui::Checkbox("open the aperture once settled", &open_settled))
+    app.set_open_when_settled(open_settled);
+  if (snap.status.auto_mode) {
+    ImGui::SetNextItemWidth(ImGui::GetContentRegionAvail().x * 0.4f);
+    if (ImGui::SliderFloat("hold each verdict (s)", &app.auto_hold, 0, 3, "%.2f"))
+      app.runner.set_auto_hold(app.auto_hold);
+  }
+
+  ImGui::Separator();
+  ImGui::TextUnformatted("speed");
+  int mode = static_cast<int>(app.speed_mode);
+  ImGui::RadioButton("steps/frame", &mode, static_cast<int>(SpeedMode::kStepsPerFrame));
+  ImGui::SameLine();
+  ImGui::RadioButton("x real time", &mode, static_cast<int>(SpeedMode::kRealTime));
+  ImGui::SameLine();
+  ImGui::RadioButton("as fast as possible", &mode, static_cast<int>(SpeedMode::kMax));
+  app.speed_mode = static_cast<SpeedMode>(mode);
+  ImGui::SetNextItemWidth(ImGui::GetContentRegionAvail().x * 0.6f);
+  if (app.speed_mode == SpeedMode::kStepsPerFrame)
+    ImGui::SliderInt("steps per frame", &app.steps_per_frame, 1, 500, "%d",
+                     ImGuiSliderFlags_Logarithmic);
+  else if (app.speed_mode == SpeedMode::kRealTime)
+    ImGui::SliderFloat("x real time", &app.real_time_factor, 0.01f, 20.0f, "%.2f",
+                       ImGuiSliderFlags_Logarithmic);
+  ImGui::TextDisabled("simulation: %.0f steps/s = %.2f x real time; UI %.0f fps",
+                      snap.steps_per_second, snap.steps_per_second * snap.running.dt(),
+                      ImGui::GetIO().Framerate);
+
+  ImGui::Separator();
+  ImGui::TextUnformatted("view");
+  int framing = static_cast<int>(app.view.framing());
+  if (ImGui::RadioButton("whole silo", framing == static_cast<int>(Framing::kSilo)))
+    app.view.show_silo();
+  ImGui::SameLine();
+  if (ImGui::RadioButton("aperture", framing == static_cast<int>(Framing::kAperture)))
+    app.view.show_aperture();
+  ImGui::SameLine();
+  ImGui::BeginDisabled();
+  ImGui::RadioButton("free", framing == static_cast<int>(Framing::kFree));
+  ImGui::EndDisabled();
+  if (ImGui::IsItemHovered(ImGuiHoveredFlags_AllowWhenDisabled))
+    ImGui::SetTooltip("wheel zooms, drag pans; R resets to the whole silo");
+  int colour = static_cast<int>(app.style.color);
+  ImGui::TextUnformatted("colour");
+  ImGui::SameLine();
+  ImGui::RadioButton("plain", &colour, static_cast<int>(render::ColorMode::kPlain));
+  ImGui::SameLine();
+  ImGui::RadioButton("speed", &colour, static_cast<int>(render::ColorMode::kSpeed));
+  ImGui::SameLine();
+  ImGui::RadioButton("contacts", &colour, static_cast<int>(render::ColorMode::kContacts));
+  app.style.color = static_cast<render::ColorMode>(colour);
+  if (button("Save PNG", "S", snap.has_frame)) app.save_view_requested = true;
+  ImGui::SameLine();
+  ImGui::TextDisabled("the view, as the headless snapshots");
+}
+
+}  // namespace clogbox::viewer

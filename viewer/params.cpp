@@ -1,0 +1,96 @@
+#include "params.h"
+
+namespace clogbox::viewer {
+
+const std::vector<FieldInfo>& panel_fields() {
+  static const std::vector<FieldInfo> fields = {
+      {"shape", Takes::kNewFill},
+      {"criterion", Takes::kNewFill},
+      {"aperture", Takes::kNextOpen},
+      {"friction", Takes::kNewFill},
+      {"restitution", Takes::kNewFill},
+      {"grains", Takes::kNewFill},
+      {"width", Takes::kNewFill},
+      {"height", Takes::kNewFill},
+      {"seed", Takes::kNewFill},
+      {"clog-timeout", Takes::kNextOpen},
+      {"grain-size", Takes::kNewFill},
+      {"dt-factor", Takes::kNewFill},
+      {"velocity-iterations", Takes::kNewFill},
+      {"position-iterations", Takes::kNewFill},
+  };
+  return fields;
+}
+
+Takes field_takes(std::string_view field) {
+  for (const auto& f : panel_fields())
+    if (field == f.field) return f.takes;
+  return Takes::kNewFill;  // anything not listed is conservative: a new silo
+}
+
+std::vector<std::string> changed_fields(const Config& a, const Config& b) {
+  std::vector<std::string> out;
+  auto check = [&](bool differs, const char* name) {
+    if (differs) out.emplace_back(name);
+  };
+  check(a.shape != b.shape, "shape");
+  check(a.criterion != b.criterion, "criterion");
+  check(a.aperture != b.aperture, "aperture");
+  check(a.friction != b.friction, "friction");
+  check(a.restitution != b.restitution, "restitution");
+  check(a.grains != b.grains, "grains");
+  check(a.width != b.width, "width");
+  check(a.height != b.height, "height");
+  check(a.seed != b.seed, "seed");
+  check(a.clog_timeout != b.clog_timeout, "clog-timeout");
+  check(a.grain_size != b.grain_size, "grain-size");
+  check(a.dt_factor != b.dt_factor, "dt-factor");
+  check(a.velocity_iterations != b.velocity_iterations, "velocity-iterations");
+  check(a.position_iterations != b.position_iterations, "position-iterations");
+  return out;
+}
+
+ParamEditor::ParamEditor(const Config& initial) : draft_(initial) {}
+
+std::optional<std::string> ParamEditor::error_for(std::string_view field) const {
+  std::string joined;
+  for (const auto& e : errors()) {
+    if (e.field != field) continue;
+    if (!joined.empty()) joined += "; ";
+    joined += e.message;
+  }
+  if (joined.empty()) return std::nullopt;
+  return joined;
+}
+
+std::optional<Config> ParamEditor::applicable() const {
+  if (!valid()) return std::nullopt;
+  return draft_;
+}
+
+bool ParamEditor::needs_new_fill(const Config& running) const {
+  for (const auto& f : pending(running))
+    if (field_takes(f) == Takes::kNewFill) return true;
+  return false;
+}
+
+std::string ParamEditor::pending_note(const Config& running) const {
+  const auto changed = pending(running);
+  if (changed.empty()) return "";
+  std::string fill, open;
+  for (const auto& f : changed) {
+    std::string& list = field_takes(f) == Takes::kNewFill ? fill : open;
+    if (!list.empty()) list += ", ";
+    list += f;
+  }
+  std::string note;
+  if (!fill.empty()) note += "changed " + fill + ": takes effect on New fill";
+  if (!open.empty()) {
+    if (!note.empty()) note += "; ";
+    note += "changed " + open + ": takes effect on the next Open";
+  }
+  if (!valid()) note += " (once the values in red are fixed)";
+  return note;
+}
+
+}  // namespace clogbox::viewer

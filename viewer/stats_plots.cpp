@@ -1,0 +1,104 @@
+#include "stats_plots.h"
+
+#include <algorithm>
+#include <string>
+
+#include "clogbox/render/style.h"
+
+namespace clogbox::viewer {
+
+namespace {
+
+render::Color latest_color() { return render::Style{}.arch; }
+
+std::string runs_note(const GroupStats& g) {
+  std::string note = std::to_string(g.samples.size()) + " avalanches";
+  if (g.censored > 0) note += " (" + std::to_string(g.censored) + " censored)";
+  if (g.unsettled > 0) note += ", " + std::to_string(g.unsettled) + " unsettled";
+  return note;
+}
+
+// A vertical guide at x spanning [y0, y1] that does not stretch the axes.
+render::Series guide(const std::string& label, double x, double y0, double y1) {
+  render::Series s;
+  s.label = label;
+  s.color = latest_color();
+  s.marker.visible = false;
+  s.line = true;
+  s.affects_range = false;
+  s.x = {x, x};
+  s.y = {y0, y1};
+  return s;
+}
+
+}  // namespace
+
+render::Plot histogram_plot(const GroupStats& g) {
+  render::Plot plot;
+  plot.title = "n_s, " + g.label;
+  plot.annotations = {runs_note(g)};
+  plot.x = {"avalanche size s", render::AxisScale::kLog, std::nullopt, std::nullopt};
+  plot.y = {"n_s (normalised)", render::AxisScale::kLog, std::nullopt, std::nullopt};
+  render::Series bins;
+  bins.color = kSeriesColor;
+  bins.line = true;
+  double lo = 0, hi = 0;
+  for (const auto& b : g.histogram) {
+    if (b.count <= 0) continue;  // an empty bin has no place on a log axis
+    bins.x.push_back(b.centre);
+    bins.y.push_back(b.density);
+    lo = lo == 0 ? b.density : std::min(lo, b.density);
+    hi = std::max(hi, b.density);
+  }
+  plot.series.push_back(bins);
+  if (g.last_size > 0 && hi > 0)
+    plot.series.push_back(
+        guide("latest s = " + std::to_string(g.last_size) + (g.last_censored ? " (censored)" : ""),
+              g.last_size, lo, hi));
+  plot.legend = render::LegendPosition::kTopRight;
+  return plot;
+}
+
+render::Plot jamming_plot(const GroupStats& g) {
+  render::Plot plot;
+  plot.title = "J_N, " + g.label;
+  plot.annotations = {runs_note(g) + "; band: 95% Wilson"};
+  plot.x = {"N", render::AxisScale::kLog, 1.0, std::nullopt};
+  plot.y = {"J_N", render::AxisScale::kLinear, 0.0, 1.0};
+  render::Series j, low, high;
+  j.label = "J_N";
+  j.color = kSeriesColor;
+  j.line = true;
+  j.marker.visible = false;
+  low = high = j;
+  low.label = "";
+  high.label = "";
+  low.color = high.color = kBandColor;
+  low.line_px = high.line_px = 1;
+  for (const auto& p : g.jamming) {
+    j.x.push_back(p.n);
+    j.y.push_back(p.j.value);
+    low.x.push_back(p.n);
+    low.y.push_back(p.j.low);
+    high.x.push_back(p.n);
+    high.y.push_back(p.j.high);
+  }
+  plot.series = {low, high, j};
+  // The current run's value: J_N at N = its s, on the curve.
+  if (g.last_size > 0) {
+    auto it = std::find_if(g.jamming.begin(), g.jamming.end(),
+                           [&](const JPoint& p) { return p.n == g.last_size; });
+    if (it != g.jamming.end()) {
+      render::Series now;
+      now.label = "latest s = " + std::to_string(g.last_size);
+      now.color = latest_color();
+      now.x = {static_cast<double>(it->n)};
+      now.y = {it->j.value};
+      plot.series.push_back(now);
+    }
+  }
+  plot.legend = render::LegendPosition::kBottomRight;
+  return plot;
+}
+
+}  // namespace clogbox::viewer

@@ -1,0 +1,46 @@
+// What the status panel says about the silo: the phase in the words, the clock against the
+// clog timeout, the flow, and the verdict line. A plain struct made from a Session, so the runner
+// thread can hand a copy to the UI and the tests can check the wording.
+#pragma once
+
+#include <cstdint>
+#include <string>
+
+#include "clogbox/frame.h"
+#include "clogbox/simulation.h"
+
+namespace clogbox::viewer {
+
+class Session;
+
+// A discharge counts as "waiting for the clog rule" once no grain has passed for this fraction of
+// the clog timeout: before that the flow is just between two grains.
+inline constexpr double kWaitingFraction = 0.1;
+
+// "filling", "settling", "settled: ready to open", "discharging", "waiting for the clog rule",
+// "clogged", "discharged", "unsettled", "timed out", "no silo".
+std::string phase_label(Phase phase, double since_last_pass, double clog_timeout);
+// "clogged after 37 grains, arch of 5 grains", "discharged: at least 120 grains passed, ..." etc.
+std::string verdict_line(const RunResult& result);
+
+struct Status {
+  bool has_silo = false;
+  Phase phase = Phase::kEmpty;
+  std::string phase_text;
+  double time = 0;             // simulated s (since opening, or since the fill before it)
+  double since_last_pass = 0;  // s, meaningful while discharging
+  double clog_timeout = 0;
+  int passed = 0, in_silo = 0, total = 0;
+  double flow_rate = 0;         // grains/s since opening
+  double recent_flow_rate = 0;  // grains/s over the last Session::kFlowWindow
+  int64_t step_count = 0;
+  int64_t run_index = -1;
+  uint64_t seed = 0;
+  bool auto_mode = false;
+  std::string verdict;       // this silo's verdict, once final
+  std::string last_verdict;  // the most recent verdict of any silo (Auto keeps showing it)
+};
+
+Status make_status(const Session& session);
+
+}  // namespace clogbox::viewer
