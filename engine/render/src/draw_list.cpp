@@ -1,0 +1,181 @@
+// DrawList: every primitive becomes triangles at once, so the GL backend and tests only ever see
+// one kind of geometry. Strokes are built as quads with mitred joins (bevelled when the miter would
+// be long), so outlines of any width have no gaps at the corners.
+#include "clogbox/render/draw_list.h"
+
+#include <cmath>
+
+namespace clogbox::render {
+namespace {
+
+constexpr float kPi = 3.14159265358979f;
+
+Point sub(Point a, Point b) { return {a.x - b.x, a.y - b.y}; }
+Point add(Point a, Point b) { return {a.x + b.x, a.y + b.y}; }
+Point mul(Point a, float s) { return {a.x * s, a.y * s}; }
+
+Point unit_normal(Point a, Point b) {
+  const Point d = sub(b, a);
+  const float len = std::hypot(d.x, d.y);
+  if (len <= 0) return {0, 0};
+  return {-d.y / len, d.x / len};
+}
+
+void push_quad(std::vector<DrawList::Vertex>& out, Point a, Point b, Point c, Point d, Color col) {
+  out.push_back({a, col});
+  out.push_back({b, col});
+  out.push_back({c, col});
+  out.push_back({a, col});
+  out.push_back({c, col});
+  out.push_back({d, col});
+}
+
+// The two offset points of a stroke at vertex `p` joining incoming normal n0 and outgoing n1.
+// Returns false when the miter is too long (sharp corners): the caller bevels instead.
+bool miter(Point p, Point n0, Point n1, float half, Point& left, Point& right) {
+  const Point m = add(n0, n1);
+  const float mlen2 = m.x * m.x + m.y * m.y;
+  if (mlen2 < 1e-6f) return false;
+  // The miter length is half / cos(theta/2); cos(theta/2) = |m| / 2.
+  const float k = 2.0f * half / mlen2;
+  if (k * std::sqrt(mlen2) > 4.0f * half) return false;  // miter limit 4
+  left = add(p, mul(m, k));
+  right = sub(p, mul(m, k));
+  return true;
+}
+
+}  // namespace
+
+DrawList::Batch& DrawList::current() {
+  const bool clipped = !clip_stack_.empty();
+  const Point lo = clipped ? clip_stack_.back().first : Point{};
+  const Point hi = clipped ? clip_stack_.back().second : Point{};
+  if (batches_.empty() || batches_.back().clipped != clipped ||
+      (clipped && (batches_.back().clip_min.x != lo.x || batches_.back().clip_min.y != lo.y ||
+                   batches_.back().clip_max.x != hi.x || batches_.back().clip_max.y != hi.y))) {
+    batches_.push_back(Batch{clipped, lo, hi, {}});
+  }
+  return batches_.back();
+}
+
+void DrawList::fill_convex(const std::vector<Point>& pts, Color c) {
+  if (pts.size() < 3) return;
+  auto& tris = current().triangles;
+  for (size_t i = 1; i + 1 < pts.size(); ++i) {
+    tris.push_back({pts[0], c});
+    tris.push_back({pts[i], c});
+    tris.push_back({pts[i + 1], c});
+  }
+}
+
+void DrawList::fill_circle(Point centre, float radius, Color c, int segments) {
+  if (radius <= 0) return;
+  if (segments < 3) segments = 3;
+  std::vector<Point> pts(static_cast<size_t>(segments));
+  for (int i = 0; i < segments; ++i) {
+    const float a = 2.0f * kPi * static_cast<float>(i) / static_cast<float>(segments);
+    pts[static_cast<size_t>(i)] = {centre.x + radius * std::cos(a), centre.y + radius * std::sin(a)};
+  }
+  fill_convex(pts, c);
+}
+
+void DrawList::stroke_closed(const std::vector<Point>& pts, float width, Color c) {
+  const size_t n = pts.size();
+  if (n < 2 || width <= 0) return;
+  if (n == 2) {
+    line(pts[0], pts[1], width, c);
+    return;
+  }
+  const float half = width / 2;
+  auto& tris = current().triangles;
+  // Offset points at every vertex; a bevelled vertex gets separate points for its two edges.
+  std::vector<Point> in_l(n), in_r(n), out_l(n), out_r(n);
+  for (size_t i = 0; i < n; ++i) {
+    const Point prev = pts[(i + n - 1) % n], p = pts[i], next = pts[(i + 1) % n];
+    const Point n0 = unit_normal(prev, p), n1 = unit_normal(p, next);
+    Point l, r;
+    if (miter(p, n0, n1, half, l, r)) {
+      in_l[i] = out_l[i] = l;
+      in_r[i] = out_r[i] = r;
+    } else {
+      in_l[i] = add(p, mul(n0, half));
+      in_r[i] = sub(p, mul(n0, half));
+      out_l[i] = add(p, mul(n1, half));
+      out_r[i] = sub(p, mul(n1, half));
+      // Bevel: fill the wedges between the two edges' ends on both sides.
+      tris.push_back({p, c});
+      tris.push_back({in_l[i], c});
+      tris.push_back({out_l[i], c});
+      tris.push_back({p, c});
+      tris.push_back({in_r[i], c});
+      tris.push_back({out_r[i], c});
+    }
+  }
+  for (size_t i = 0; i < n; ++i) {
+    const size_t j = (i + 1) % n;
+    push_quad(tris, out_l[i], in_l[j], in_r[j], out_r[i], c);
+  }
+}
+
+void DrawList::stroke_polyline(const std::vector<Point>& pts, float width, Color c) {
+  const size_t n = pts.size();
+  if (n < 2 || width <= 0) return;
+  const float half = width / 2;
+  auto& tris = current().triangles;
+  std::vector<Point> in_l(n), in_r(n), out_l(n), out_r(n);
+  for (size_t i = 0; i < n; ++i) {
+    const Point p = pts[i];
+    const Point n0 = i > 0 ? unit_normal(pts[i - 1], p) : unit_normal(p, pts[i + 1]);
+    const Point n1 = i + 1 < n ? unit_normal(p, pts[i + 1]) : n0;
+    Point l, r;
+    if (i > 0 && i + 1 < n && !miter(p, n0, n1, half, l, r)) {
+      in_l[i] = add(p, mul(n0, half));
+      in_r[i] = sub(p, mul(n0, half));
+      out_l[i] = add(p, mul(n1, half));
+      out_r[i] = sub(p, mul(n1, half));
+      tris.push_back({p, c});
+      tris.push_back({in_l[i], c});
+      tris.push_back({out_l[i], c});
+      tris.push_back({p, c});
+      tris.push_back({in_r[i], c});
+      tris.push_back({out_r[i], c});
+      continue;
+    }
+    if (i == 0 || i + 1 == n) {  // butt ends
+      l = add(p, mul(n0, half));
+      r = sub(p, mul(n0, half));
+    }
+    in_l[i] = out_l[i] = l;
+    in_r[i] = out_r[i] = r;
+  }
+  for (size_t i = 0; i + 1 < n; ++i) push_quad(tris, out_l[i], in_l[i + 1], in_r[i + 1], out_r[i], c);
+}
+
+void DrawList::line(Point a, Point b, float width, Color c) {
+  if (width <= 0) return;
+  const Point n = mul(unit_normal(a, b), width / 2);
+  push_quad(current().triangles, add(a, n), add(b, n), sub(b, n), sub(a, n), c);
+}
+
+void DrawList::fill_rect(Point top_left, Point bottom_right, Color c) {
+  push_quad(current().triangles, top_left, {bottom_right.x, top_left.y}, bottom_right,
+            {top_left.x, bottom_right.y}, c);
+}
+
+void DrawList::text(TextItem item) { texts_.push_back(std::move(item)); }
+
+void DrawList::push_clip(Point top_left, Point bottom_right) {
+  clip_stack_.emplace_back(top_left, bottom_right);
+}
+
+void DrawList::pop_clip() {
+  if (!clip_stack_.empty()) clip_stack_.pop_back();
+}
+
+void DrawList::clear() {
+  batches_.clear();
+  texts_.clear();
+  clip_stack_.clear();
+}
+
+}  // namespace clogbox::render
