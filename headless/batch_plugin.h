@@ -12,11 +12,11 @@ namespace clogbox::cli {
 
 // What the batch is about to do, once the flags are parsed and the configuration is valid.
 struct BatchStartInfo {
-  std::string out_dir;      // DIR of --out; exists when start() is called
-  const Config& base;       // the base configuration (shape and aperture come from the sweep)
+  std::string out_dir;  // DIR of --out; exists when start() is called
+  const Config& base;   // the base configuration (shape and aperture come from the sweep)
   const Sweep& sweep;
   ShardSpec shard;
-  bool resumed = false;     // --resume on an existing batch
+  bool resumed = false;  // --resume on an existing batch
 };
 
 class BatchPlugin {

@@ -3,9 +3,9 @@
 #include <cstdio>
 #include <memory>
 
+#include "clogbox/simulation.h"
 #include "commands.h"
 #include "result_json.h"
-#include "clogbox/simulation.h"
 
 namespace clogbox::cli {
 

@@ -23,6 +23,12 @@ struct UsageError : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+// Thrown by a command that has already said what happened and wants a given exit code (a batch
+// stopped by SIGTERM exits 143, as the signal's default would).
+struct ExitStatus {
+  int code = 0;
+};
+
 // --config FILE plus one flag per Config field (--shape, --aperture, --grain-size, ...), named as
 // the config file's keys and validate()'s fields. Flags override the file, which overrides the
 // defaults (the paper's).

@@ -20,7 +20,8 @@ void add_config_flags(CLI::App& app, ConfigOptions& options) {
   const Config defaults;
   for (const auto& field : config_fields()) {
     const std::string flag = "--" + field.name;
-    const std::string help = field.help + " [default: " + get_config_field(defaults, field.name) + "]";
+    const std::string help =
+        field.help + " [default: " + get_config_field(defaults, field.name) + "]";
     // Values are kept as text and parsed by set_config_field() after the config file is read,
     // so flags and file share one parser and one set of error messages.
     if (field.type == FieldType::kBool) {
@@ -57,7 +58,8 @@ Config resolve_config(const ConfigOptions& options, bool check) {
   Config config;
   if (!options.config_file.empty()) config = load_config_file(options.config_file, config);
   for (const auto& [name, text] : options.overrides)
-    if (auto err = set_config_field(config, name, text)) throw UsageError("--" + name + ": " + *err);
+    if (auto err = set_config_field(config, name, text))
+      throw UsageError("--" + name + ": " + *err);
   if (check) check_config(config);
   return config;
 }

@@ -40,6 +40,8 @@ int main(int argc, char** argv) {
     // --help and --version are "errors" with code 0; every real parse error exits 2.
     const int code = app.exit(e);
     return code == 0 ? 0 : kUsageExitCode;
+  } catch (const ExitStatus& e) {
+    return e.code;
   } catch (const UsageError& e) {
     std::fprintf(stderr, "clogbox: error: %s\n", e.what());
     return kUsageExitCode;

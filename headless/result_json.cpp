@@ -33,12 +33,9 @@ std::string run_result_json(const Config& config, const RunResult& r, const RunT
   std::snprintf(hash, sizeof hash, "%016llx", static_cast<unsigned long long>(r.state_hash));
   j["state_hash"] = hash;
   const Packing& p = r.packing_info;
-  j["packing"] = {{"settled", p.settled},
-                  {"fill_height", p.fill_height},
-                  {"wall_top", p.wall_top},
-                  {"settle_time_s", p.settle_time},
-                  {"settle_steps", p.settle_steps},
-                  {"packing_fraction", p.packing_fraction}};
+  j["packing"] = {{"settled", p.settled},           {"fill_height", p.fill_height},
+                  {"wall_top", p.wall_top},         {"settle_time_s", p.settle_time},
+                  {"settle_steps", p.settle_steps}, {"packing_fraction", p.packing_fraction}};
   if (config.protocol == Protocol::kTap)
     j["packing"]["packing_fraction_before_tap"] = p.packing_fraction_before_tap;
   j["timings"] = {{"settle_wall_s", timings.settle_wall_s},

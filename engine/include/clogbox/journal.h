@@ -1,0 +1,127 @@
+// The run journal (DIR/runs.csv): a header line, then one CSV line per finished run, appended with
+// a single write per line so a killed batch leaves at most a torn last line. Reading it back gives
+// the records a resumed batch skips and the statistics are computed from.
+#pragma once
+
+#include <cstdint>
+#include <map>
+#include <mutex>
+#include <stdexcept>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "clogbox/batch.h"
+#include "clogbox/simulation.h"
+#include "clogbox/statistics.h"
+
+namespace clogbox {
+
+// One journal line.
+struct JournalRecord {
+  Shape shape = Shape::kDisk;
+  double aperture = 0;
+  int64_t run = 0;
+  uint64_t seed = 0;
+  Outcome outcome = Outcome::kUnsettled;
+  int s = 0;
+  bool censored = false;
+  int remaining = 0;
+  int arch_size = 0;
+  double arch_span = 0;
+  double arch_height = 0;  // height of the arch's centre of mass above the base, d
+  double duration_s = 0;
+  double flow_time_s = 0;
+  double flow_rate = 0;
+  double fill_height = 0;
+  double settle_time_s = 0;
+  int64_t settle_steps = 0;
+  double packing_fraction = 0;
+  bool window_ended_asleep = false;
+  bool window_ended_quiescent = false;
+  int64_t discharge_steps = 0;
+  uint64_t state_hash = 0;
+  double wall_s = 0;  // real seconds: the only column that differs between identical runs
+
+  RunKey key() const { return {shape, aperture, run}; }
+};
+
+JournalRecord make_journal_record(const RunKey& key, const RunResult& result);
+
+// Column names, in file order.
+const std::vector<std::string>& journal_columns();
+// Columns measuring real time, which identical runs do not share (tests compare the rest).
+const std::vector<std::string>& journal_wall_clock_columns();
+std::string journal_header();  // column names joined by ',', with '\n'
+// One CSV line with '\n'. Doubles are written in their shortest exact form, so parsing the line
+// gives back the same record bit for bit; state_hash is 16 hex digits.
+std::string format_journal_record(const JournalRecord& record);
+
+struct JournalError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+// Parses one line (without its '\n'); throws JournalError naming the column and the value.
+JournalRecord parse_journal_record(std::string_view line);
+
+struct JournalContents {
+  std::vector<JournalRecord> records;  // in file order
+  bool torn_tail = false;              // the last line had no '\n' (the batch was killed)
+  uint64_t complete_bytes = 0;         // bytes up to the end of the last complete line
+};
+
+// Reads DIR/runs.csv (or any journal path). A torn last line is left out and reported; any
+// other bad line throws JournalError naming the file and line number, as does a header that is
+// not journal_header(), or a key present twice.
+JournalContents read_journal(const std::string& path);
+
+// Appends records to a journal, one write(2) per line under a mutex: safe to call from every
+// worker thread, and a record is in the file (the kernel's page cache) as soon as append returns.
+class JournalWriter {
+ public:
+  // Opens `path` for appending. With create, the file must not exist and gets the header; without
+  // it, the file is first cut back to `keep_bytes` (dropping a torn last line).
+  JournalWriter(const std::string& path, bool create, uint64_t keep_bytes = 0);
+  ~JournalWriter();
+  JournalWriter(const JournalWriter&) = delete;
+  JournalWriter& operator=(const JournalWriter&) = delete;
+
+  void append(const JournalRecord& record);
+
+ private:
+  void write_all(const std::string& text);
+  std::mutex mutex_;
+  int fd_ = -1;
+  std::string path_;
+};
+
+// Writes `content` to path.tmp-<pid> and renames it over `path`: readers see the old file or the
+// whole new one, never a partial one. Throws std::runtime_error on failure.
+void write_file_atomically(const std::string& path, const std::string& content);
+
+// Per-(shape, D) statistics of a set of journal records.
+struct GroupStatistics {
+  Shape shape = Shape::kDisk;
+  double aperture = 0;
+  int64_t timeouts = 0;  // outcome timeout (censored, counted among `censored` too)
+  Summary summary;
+  std::map<int, int64_t> size_counts;  // n_s of the uncensored avalanches
+  int64_t avalanches = 0;              // runs that discharged (not unsettled)
+};
+
+// Groups by (shape, D) in key order and summarises each with summarize(); `ns` lists the N of
+// the J_N to report.
+std::vector<GroupStatistics> journal_statistics(const std::vector<JournalRecord>& records,
+                                                const std::vector<int>& ns);
+
+// DIR/summary.csv: shape,aperture,runs,clogs,censored,unsettled,timeouts,mean_s,median_s,
+// then J_<N>,J_<N>_low,J_<N>_high for each N, then mean_arch,mean_flow_rate,tail_s_min,
+// tail_scale,tail_scale_error.
+std::string summary_csv(const std::vector<GroupStatistics>& groups, const std::vector<int>& ns);
+// DIR/distribution.csv: shape,aperture,s,count,fraction (fraction = count / avalanches, censored
+// included in the denominator, as n_s is normalised in SPEC.md).
+std::string distribution_csv(const std::vector<GroupStatistics>& groups);
+// The summary as an aligned text table for a terminal.
+std::string summary_table(const std::vector<GroupStatistics>& groups, const std::vector<int>& ns);
+
+}  // namespace clogbox

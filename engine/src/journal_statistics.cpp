@@ -1,0 +1,124 @@
+// Statistics of journal records, per (shape, D): the numbers of summary.csv, distribution.csv and
+// the table `clogbox batch` and `clogbox stats` print.
+#include <cstdio>
+#include <map>
+#include <sstream>
+
+#include "clogbox/config_io.h"
+#include "clogbox/journal.h"
+
+namespace clogbox {
+
+std::vector<GroupStatistics> journal_statistics(const std::vector<JournalRecord>& records,
+                                                const std::vector<int>& ns) {
+  std::map<std::pair<Shape, double>, std::vector<const JournalRecord*>> groups;
+  for (const auto& r : records) groups[{r.shape, r.aperture}].push_back(&r);
+  std::vector<GroupStatistics> out;
+  for (const auto& [key, rs] : groups) {
+    GroupStatistics g;
+    g.shape = key.first;
+    g.aperture = key.second;
+    SummaryInput in;
+    in.runs = static_cast<int64_t>(rs.size());
+    for (const JournalRecord* r : rs) {
+      if (r->outcome == Outcome::kUnsettled) {
+        ++in.unsettled;  // never discharged: not an avalanche at all
+        continue;
+      }
+      if (r->outcome == Outcome::kTimedOut) ++g.timeouts;
+      // Only a clog ends an avalanche at a known size; a silo that emptied (or a discharge given
+      // up at max-discharge-time) gives a lower bound.
+      const bool censored = r->outcome != Outcome::kClogged;
+      in.avalanches.push_back({r->s, censored});
+      if (r->outcome == Outcome::kClogged) in.arch_sizes.push_back(r->arch_size);
+      if (r->s > 0) in.flow_rates.push_back(r->flow_rate);
+    }
+    g.avalanches = static_cast<int64_t>(in.avalanches.size());
+    g.size_counts = size_counts(in.avalanches);
+    g.summary = summarize(in, ns);
+    out.push_back(std::move(g));
+  }
+  return out;
+}
+
+namespace {
+
+std::string num(double v) { return format_double(v); }
+
+// Fixed-precision text for the table (the CSVs keep full precision).
+std::string fixed(double v, int digits) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.*f", digits, v);
+  return buf;
+}
+
+}  // namespace
+
+std::string summary_csv(const std::vector<GroupStatistics>& groups, const std::vector<int>& ns) {
+  std::ostringstream os;
+  os << "shape,aperture,runs,clogs,censored,unsettled,timeouts,mean_s,median_s";
+  for (int n : ns) os << ",J_" << n << ",J_" << n << "_low,J_" << n << "_high";
+  os << ",mean_arch,mean_flow_rate,tail_s_min,tail_scale,tail_scale_error\n";
+  for (const auto& g : groups) {
+    const Summary& s = g.summary;
+    os << shape_name(g.shape) << ',' << num(g.aperture) << ',' << s.runs << ',' << s.clogs << ','
+       << s.censored << ',' << s.unsettled << ',' << g.timeouts << ',' << num(s.mean_s) << ','
+       << num(s.median_s);
+    for (int n : ns) {
+      const Proportion& j = s.jamming.at(n);
+      os << ',' << num(j.value) << ',' << num(j.low) << ',' << num(j.high);
+    }
+    os << ',' << num(s.mean_arch) << ',' << num(s.mean_flow_rate) << ',' << s.tail.s_min << ','
+       << (s.tail.ok ? num(s.tail.scale) : "") << ',' << (s.tail.ok ? num(s.tail.scale_error) : "")
+       << '\n';
+  }
+  return os.str();
+}
+
+std::string distribution_csv(const std::vector<GroupStatistics>& groups) {
+  std::ostringstream os;
+  os << "shape,aperture,s,count,fraction\n";
+  for (const auto& g : groups)
+    for (const auto& [s, count] : g.size_counts)
+      os << shape_name(g.shape) << ',' << num(g.aperture) << ',' << s << ',' << count << ','
+         << num(g.avalanches ? static_cast<double>(count) / static_cast<double>(g.avalanches) : 0)
+         << '\n';
+  return os.str();
+}
+
+std::string summary_table(const std::vector<GroupStatistics>& groups, const std::vector<int>& ns) {
+  std::vector<std::vector<std::string>> rows;
+  std::vector<std::string> head = {"shape", "D",     "runs",   "clogs",
+                                   "cens",  "unset", "mean_s", "median_s"};
+  for (int n : ns) head.push_back("J_" + std::to_string(n) + " [95%]");
+  head.push_back("arch");
+  rows.push_back(head);
+  for (const auto& g : groups) {
+    const Summary& s = g.summary;
+    std::vector<std::string> row = {shape_name(g.shape),        num(g.aperture),
+                                    std::to_string(s.runs),     std::to_string(s.clogs),
+                                    std::to_string(s.censored), std::to_string(s.unsettled),
+                                    fixed(s.mean_s, 1),         fixed(s.median_s, 1)};
+    for (int n : ns) {
+      const Proportion& j = s.jamming.at(n);
+      row.push_back(fixed(j.value, 3) + " [" + fixed(j.low, 3) + "," + fixed(j.high, 3) + "]");
+    }
+    row.push_back(fixed(s.mean_arch, 2));
+    rows.push_back(row);
+  }
+  std::vector<size_t> width(head.size(), 0);
+  for (const auto& row : rows)
+    for (size_t i = 0; i < row.size(); ++i) width[i] = std::max(width[i], row[i].size());
+  std::string out;
+  for (const auto& row : rows) {
+    for (size_t i = 0; i < row.size(); ++i) {
+      // Names left-aligned, numbers right-aligned.
+      const std::string pad(width[i] - row[i].size(), ' ');
+      out += i == 0 ? row[i] + pad : pad + row[i];
+      out += i + 1 < row.size() ? "  " : "\n";
+    }
+  }
+  return out;
+}
+
+}  // namespace clogbox

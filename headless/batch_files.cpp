@@ -1,0 +1,94 @@
+#include "batch_files.h"
+
+#include <ctime>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "clogbox/config_io.h"
+#include "commands.h"
+
+namespace clogbox::cli {
+
+BatchPaths::BatchPaths(const std::string& d)
+    : dir(d),
+      manifest(d + "/batch.json"),
+      journal(d + "/runs.csv"),
+      summary(d + "/summary.csv"),
+      distribution(d + "/distribution.csv"),
+      metadata(d + "/metadata.json") {}
+
+std::optional<BatchManifest> read_manifest(const std::string& path) {
+  std::error_code ec;
+  if (!std::filesystem::exists(path, ec)) return std::nullopt;
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw UsageError(path + ": cannot read the batch manifest");
+  std::ostringstream ss;
+  ss << in.rdbuf();
+  try {
+    return manifest_from_json(ss.str(), path);
+  } catch (const std::invalid_argument& e) {
+    throw UsageError(e.what());
+  }
+}
+
+namespace {
+
+std::string utc_now() {
+  const std::time_t t = std::time(nullptr);
+  std::tm tm{};
+  gmtime_r(&t, &tm);
+  char buf[32];
+  std::strftime(buf, sizeof buf, "%Y-%m-%dT%H:%M:%SZ", &tm);
+  return buf;
+}
+
+std::string metadata_json(const std::vector<JournalRecord>& records, const std::vector<int>& ns,
+                          const MetadataInfo& info) {
+  nlohmann::ordered_json j;
+  j["program"] = "clogbox";
+  j["version"] = CLOGBOX_VERSION;
+  j["command"] = info.command;
+  j["written_utc"] = utc_now();
+  if (info.manifest) {
+    const auto manifest = nlohmann::ordered_json::parse(manifest_to_json(*info.manifest));
+    j["config"] = manifest["config"];
+    j["sweep"] = manifest["sweep"];
+    j["seeds"] = {{"base_seed", info.manifest->config.seed},
+                  {"rule",
+                   "run seed = derive_run_seed(base_seed, shape, run): independent of "
+                   "D; each run's seed is the seed column of runs.csv"}};
+  }
+  std::vector<std::string> shards;
+  for (const auto& s : info.shards) shards.push_back(format_shard(s));
+  j["shards"] = shards;
+  j["journals"] = info.journals;
+  j["runs_in_journals"] = records.size();
+  j["expected_runs"] = info.expected_runs;
+  j["complete"] = info.complete;
+  j["J_N"] = ns;
+  if (info.command == "batch") {
+    j["threads"] = info.threads;
+    j["wall_seconds"] = info.wall_seconds;
+  }
+  j["files"] = {{"runs.csv", "one line per run (journal)"},
+                {"summary.csv", "per shape and D: counts, s, J_N with 95% Wilson intervals"},
+                {"distribution.csv", "per shape and D: n_s counts and normalised fractions"}};
+  return j.dump(2) + "\n";
+}
+
+}  // namespace
+
+std::vector<GroupStatistics> write_outputs(const std::string& dir,
+                                           const std::vector<JournalRecord>& records,
+                                           const std::vector<int>& ns, const MetadataInfo& info) {
+  const BatchPaths paths(dir);
+  auto groups = journal_statistics(records, ns);
+  write_file_atomically(paths.summary, summary_csv(groups, ns));
+  write_file_atomically(paths.distribution, distribution_csv(groups));
+  write_file_atomically(paths.metadata, metadata_json(records, ns, info));
+  return groups;
+}
+
+}  // namespace clogbox::cli

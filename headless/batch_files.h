@@ -1,0 +1,42 @@
+// The files of a batch directory and the end-of-batch outputs shared by `batch` and `stats`:
+//   batch.json        what the batch was started with (atomically, at start); --resume checks it
+//   runs.csv          the journal, one line per finished run
+//   summary.csv, distribution.csv, metadata.json   written atomically at the end
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "clogbox/batch.h"
+#include "clogbox/journal.h"
+
+namespace clogbox::cli {
+
+struct BatchPaths {
+  explicit BatchPaths(const std::string& dir);
+  std::string dir, manifest, journal, summary, distribution, metadata;
+};
+
+// The manifest of a batch directory, or nothing if it has none. A malformed one throws UsageError.
+std::optional<BatchManifest> read_manifest(const std::string& path);
+
+// What metadata.json says beyond the statistics.
+struct MetadataInfo {
+  std::string command;                    // "batch" or "stats"
+  std::optional<BatchManifest> manifest;  // the configuration and sweep, when known
+  std::vector<std::string> journals;      // the journals the statistics come from
+  std::vector<ShardSpec> shards;          // the shards they hold (stats of merged shards)
+  int threads = 0;                        // batch only
+  double wall_seconds = 0;                // batch only: this session's real time
+  bool complete = true;                   // every run of the sweep is in the journals
+  int64_t expected_runs = 0;
+};
+
+// Writes summary.csv, distribution.csv and metadata.json into `dir`, each atomically, and returns
+// the statistics (for the table on stdout).
+std::vector<GroupStatistics> write_outputs(const std::string& dir,
+                                           const std::vector<JournalRecord>& records,
+                                           const std::vector<int>& ns, const MetadataInfo& info);
+
+}  // namespace clogbox::cli

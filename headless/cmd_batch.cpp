@@ -1,0 +1,241 @@
+// `clogbox batch`: a sweep of shapes x apertures x runs into a directory: journal as it goes,
+// summaries at the end, resumable after a kill, shardable across jobs.
+#include <csignal>
+#include <cstdio>
+#include <filesystem>
+#include <memory>
+#include <set>
+#include <thread>
+
+#include "batch_files.h"
+#include "batch_plugin.h"
+#include "clogbox/batch.h"
+#include "clogbox/config_io.h"
+#include "clogbox/journal.h"
+#include "commands.h"
+#include "progress.h"
+
+namespace clogbox::cli {
+
+namespace {
+
+struct BatchOptions {
+  ConfigOptions config;
+  std::string shapes, apertures, out, shard = "0/1";
+  int64_t runs = 1;
+  int threads = 0;
+  bool resume = false, quiet = false;
+  std::vector<int> ns = {15, 50};
+  std::vector<std::shared_ptr<BatchPlugin>> plugins;
+};
+
+// SIGINT / SIGTERM stop the batch after the runs in flight (their lines are written); a second
+// signal kills at once (SA_RESETHAND restores the default).
+volatile std::sig_atomic_t g_signal = 0;
+extern "C" void on_signal(int sig) { g_signal = sig; }
+
+void install_signal_handlers() {
+  struct sigaction sa {};
+  sa.sa_handler = on_signal;
+  sa.sa_flags = SA_RESETHAND;
+  sigemptyset(&sa.sa_mask);
+  sigaction(SIGINT, &sa, nullptr);
+  sigaction(SIGTERM, &sa, nullptr);
+}
+
+Sweep make_sweep(const BatchOptions& o, const Config& base) {
+  Sweep sweep;
+  try {
+    // Without --shapes / --apertures the sweep is the single --shape / --aperture.
+    sweep.shapes = o.shapes.empty() ? std::vector<Shape>{base.shape} : parse_shape_list(o.shapes);
+    sweep.apertures =
+        o.apertures.empty() ? std::vector<double>{base.aperture} : parse_aperture_list(o.apertures);
+  } catch (const std::invalid_argument& e) {
+    throw UsageError(std::string(o.shapes.empty() ? "--apertures: " : "--shapes/--apertures: ") +
+                     e.what());
+  }
+  sweep.runs = o.runs;
+  return sweep;
+}
+
+void check_sweep(const Config& base, const Sweep& sweep) {
+  for (Shape shape : sweep.shapes)
+    for (double d : sweep.apertures)
+      check_config(run_config(base, shape, d), shape_name(shape) + " at D = " + format_double(d));
+  // The batch discharges stored packings, which is the refill protocol (and tap: the packing
+  // is tapped before it is stored). unclog reuses one silo for many avalanches: not a batch of
+  // independent packings.
+  if (base.protocol == Protocol::kUnclog)
+    throw UsageError("--protocol: unclog is not supported by batch; allowed: refill, tap");
+}
+
+std::set<RunKey> keys_of(const std::vector<JournalRecord>& records) {
+  std::set<RunKey> keys;
+  for (const auto& r : records) keys.insert(r.key());
+  return keys;
+}
+
+void batch_command(const BatchOptions& o) {
+  // Everything the user typed is checked before anything is written.
+  const Config base = resolve_config(o.config, /*check=*/false);
+  const Sweep sweep = make_sweep(o, base);
+  check_sweep(base, sweep);
+  ShardSpec shard;
+  try {
+    shard = parse_shard(o.shard);
+  } catch (const std::invalid_argument& e) {
+    throw UsageError(std::string("--shard: ") + e.what());
+  }
+  for (int n : o.ns)
+    if (n < 1) throw UsageError("--N: " + std::to_string(n) + "; allowed: integers >= 1");
+
+  const BatchPaths paths(o.out);
+  const BatchManifest manifest{CLOGBOX_VERSION, base, sweep, shard};
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  const bool has_manifest = fs::exists(paths.manifest, ec);
+  const bool has_journal = fs::exists(paths.journal, ec);
+  std::vector<JournalRecord> done;
+  uint64_t keep_bytes = 0;
+  bool resumed = false;
+  if (has_manifest || has_journal) {
+    if (!o.resume)
+      throw UsageError("--out: " + o.out +
+                       " already holds a batch; add --resume to finish it, or choose another "
+                       "directory");
+    if (!has_manifest)
+      throw UsageError(paths.journal + " has no " + paths.manifest +
+                       " beside it; cannot check it belongs to this configuration");
+    const auto old = read_manifest(paths.manifest);
+    const auto diffs = manifest_differences(*old, manifest);
+    if (!diffs.empty()) {
+      std::string text;
+      for (const auto& d : diffs) {
+        if (!text.empty()) text += "; ";
+        text += d;
+      }
+      throw UsageError("--resume: " + paths.manifest +
+                       " was started with another configuration (stored vs now): " + text);
+    }
+    if (has_journal) {
+      try {
+        JournalContents contents = read_journal(paths.journal);
+        done = std::move(contents.records);
+        keep_bytes = contents.complete_bytes;
+      } catch (const JournalError& e) {
+        throw UsageError(std::string("--resume: ") + e.what());
+      }
+    }
+    resumed = true;
+  }
+  const std::vector<WorkUnit> units = plan_work(sweep, shard, keys_of(done));
+  // Journal lines outside this batch's sweep or shard would mean a foreign journal.
+  {
+    const auto all = plan_work(sweep, shard);
+    std::set<RunKey> planned;
+    for (const auto& u : all)
+      for (double d : u.apertures) planned.insert({u.shape, d, u.run});
+    for (const auto& r : done)
+      if (!planned.count(r.key()))
+        throw UsageError("--resume: " + paths.journal + " holds run " + shape_name(r.shape) +
+                         " D=" + format_double(r.aperture) + " #" + std::to_string(r.run) +
+                         ", which is not in this batch's sweep and shard");
+  }
+  const BatchStartInfo info{o.out, base, sweep, shard, resumed};
+  for (const auto& p : o.plugins) p->check(info);
+
+  // From here on files are written.
+  fs::create_directories(o.out, ec);
+  if (ec) throw UsageError("--out: cannot create " + o.out + ": " + ec.message());
+  if (!has_manifest) write_file_atomically(paths.manifest, manifest_to_json(manifest));
+  JournalWriter journal(paths.journal, !has_journal, keep_bytes);
+  for (const auto& p : o.plugins) p->start(info);
+
+  const int threads = o.threads > 0
+                          ? o.threads
+                          : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  const int64_t todo = count_runs(units);
+  const int64_t total = todo + static_cast<int64_t>(done.size());
+  Progress progress(static_cast<int64_t>(done.size()), total, o.quiet);
+  const auto t0 = std::chrono::steady_clock::now();
+  install_signal_handlers();
+  BatchCallbacks callbacks;
+  callbacks.on_run = [&](const FinishedRun& run) {
+    journal.append(make_journal_record(run.key, run.result));
+    for (const auto& p : o.plugins) p->on_run(run);
+    progress.tick();
+  };
+  callbacks.stop_requested = [] { return g_signal != 0; };
+  run_batch(base, units, threads, callbacks);
+  progress.finish();
+  for (const auto& p : o.plugins) p->finish();
+
+  // The outputs come from the journal as it is on disk: runs of earlier sessions included.
+  const JournalContents contents = read_journal(paths.journal);
+  MetadataInfo meta;
+  meta.command = "batch";
+  meta.manifest = manifest;
+  meta.journals = {paths.journal};
+  meta.shards = {shard};
+  meta.threads = threads;
+  meta.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  meta.expected_runs = count_runs(plan_work(sweep, shard));
+  meta.complete = static_cast<int64_t>(contents.records.size()) == meta.expected_runs;
+  const auto groups = write_outputs(o.out, contents.records, o.ns, meta);
+  std::fputs(summary_table(groups, o.ns).c_str(), stdout);
+  std::fflush(stdout);
+  if (g_signal != 0) {
+    std::fprintf(stderr,
+                 "clogbox batch: stopped by signal %d with %zu of %lld runs done; finish it with "
+                 "the same command and --resume\n",
+                 static_cast<int>(g_signal), contents.records.size(),
+                 static_cast<long long>(meta.expected_runs));
+    throw ExitStatus{128 + static_cast<int>(g_signal)};
+  }
+}
+
+}  // namespace
+
+void add_batch_command(CLI::App& app, std::vector<std::shared_ptr<BatchPlugin>> plugins) {
+  auto o = std::make_shared<BatchOptions>();
+  o->plugins = std::move(plugins);
+  CLI::App* sub = app.add_subcommand(
+      "batch",
+      "Run a sweep of avalanches (shapes x apertures x runs), one Box2D world per thread. Each "
+      "(shape, run) packing is settled once and discharged through every aperture. Writes "
+      "DIR/runs.csv as runs finish, then DIR/summary.csv, DIR/distribution.csv, "
+      "DIR/metadata.json; prints the summary.");
+  sub->add_option("--shapes", o->shapes,
+                  "comma-separated shapes (" + shape_names_joined() + ") or all [default: --shape]")
+      ->type_name("LIST");
+  sub->add_option("--apertures", o->apertures,
+                  "comma-separated apertures in d, each a number or start:stop:step (inclusive) "
+                  "[default: --aperture]")
+      ->type_name("LIST");
+  sub->add_option("--runs", o->runs, "runs per shape and aperture")
+      ->capture_default_str()
+      ->check(CLI::Range(int64_t{1}, int64_t{100000000}));
+  sub->add_option("--out", o->out, "output directory (created if needed)")
+      ->required()
+      ->type_name("DIR");
+  sub->add_option("--threads", o->threads, "worker threads, one world each [default: all cores]")
+      ->check(CLI::Range(0, 4096));
+  sub->add_option("--shard", o->shard,
+                  "run only shard i of n (0-based, 0 <= i < n, as Slurm's SLURM_ARRAY_TASK_ID): "
+                  "unit k of the sweep goes to shard k mod n; merge shards with clogbox stats")
+      ->capture_default_str()
+      ->type_name("i/n");
+  sub->add_flag("--resume", o->resume,
+                "finish a killed or stopped batch in --out: checks it was started with the same "
+                "configuration, then runs only the missing runs");
+  sub->add_option("--N", o->ns, "the N of the J_N columns")
+      ->delimiter(',')
+      ->capture_default_str()
+      ->type_name("LIST");
+  sub->add_flag("--quiet", o->quiet, "no progress on stderr");
+  add_config_flags(*sub, o->config);
+  for (const auto& p : o->plugins) p->add_flags(*sub);
+  sub->callback([o] { batch_command(*o); });
+}
+
+}  // namespace clogbox::cli
