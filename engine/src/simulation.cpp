@@ -1,5 +1,6 @@
 // The steppable silo: phases and the protocol's rules on top of SiloWorld (SPEC.md, "One
-// avalanche"). Batches and the viewer both go through this class, so they cannot disagree.
+// avalanche" and "Other protocols"). Batches and the viewer both go through this class, so they
+// cannot disagree.
 #include "clogbox/simulation.h"
 
 #include <algorithm>
@@ -9,14 +10,21 @@
 #include "arch.h"
 #include "contact_graph.h"
 #include "fill.h"
+#include "line_of_sight.h"
+#include "random.h"
+#include "reinject.h"
 #include "silo_world.h"
 #include "state_hash.h"
+#include "tap_pulse.h"
 
 namespace clogbox {
 
 namespace {
-// Grains are removed this far below the base: far enough that they no longer touch anything above.
+// Grains are removed (or, in the unclog protocol, reinjected) this far below the base: far enough
+// that they no longer touch anything above it.
 constexpr float kRemoveDepth = 3.0f;
+// The unclog protocol gives up a fill after this many perturbations that restart nothing.
+constexpr int kMaxPerturbationTries = 100;
 }  // namespace
 
 struct Simulation::Impl {
@@ -24,21 +32,30 @@ struct Simulation::Impl {
   uint64_t seed;
   std::unique_ptr<SiloWorld> silo;
   std::vector<b2Body*> bodies;  // by grain id; nullptr once removed
-  std::vector<char> passed;     // by grain id
+  std::vector<char> passed;     // by grain id: centre below the base (until removed/reinjected)
+  int below = 0;                // grains flagged in `passed` right now
   Phase phase = Phase::kEmpty;
-  int64_t steps = 0;  // in the current phase (settling or discharge)
+  int64_t steps = 0;  // since the start of the current phase
   int64_t last_pass_step = 0;
   int64_t window_steps = 0;  // the clog timeout in steps
   int64_t quiet_steps = 0;   // consecutive steps under the quiescence speed
-  int passed_count = 0;
-  Packing info;  // fill and settle facts
-  RunResult result;
+  int passed_count = 0;      // grains passed in the current avalanche
+  Packing info;              // fill, settle and tap facts
+  RunResult result;          // the current (or last) avalanche
+  std::vector<RunResult> results;
+  bool done = false;  // no further avalanche for this fill
+  Rng reinject_rng;   // unclog reinjection positions, from the run's seed
+  TapPulse tap;
+  int taps_done = 0;
+  int64_t tap_step = 0;
   std::chrono::steady_clock::time_point started = std::chrono::steady_clock::now();
 
-  Impl(const Config& c, uint64_t s) : config(c), seed(s) {
+  Impl(const Config& c, uint64_t s)
+      : config(c), seed(s), reinject_rng(s ^ 0x5EED0F5EED0F5EEDull), tap(c) {
     window_steps = int64_t(std::ceil(config.clog_timeout / config.dt() - 1e-9));
   }
 
+  bool unclog() const { return config.protocol == Protocol::kUnclog; }
   double dt() const { return config.dt(); }
   double now() const { return double(steps) * dt(); }
   double speed_unit() const { return std::sqrt(config.gravity_units()); }  // sqrt(g d) in d/s
@@ -46,7 +63,7 @@ struct Simulation::Impl {
   void build(double wall_top) {
     bodies.clear();
     passed.clear();
-    passed_count = 0;
+    below = passed_count = 0;
     silo = std::make_unique<SiloWorld>(config, wall_top);
   }
 
@@ -57,7 +74,7 @@ struct Simulation::Impl {
     }
   }
 
-  // Largest speed of any grain, counting the rim speed of rotation.
+  // Largest speed of any grain in the silo, counting the rim speed of rotation.
   double max_speed() const {
     const double R = silo->geometry().circumradius;
     double m = 0;
@@ -70,25 +87,63 @@ struct Simulation::Impl {
     return m;
   }
 
+  double packing_fraction() const {
+    std::vector<Vec2> centres;
+    for (size_t i = 0; i < bodies.size(); ++i)
+      if (bodies[i] && !passed[i])
+        centres.push_back({bodies[i]->GetPosition().x, bodies[i]->GetPosition().y});
+    return measure_packing_fraction(centres, silo->geometry(), config.width,
+                                    silo->box()->GetPosition().y);
+  }
+
+  void wake_all() {
+    for (b2Body* b : bodies)
+      if (b) b->SetAwake(true);
+  }
+
+  // --- settling and tapping ---
+
   void step_settling() {
     silo->step();
     ++steps;
     const double t = now();
     if (t >= config.settle_min_time && max_speed() < config.settle_speed * speed_unit()) {
+      info.settle_time += t;
+      info.settle_steps += steps;
+      if (config.protocol == Protocol::kTap && taps_done < config.taps) return start_tap();
       info.settled = true;
-      end_settling(Phase::kSettled);
+      info.packing_fraction = packing_fraction();
+      phase = Phase::kSettled;
     } else if (t >= config.settle_max_time) {
+      info.settle_time += t;
+      info.settle_steps += steps;
       info.settled = false;
-      end_settling(Phase::kUnsettled);
+      finish_result(Outcome::kUnsettled);
     }
   }
 
-  void end_settling(Phase next) {
-    info.settle_time = now();
-    info.settle_steps = steps;
-    phase = next;
-    if (next == Phase::kUnsettled) finish_result(Outcome::kUnsettled);
+  void start_tap() {
+    if (taps_done == 0) info.packing_fraction_before_tap = packing_fraction();
+    phase = Phase::kTapping;
+    tap_step = 0;
+    wake_all();  // resting grains must feel the box move
   }
+
+  void step_tapping() {
+    silo->box()->SetLinearVelocity(b2Vec2(0, float(tap.velocity_at_step(tap_step))));
+    silo->step();
+    ++tap_step;
+    if (tap_step >= tap.steps()) {  // back exactly where it started, then let the pile settle
+      silo->box()->SetLinearVelocity(b2Vec2(0, 0));
+      silo->box()->SetTransform(b2Vec2(0, 0), 0);
+      ++taps_done;
+      wake_all();
+      steps = 0;
+      phase = Phase::kSettling;
+    }
+  }
+
+  // --- discharge ---
 
   void step_discharging() {
     silo->step();
@@ -99,14 +154,23 @@ struct Simulation::Impl {
       const float y = b->GetPosition().y;
       if (!passed[i] && y < 0.0f) {  // the centre fell below the base: it has passed
         passed[i] = 1;
+        ++below;
         ++passed_count;
         last_pass_step = steps;
       }
       if (y < -kRemoveDepth) {
-        silo->remove_grain(b);
-        bodies[i] = nullptr;
+        if (unclog()) {  // every grain that leaves comes back at the top
+          Reinjector::reinject(*silo, bodies, passed, int(i), reinject_rng);
+        } else {
+          silo->remove_grain(b);
+          bodies[i] = nullptr;
+        }
+        if (unclog()) passed[i] = 0, --below;
       }
     }
+    // With reinjection a wide aperture never clogs: past N grains the avalanche is censored, as the
+    // refill protocol's discharges are.
+    if (unclog() && passed_count >= config.grains) return finish_discharge(Outcome::kDischarged);
     const int64_t quiet = steps - last_pass_step;
     if (quiet >= window_steps) return decide();
     // Exact early end: every grain in the silo asleep, so nothing can ever move or pass again.
@@ -139,26 +203,28 @@ struct Simulation::Impl {
       const b2Vec2 p = bodies[i]->GetPosition();
       held = p.y > 0.0f && std::abs(p.x - xc) < half;
     }
-    if (held) {
-      result.arch = arch_of(*silo, bodies, passed);
-      finish_discharge(Outcome::kClogged);
-    } else {
-      finish_discharge(Outcome::kDischarged);
+    if (!held) return finish_discharge(Outcome::kDischarged);
+    // Unclog: a perturbation that restarted nothing is repeated, not counted as an avalanche.
+    if (unclog() && !result.first_of_fill && passed_count == 0 &&
+        result.perturbation_tries < kMaxPerturbationTries) {
+      remove_line_of_sight();
+      ++result.perturbation_tries;
+      restart_window();
+      return;
     }
+    result.arch = arch_of(*silo, bodies, passed);
+    finish_discharge(Outcome::kClogged);
   }
 
   void finish_discharge(Outcome outcome) {
     result.discharge_steps = steps;
     result.flow_time = double(last_pass_step) * dt();
-    result.duration = outcome == Outcome::kTimedOut
-                          ? now()
-                          : double(last_pass_step) * dt() + double(window_steps) * dt();
+    result.duration = outcome == Outcome::kClogged || (outcome == Outcome::kDischarged && !unclog())
+                          ? double(last_pass_step + window_steps) * dt()
+                          : now();
     result.size = passed_count;
     result.flow_rate = result.flow_time > 0 ? passed_count / result.flow_time : 0;
     finish_result(outcome);
-    phase = outcome == Outcome::kClogged      ? Phase::kClogged
-            : outcome == Outcome::kDischarged ? Phase::kDischarged
-                                              : Phase::kTimedOut;
   }
 
   void finish_result(Outcome outcome) {
@@ -171,10 +237,40 @@ struct Simulation::Impl {
     result.state_hash = hash();
     result.wall_seconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
-    if (outcome == Outcome::kUnsettled) phase = Phase::kUnsettled;
+    phase = outcome == Outcome::kClogged      ? Phase::kClogged
+            : outcome == Outcome::kDischarged ? Phase::kDischarged
+            : outcome == Outcome::kTimedOut   ? Phase::kTimedOut
+                                              : Phase::kUnsettled;
+    if (outcome != Outcome::kUnsettled) results.push_back(result);
+    done = !unclog() || outcome != Outcome::kClogged || int(results.size()) >= config.avalanches ||
+           result.perturbation_tries >= kMaxPerturbationTries;
   }
 
-  int in_silo() const { return int(bodies.size()) - passed_count; }
+  // --- unclog perturbation ---
+
+  void remove_line_of_sight() {
+    for (int id : line_of_sight_grains(*silo, bodies, passed))
+      Reinjector::reinject(*silo, bodies, passed, id, reinject_rng);
+    wake_all();
+  }
+
+  void restart_window() { steps = last_pass_step = quiet_steps = 0; }
+
+  void perturb() {
+    if (!unclog() || phase != Phase::kClogged || done) return;
+    const int index = result.avalanche_index + 1;
+    result = RunResult{};
+    result.avalanche_index = index;
+    result.first_of_fill = false;
+    result.perturbation_tries = 1;
+    remove_line_of_sight();
+    restart_window();
+    passed_count = 0;
+    started = std::chrono::steady_clock::now();
+    phase = Phase::kDischarging;
+  }
+
+  int in_silo() const { return int(bodies.size()) - below; }
 
   uint64_t hash() const {
     Fnv1a h;
@@ -211,6 +307,9 @@ void Simulation::fill() {
   s.info.fill_height = f.fill_height;
   s.info.wall_top = f.wall_top;
   s.steps = 0;
+  s.taps_done = 0;
+  s.results.clear();
+  s.done = false;
   s.phase = Phase::kSettling;
 }
 
@@ -221,7 +320,10 @@ void Simulation::load(const Packing& p) {
   s.info = p;
   s.info.bodies.clear();
   s.steps = 0;
-  s.phase = p.settled ? Phase::kSettled : Phase::kUnsettled;
+  s.results.clear();
+  s.done = false;
+  s.result = RunResult{};
+  s.phase = Phase::kSettled;
   if (!p.settled) s.finish_result(Outcome::kUnsettled);
 }
 
@@ -235,9 +337,9 @@ void Simulation::open_aperture() {
     return;
   }
   s.silo->open_aperture();
-  s.steps = 0;
-  s.last_pass_step = 0;
-  s.quiet_steps = 0;
+  s.restart_window();
+  s.passed_count = 0;
+  s.result = RunResult{};
   s.started = std::chrono::steady_clock::now();
   s.phase = Phase::kDischarging;
 }
@@ -246,6 +348,9 @@ void Simulation::step() {
   switch (impl_->phase) {
     case Phase::kSettling:
       impl_->step_settling();
+      break;
+    case Phase::kTapping:
+      impl_->step_tapping();
       break;
     case Phase::kDischarging:
       impl_->step_discharging();
@@ -257,8 +362,11 @@ void Simulation::step() {
 
 int64_t Simulation::advance(int64_t max_steps) {
   int64_t n = 0;
-  while (n < max_steps &&
-         (impl_->phase == Phase::kSettling || impl_->phase == Phase::kDischarging)) {
+  auto moving = [&] {
+    const Phase p = impl_->phase;
+    return p == Phase::kSettling || p == Phase::kTapping || p == Phase::kDischarging;
+  };
+  while (n < max_steps && moving()) {
     step();
     ++n;
   }
@@ -277,6 +385,15 @@ int Simulation::in_silo() const { return impl_->in_silo(); }
 int64_t Simulation::step_count() const { return impl_->steps; }
 const RunResult& Simulation::result() const { return impl_->result; }
 uint64_t Simulation::state_hash() const { return impl_->hash(); }
+const std::vector<RunResult>& Simulation::results() const { return impl_->results; }
+bool Simulation::sequence_done() const { return impl_->done; }
+int Simulation::taps_done() const { return impl_->taps_done; }
+void Simulation::perturb() { impl_->perturb(); }
+
+std::vector<int> Simulation::line_of_sight() const {
+  Impl& s = *impl_;
+  return line_of_sight_grains(*s.silo, s.bodies, s.passed);
+}
 
 Packing Simulation::packing() const {
   const Impl& s = *impl_;
@@ -299,6 +416,8 @@ Frame Simulation::frame() const {
   f.aperture = s.config.aperture;
   f.aperture_open = s.silo->aperture_open();
   f.base_offset = s.silo->box()->GetPosition().y;
+  f.taps_done = s.taps_done;
+  f.avalanche_index = s.result.avalanche_index;
   f.phase = s.phase;
   f.time = s.now();
   f.passed = s.passed_count;
@@ -307,9 +426,14 @@ Frame Simulation::frame() const {
   for (size_t i = 0; i + 1 < segs.size(); i += 2)
     f.walls.push_back({{segs[i].x, segs[i].y}, {segs[i + 1].x, segs[i + 1].y}});
   const std::vector<int> contacts = contact_counts(*s.silo, int(s.bodies.size()));
-  std::vector<char> in_arch(s.bodies.size(), 0);
-  for (int id : s.result.arch.grains) in_arch[id] = 1;
-  if (s.phase == Phase::kClogged) f.arch = s.result.arch.grains;
+  const bool clogged = s.phase == Phase::kClogged;
+  std::vector<char> in_arch(s.bodies.size(), 0), sight(s.bodies.size(), 0);
+  if (clogged) {
+    for (int id : s.result.arch.grains) in_arch[id] = 1;
+    f.arch = s.result.arch.grains;
+    if (s.unclog() && !s.done)
+      for (int id : line_of_sight()) sight[id] = 1;
+  }
   for (size_t i = 0; i < s.bodies.size(); ++i) {
     const b2Body* b = s.bodies[i];
     if (!b) continue;
@@ -320,8 +444,9 @@ Frame Simulation::frame() const {
     g.angle = b->GetAngle();
     g.speed = b->GetLinearVelocity().Length();
     g.contacts = contacts[i];
-    g.in_arch = s.phase == Phase::kClogged && in_arch[i];
+    g.in_arch = in_arch[i];
     g.passed = s.passed[i];
+    g.line_of_sight = sight[i];
     f.grains.push_back(g);
   }
   return f;

@@ -29,7 +29,9 @@ struct Watch {
         // Centres stay between the walls (a grain's centre is at least its inradius inside).
         ASSERT_GT(g.x, 0.0) << "grain " << g.id << " through the left wall";
         ASSERT_LT(g.x, c.width) << "grain " << g.id << " through the right wall";
-        if (!g.passed) ASSERT_GT(g.y, -0.02) << "grain " << g.id << " below the base";
+        if (!g.passed) {
+          ASSERT_GT(g.y, -0.02) << "grain " << g.id << " below the base";
+        }
         if (g.passed && !was_passed[g.id]) {  // just crossed the base: through the aperture
           was_passed[g.id] = 1;
           ASSERT_LT(std::abs(g.x - xc), half + R) << "grain " << g.id << " through the base";

@@ -24,13 +24,14 @@ const char* phase_name(Phase phase);
 bool phase_is_final(Phase phase);  // unsettled, clogged, discharged, timed out
 
 struct GrainState {
-  int id = 0;            // index in fill order, stable for the life of the silo
-  double x = 0, y = 0;   // centre, in d
-  double angle = 0;      // radians
-  double speed = 0;      // |v| in d/s
-  int contacts = 0;      // touching grains and walls
-  bool in_arch = false;  // part of the blocking arch (after a clog)
-  bool passed = false;   // centre fell below the base (still drawn until removed)
+  int id = 0;                  // index in fill order, stable for the life of the silo
+  double x = 0, y = 0;         // centre, in d
+  double angle = 0;            // radians
+  double speed = 0;            // |v| in d/s
+  int contacts = 0;            // touching grains and walls
+  bool in_arch = false;        // part of the blocking arch (after a clog)
+  bool passed = false;         // centre fell below the base (still drawn until removed)
+  bool line_of_sight = false;  // unclog protocol, after a clog: removed by the next perturbation
 };
 
 struct Segment {
@@ -45,7 +46,9 @@ struct Frame {
   double wall_top = 180;            // side walls may be extended above height for the fill
   double aperture = 3.5;            // D, centred at x = width / 2
   bool aperture_open = false;
-  double base_offset = 0;  // vertical displacement of the box (tap protocol)
+  double base_offset = 0;   // vertical displacement of the box (tap protocol)
+  int taps_done = 0;        // tap protocol: taps applied so far
+  int avalanche_index = 0;  // unclog protocol: avalanche of this fill (0 = first)
   Phase phase = Phase::kEmpty;
   double time = 0;        // simulated seconds since the aperture opened (or fill start)
   int passed = 0;         // grains that have passed the aperture

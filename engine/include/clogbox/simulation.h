@@ -78,6 +78,17 @@ RunResult discharge_packing(const Config& config, const Packing& packing, uint64
 // settle_packing + discharge_packing: one avalanche of the refill protocol.
 RunResult run_avalanche(const Config& config, uint64_t seed);
 
+// Every avalanche of one fill under config.protocol: one for refill and tap; for unclog, up to
+// config.avalanches, each started by perturbing the previous clog (the first is flagged
+// first_of_fill). An unclog sequence ends early when an avalanche exceeds N grains (censored).
+std::vector<RunResult> discharge_sequence(const Config& config, const Packing& packing,
+                                          uint64_t seed);
+
+// Packing fraction of a pile from its grain centres, in a region 2 d clear of the walls and the
+// base and 3 d below the free surface (centre counting). 0 when the pile is too small for it.
+double measure_packing_fraction(const std::vector<Vec2>& centres, const GrainGeometry& geometry,
+                                double width, double base_y = 0);
+
 // A steppable silo for interactive front ends and tests. Phases advance on their own:
 // kEmpty -fill()-> kSettling -> kSettled (or kUnsettled) -open_aperture()-> kDischarging ->
 // kClogged / kDischarged / kTimedOut.
@@ -106,7 +117,16 @@ class Simulation {
   Frame frame() const;              // everything a renderer needs, now
   Packing packing() const;          // the current state as a packing
   const RunResult& result() const;  // filled in when the phase becomes final
-  uint64_t state_hash() const;      // FNV-1a over every grain's transform bits
+
+  // Unclog protocol. After a clog, perturb() removes the grains with a free line of sight to the
+  // aperture's centre, reinjects them at the top and starts the next avalanche (repeating the
+  // perturbation when the flow does not restart within the clog timeout).
+  std::vector<int> line_of_sight() const;  // the grains perturb() would remove now
+  void perturb();
+  bool sequence_done() const;                     // no further avalanche for this fill
+  const std::vector<RunResult>& results() const;  // every avalanche finished so far
+  int taps_done() const;
+  uint64_t state_hash() const;  // FNV-1a over every grain's transform bits
 
  private:
   struct Impl;

@@ -1,0 +1,21 @@
+// All the avalanches of one fill under the configured protocol.
+#include "clogbox/simulation.h"
+
+namespace clogbox {
+
+std::vector<RunResult> discharge_sequence(const Config& config, const Packing& packing,
+                                          uint64_t seed) {
+  if (config.protocol != Protocol::kUnclog) return {discharge_packing(config, packing, seed)};
+  Simulation sim(config, seed);
+  sim.load(packing);
+  if (sim.phase() != Phase::kSettled) return {sim.result()};
+  sim.open_aperture();
+  for (;;) {
+    while (!phase_is_final(sim.phase())) sim.advance(1 << 20);
+    if (sim.sequence_done()) break;
+    sim.perturb();
+  }
+  return sim.results();
+}
+
+}  // namespace clogbox
