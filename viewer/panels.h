@@ -2,6 +2,8 @@
 // none of them touches the simulation directly (it lives on the SimRunner's thread).
 #pragma once
 
+#include <imgui.h>
+
 #include "app.h"
 #include "gl_callback.h"
 #include "sim_runner.h"
@@ -17,7 +19,6 @@ void draw_params_panel(App& app, const Snapshot& snap);
 void draw_status_panel(App& app, const Snapshot& snap, GlCallbacks& gl);
 
 // The red of invalid values and of the arch (the snapshots' arch colour).
-struct ImVec4;
 ImVec4 error_colour();
 ImVec4 arch_colour(const App& app);
 

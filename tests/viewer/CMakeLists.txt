@@ -1,0 +1,16 @@
+# The viewer's state logic, without a window: parameters -> configuration, validation messages,
+# phase transitions, the runner thread, the statistics and plots it shows, camera and layout,
+# the command line. (The windowed checks are viewer/screenshot_test.sh under xvfb-run.)
+file(GLOB CLOGBOX_VIEWER_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+add_executable(clogbox_viewer_tests ${CLOGBOX_VIEWER_TESTS})
+target_link_libraries(clogbox_viewer_tests PRIVATE clogbox_viewer_core GTest::gtest_main)
+target_include_directories(clogbox_viewer_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests/engine)
+gtest_discover_tests(clogbox_viewer_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
+
+# The window itself, under a virtual X server, when one can be started here.
+find_program(XVFB_RUN xvfb-run)
+if(XVFB_RUN AND CLOGBOX_VIEWER AND TARGET clogbox-viewer)
+  add_test(NAME viewer_screenshot
+           COMMAND ${PROJECT_SOURCE_DIR}/viewer/screenshot_test.sh $<TARGET_FILE:clogbox-viewer>)
+  set_tests_properties(viewer_screenshot PROPERTIES TIMEOUT 300)
+endif()
