@@ -1,0 +1,233 @@
+// `clogbox snapshot`: one avalanche to its end, then the PNG of the final state (clogged with its
+// arch, or discharged), drawn off-screen. Also `batch --snapshots K`: the PNGs of the first K
+// clogs of every (shape, D), beside the journal.
+#include "cmd_snapshot.h"
+
+#include <unistd.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <map>
+#include <memory>
+#include <mutex>
+#include <regex>
+#include <set>
+
+#include "batch_plugin.h"
+#include "clogbox/batch.h"
+#include "clogbox/render/camera.h"
+#include "clogbox/render/scene.h"
+#include "clogbox/simulation.h"
+#include "commands.h"
+#include "offscreen/offscreen_render.h"
+
+namespace clogbox::cli {
+
+namespace fs = std::filesystem;
+
+ImageSize parse_image_size(std::string_view text, const std::string& flag) {
+  static const std::regex pattern(R"(^([0-9]{1,5})[xX]([0-9]{1,5})$)");
+  std::cmatch m;
+  const std::string s(text);
+  if (std::regex_match(s.c_str(), m, pattern)) {
+    const int w = std::stoi(m[1].str()), h = std::stoi(m[2].str());
+    if (w >= 16 && h >= 16 && w <= 16384 && h <= 16384) return {w, h};
+  }
+  throw UsageError(flag + ": expected WxH in pixels, each from 16 to 16384 (e.g. 1600x1200), got '" +
+                   s + "'");
+}
+
+void check_output_path(const std::string& path, const std::string& flag) {
+  if (path.empty()) throw UsageError(flag + ": the output path is empty");
+  std::error_code ec;
+  if (fs::is_directory(path, ec)) throw UsageError(flag + " " + path + ": is a directory");
+  fs::path dir = fs::path(path).parent_path();
+  if (dir.empty()) dir = ".";
+  if (!fs::is_directory(dir, ec))
+    throw UsageError(flag + " " + path + ": directory " + dir.string() + " does not exist");
+  if (access(dir.c_str(), W_OK) != 0)
+    throw UsageError(flag + " " + path + ": directory " + dir.string() + " is not writable");
+}
+
+void write_image(const render::Image& image, const std::string& path, const std::string& flag) {
+  try {
+    render::write_png(image, path);
+  } catch (const std::runtime_error& e) {
+    throw UsageError(flag + ": " + e.what());
+  }
+}
+
+std::string snapshot_file_name(Shape shape, double aperture, int64_t run) {
+  char buf[128];
+  std::snprintf(buf, sizeof buf, "snapshot_%s_D%g_run%06lld.png", shape_name(shape).c_str(),
+                aperture, static_cast<long long>(run));
+  return buf;
+}
+
+namespace {
+
+// What a picture of a silo looks like, as the flags give it.
+struct LookOptions {
+  std::string size;  // empty: the view's default
+  std::string view = "aperture";
+  std::string color = "plain";
+  double window = 0;
+  int supersample = 3;
+  std::string label;
+
+  render::View parsed_view() const { return *render::parse_view(view); }
+  ImageSize parsed_size(const std::string& flag) const {
+    if (!size.empty()) return parse_image_size(size, flag);
+    return parsed_view() == render::View::kSilo ? ImageSize{480, 1600} : ImageSize{1600, 1200};
+  }
+  render::Style style() const {
+    render::Style s;
+    s.color = *render::parse_color_mode(color);
+    s.label = label;
+    return s;
+  }
+  render::Image draw(const Frame& frame, const std::string& size_flag) const {
+    const ImageSize sz = parsed_size(size_flag);
+    const render::Style s = style();
+    if (parsed_view() == render::View::kAperture && window > 0) {
+      const render::Camera cam = render::aperture_camera(
+          frame, {0, 0, static_cast<float>(sz.width), static_cast<float>(sz.height)}, s, window);
+      render::DrawList list;
+      render::build_scene(frame, cam, s, list);
+      return offscreen::render_offscreen(list, sz.width, sz.height, supersample);
+    }
+    return offscreen::render_frame_offscreen(frame, parsed_view(), s, sz.width, sz.height,
+                                             supersample);
+  }
+};
+
+void add_look_flags(CLI::App& app, LookOptions& o, const std::string& prefix) {
+  app.add_option("--" + prefix + "size", o.size,
+                 "picture size in pixels [default: 1600x1200 for the aperture view, 480x1600 for "
+                 "the silo]")
+      ->type_name("WxH");
+  app.add_option("--" + prefix + "view", o.view,
+                 "framing: the region close to the aperture (as in the paper's Figure 1) or the "
+                 "whole silo")
+      ->check(CLI::IsMember({"aperture", "silo"}))
+      ->capture_default_str();
+  app.add_option("--" + prefix + "color", o.color,
+                 "grain colours: plain, by speed, or by number of contacts (the arch is red)")
+      ->check(CLI::IsMember({"plain", "speed", "contacts"}))
+      ->capture_default_str();
+  app.add_option("--" + prefix + "window", o.window,
+                 "width in d of the aperture view [default: D + 10]")
+      ->type_name("W")
+      ->check(CLI::PositiveNumber);
+  app.add_option("--" + prefix + "supersample", o.supersample,
+                 "anti-aliasing: N x N samples per pixel")
+      ->check(CLI::Range(1, 4))
+      ->capture_default_str();
+}
+
+struct SnapshotOptions {
+  ConfigOptions config;
+  LookOptions look;
+  std::string png;
+  int64_t run_index = -1;
+};
+
+void snapshot_command(const SnapshotOptions& o) {
+  const Config config = resolve_config(o.config);
+  o.look.parsed_size("--size");  // every usage error before the simulation
+  check_output_path(o.png, "--png");
+  const uint64_t seed =
+      o.run_index >= 0 ? derive_run_seed(config.seed, config.shape, o.run_index) : config.seed;
+  const Packing packing = settle_packing(config, seed);
+  const Frame frame = replay_final_frame(config, packing, seed);
+  write_image(o.look.draw(frame, "--size"), o.png, "--png");
+  std::printf("%s: %s, D = %g d, seed %llu: %s, s = %d, arch of %zu grains\n", o.png.c_str(),
+              shape_name(config.shape).c_str(), config.aperture,
+              static_cast<unsigned long long>(seed), phase_name(frame.phase), frame.passed,
+              frame.arch.size());
+}
+
+// `batch --snapshots K`. The first K clogs are those with the K lowest run indices: runs finish
+// in any order on the worker threads, so a clog is drawn when it is among the K lowest seen so
+// far, and the file of a clog pushed out by a lower one is removed again. Files already in DIR
+// (from an earlier session, with --resume) count as seen.
+class SnapshotBatchPlugin final : public BatchPlugin {
+ public:
+  void add_flags(CLI::App& batch) override {
+    batch.add_option("--snapshots", k_,
+                     "write PNGs of the first K clogs of every (shape, D) into DIR, named "
+                     "snapshot_<shape>_D<D>_run<R>.png")
+        ->type_name("K")
+        ->check(CLI::NonNegativeNumber);
+    add_look_flags(batch, look_, "snapshot-");
+  }
+  void check(const BatchStartInfo&) override {
+    if (k_ > 0) look_.parsed_size("--snapshot-size");
+  }
+  void start(const BatchStartInfo& info) override {
+    dir_ = info.out_dir;
+    if (k_ <= 0) return;
+    for (Shape shape : info.sweep.shapes)
+      for (double d : info.sweep.apertures)
+        for (int64_t run = 0; run < info.sweep.runs; ++run)
+          if (fs::exists(path(shape, d, run))) chosen_[{shape, d}].insert(run);
+  }
+  void on_run(const FinishedRun& run) override {
+    if (k_ <= 0 || run.result.outcome != Outcome::kClogged) return;
+    const std::pair<Shape, double> group{run.key.shape, run.key.aperture};
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      std::set<int64_t>& runs = chosen_[group];
+      if (runs.count(run.key.run)) return;  // drawn by an earlier session
+      if (static_cast<int>(runs.size()) >= k_ && *runs.rbegin() < run.key.run) return;
+      runs.insert(run.key.run);
+      if (static_cast<int>(runs.size()) > k_) {
+        const int64_t displaced = *runs.rbegin();
+        runs.erase(displaced);
+        std::remove(path(group.first, group.second, displaced).c_str());
+      }
+    }
+    const Frame frame = replay_final_frame(run.config, run.packing, run.result.seed);
+    const std::string file = path(group.first, group.second, run.key.run);
+    write_image(look_.draw(frame, "--snapshot-size"), file, "--snapshots");
+    std::lock_guard<std::mutex> lock(mutex_);
+    if (!chosen_[group].count(run.key.run)) std::remove(file.c_str());  // displaced meanwhile
+  }
+
+ private:
+  std::string path(Shape shape, double d, int64_t run) const {
+    return (fs::path(dir_) / snapshot_file_name(shape, d, run)).string();
+  }
+  int k_ = 0;
+  LookOptions look_;
+  std::string dir_;
+  std::mutex mutex_;
+  std::map<std::pair<Shape, double>, std::set<int64_t>> chosen_;
+};
+
+}  // namespace
+
+void add_snapshot_command(CLI::App& app) {
+  auto o = std::make_shared<SnapshotOptions>();
+  CLI::App* sub = app.add_subcommand(
+      "snapshot",
+      "Run one avalanche to its end and write a PNG of the final state (clogged, with its arch "
+      "in red, or discharged). Drawn off-screen: no display needed.");
+  sub->add_option("--png", o->png, "the PNG file to write (atomically)")
+      ->type_name("FILE")
+      ->required();
+  add_look_flags(*sub, o->look, "");
+  sub->add_option("--label", o->look.label, "text in the picture's top-left corner");
+  sub->add_option("--run-index", o->run_index,
+                  "use the seed a batch gives run R: derive_run_seed(--seed, --shape, R)")
+      ->type_name("R")
+      ->check(CLI::NonNegativeNumber);
+  add_config_flags(*sub, o->config);
+  sub->callback([o] { snapshot_command(*o); });
+}
+
+std::shared_ptr<BatchPlugin> make_snapshot_batch_plugin() {
+  return std::make_shared<SnapshotBatchPlugin>();
+}
+
+}  // namespace clogbox::cli
