@@ -8,9 +8,11 @@ target_include_directories(clogbox_viewer_tests PRIVATE ${PROJECT_SOURCE_DIR}/te
 gtest_discover_tests(clogbox_viewer_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
 
 # The window itself, under a virtual X server, when one can be started here.
+add_subdirectory(tools)
 find_program(XVFB_RUN xvfb-run)
 if(XVFB_RUN AND CLOGBOX_VIEWER AND TARGET clogbox-viewer)
   add_test(NAME viewer_screenshot
-           COMMAND ${PROJECT_SOURCE_DIR}/viewer/screenshot_test.sh $<TARGET_FILE:clogbox-viewer>)
+           COMMAND ${PROJECT_SOURCE_DIR}/viewer/screenshot_test.sh $<TARGET_FILE:clogbox-viewer>
+                   $<TARGET_FILE:clogbox_viewer_png_check>)
   set_tests_properties(viewer_screenshot PROPERTIES TIMEOUT 300)
 endif()

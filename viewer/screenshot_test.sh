@@ -1,0 +1,35 @@
+#!/usr/bin/env bash
+# The viewer's windowed checks, under a virtual X server (xvfb-run, Mesa llvmpipe):
+#  1. a bad command-line value: a clear error naming the flag, exit status 2, no window;
+#  2. a small silo of squares run to its clog: the whole window saved as PNG, exit 0;
+#  3. the PNG decoded: not blank, the panels are there, grains and the arch colour in the view.
+# usage: screenshot_test.sh PATH/TO/clogbox-viewer PATH/TO/clogbox_viewer_png_check [OUT_DIR]
+set -euo pipefail
+viewer=${1:?usage: $0 clogbox-viewer png_check [out_dir]}
+check=${2:?usage: $0 clogbox-viewer png_check [out_dir]}
+out=${3:-$(mktemp -d)}
+mkdir -p "$out"
+
+# 1. Bad value.
+set +e
+"$viewer" --aperture -1 >"$out/bad.out" 2>"$out/bad.err"
+status=$?
+set -e
+if [[ $status -ne 2 ]] || ! grep -q -- "--aperture" "$out/bad.err"; then
+  echo "FAIL: --aperture -1 gave status $status, stderr: $(cat "$out/bad.err")" >&2
+  exit 1
+fi
+echo "ok: bad value -> exit 2: $(head -n 2 "$out/bad.err" | tr '\n' ' ')"
+
+# 2. Run to the clog. A narrow aperture (1.6 d) so a 150-grain silo clogs quickly and surely.
+png="$out/clogged.png"
+rm -f "$png"
+xvfb-run -a -s "-screen 0 1280x800x24" \
+  "$viewer" --shape square --aperture 1.6 --seed 2 --grains 150 --width 10 --height 25 \
+  --clog-timeout 1 --auto-open --screenshot "$png" --exit-after-clog --zoom-aperture \
+  --window-width 1280 --window-height 800 --timeout 240
+[[ -s "$png" ]] || { echo "FAIL: no screenshot at $png" >&2; exit 1; }
+
+# 3. What the picture shows.
+"$check" "$png" --arch
+echo "ok: $png"
