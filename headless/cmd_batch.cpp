@@ -45,14 +45,17 @@ void install_signal_handlers() {
 
 Sweep make_sweep(const BatchOptions& o, const Config& base) {
   Sweep sweep;
+  // Without --shapes / --apertures the sweep is the single --shape / --aperture.
   try {
-    // Without --shapes / --apertures the sweep is the single --shape / --aperture.
     sweep.shapes = o.shapes.empty() ? std::vector<Shape>{base.shape} : parse_shape_list(o.shapes);
+  } catch (const std::invalid_argument& e) {
+    throw UsageError(std::string("--shapes: ") + e.what());
+  }
+  try {
     sweep.apertures =
         o.apertures.empty() ? std::vector<double>{base.aperture} : parse_aperture_list(o.apertures);
   } catch (const std::invalid_argument& e) {
-    throw UsageError(std::string(o.shapes.empty() ? "--apertures: " : "--shapes/--apertures: ") +
-                     e.what());
+    throw UsageError(std::string("--apertures: ") + e.what());
   }
   sweep.runs = o.runs;
   return sweep;

@@ -81,6 +81,7 @@ void Progress::draw(bool force) {
   }
   std::fflush(out_);
   last_draw_ = now;
+  last_drawn_ = done_;
 }
 
 void Progress::tick() {
@@ -92,7 +93,7 @@ void Progress::tick() {
 void Progress::finish() {
   std::lock_guard<std::mutex> lock(mutex_);
   if (quiet_) return;
-  draw(true);
+  if (tty_ || last_drawn_ != done_) draw(true);
   if (tty_) std::fputc('\n', out_);
   std::fflush(out_);
 }

@@ -33,6 +33,7 @@ class Progress {
   int64_t already_, total_, done_;
   std::chrono::steady_clock::time_point start_, last_draw_;
   int64_t last_plain_decile_ = -1;
+  int64_t last_drawn_ = -1;  // done_ at the last line drawn
 };
 
 }  // namespace clogbox::cli

@@ -13,6 +13,9 @@ std::string manifest_to_json(const BatchManifest& m) {
   j["program"] = "clogbox";
   j["version"] = m.program_version;
   j["config"] = nlohmann::ordered_json::parse(config_to_json(m.config, -1));
+  // The sweep decides every run's shape and aperture; the base config's would only mislead.
+  j["config"].erase("shape");
+  j["config"].erase("aperture");
   std::vector<std::string> shapes;
   for (Shape s : m.sweep.shapes) shapes.push_back(shape_name(s));
   j["sweep"] = {{"shapes", shapes}, {"apertures", m.sweep.apertures}, {"runs", m.sweep.runs}};
