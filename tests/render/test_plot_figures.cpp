@@ -7,6 +7,9 @@
 #include <set>
 
 #include "clogbox/render/figures.h"
+// The font module is private to clogbox_render; its header needs nothing beyond the standard
+// library, so the glyph-coverage test below reads it from the source tree.
+#include "../../engine/render/src/font.h"
 
 namespace clogbox::render {
 namespace {
@@ -167,6 +170,40 @@ TEST(PlotFigures, Figure3HasTwoPanelsWithWilsonBars) {
       for (const auto& pt : pts) EXPECT_TRUE(panel.axes.contains(pt));
   }
   for (const auto& t : lay.draw.texts()) EXPECT_GE(t.size_px, 14.0f) << t.text;
+}
+
+// Every character the figures write (superscripts, subscripts, minus, plus-minus, en dash) is in
+// the font's atlas: a missing one would be drawn as '?'.
+TEST(PlotFigures, EveryCharacterOfTheFiguresHasAGlyph) {
+  std::vector<ShapeDistribution> shapes;
+  std::vector<ShapeSweep> sweeps;
+  uint64_t seed = 40;
+  for (Shape s : all_shapes()) {
+    shapes.push_back(
+        make_shape_distribution(s, avalanches(20, 300 + static_cast<int>(seed), ++seed)));
+    ShapeSweep sw{s, {}};
+    for (double D : {2.0, 3.0}) {
+      SweepPoint pt{D, {}};
+      pt.jamming[15] = wilson_interval(100, 300 + static_cast<int64_t>(seed));
+      pt.jamming[50] = wilson_interval(200, 300 + static_cast<int64_t>(seed));
+      sw.points.push_back(pt);
+    }
+    sweeps.push_back(sw);
+  }
+  Plot p2 = figure2_plot(shapes, 3.5);
+  p2.y.min = 1e-7;  // a decade label with superscripts
+  const DrawList d2 = layout_plot(p2, 1200, 900);
+  const DrawList d3 = layout_figure(figure3(sweeps), 1200, 900);
+  int checked = 0;
+  for (const DrawList* d : {&d2, &d3})
+    for (const auto& t : d->texts()) {
+      const GlyphAtlas& atlas = Font::shared().atlas(static_cast<int>(std::lround(t.size_px)));
+      for (uint32_t cp : decode_utf8(t.text)) {
+        EXPECT_TRUE(atlas.glyphs.count(cp)) << "U+" << std::hex << cp << " in '" << t.text << "'";
+        ++checked;
+      }
+    }
+  EXPECT_GT(checked, 500);
 }
 
 TEST(PlotFigures, EmptyDataStillLaysOut) {
