@@ -80,15 +80,15 @@ struct LookOptions {
     if (!size.empty()) return parse_image_size(size, flag);
     return parsed_view() == render::View::kSilo ? ImageSize{480, 1600} : ImageSize{1600, 1200};
   }
-  render::Style style() const {
-    render::Style s;
+  render::Style style(ImageSize size) const {
+    render::Style s = render::default_style(size.width, size.height);
     s.color = *render::parse_color_mode(color);
     s.label = label;
     return s;
   }
   render::Image draw(const Frame& frame, const std::string& size_flag) const {
     const ImageSize sz = parsed_size(size_flag);
-    const render::Style s = style();
+    const render::Style s = style(sz);
     if (parsed_view() == render::View::kAperture && window > 0) {
       const render::Camera cam = render::aperture_camera(
           frame, {0, 0, static_cast<float>(sz.width), static_cast<float>(sz.height)}, s, window);

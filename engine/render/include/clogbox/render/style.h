@@ -41,4 +41,8 @@ struct Style {
   std::string label;            // drawn at the viewport's top-left when not empty
 };
 
+// The default look for a picture of width x height pixels: annotation text grows with big
+// pictures (1/45 of the smaller side, at least 20 px) so it stays legible when printed small.
+Style default_style(int width, int height);
+
 }  // namespace clogbox::render
