@@ -1,0 +1,221 @@
+// The run journal: exact CSV round trip, torn lines, concurrent appends, atomic files, and the
+// per-(shape, D) statistics computed from hand-made records.
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <thread>
+
+#include "clogbox/journal.h"
+
+using namespace clogbox;
+
+namespace {
+
+JournalRecord record(Shape shape, double d, int64_t run, Outcome outcome, int s, int arch = 0) {
+  JournalRecord r;
+  r.shape = shape;
+  r.aperture = d;
+  r.run = run;
+  r.seed = 0xfedcba9876543210ull + static_cast<uint64_t>(run);
+  r.outcome = outcome;
+  r.s = s;
+  r.censored = outcome == Outcome::kDischarged || outcome == Outcome::kTimedOut;
+  r.arch_size = arch;
+  r.flow_rate = 10.0 * s;
+  r.duration_s = 0.1 + 0.2;  // not exactly representable
+  r.state_hash = 0x0123456789abcdefull;
+  r.wall_s = 1.5;
+  return r;
+}
+
+std::string temp_dir(const std::string& name) {
+  const auto dir = std::filesystem::temp_directory_path() /
+                   ("clogbox_journal_" + name + "_" + std::to_string(::getpid()));
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  return dir.string();
+}
+
+std::string slurp(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+}  // namespace
+
+TEST(Journal, RecordRoundTripsBitForBit) {
+  JournalRecord r = record(Shape::kPentagon, 2.8, 42, Outcome::kClogged, 17, 6);
+  r.arch_span = 1.0 / 3.0;
+  r.arch_height = 1e-17;
+  r.packing_fraction = 0.8123456789012345;
+  r.settle_steps = 1234567890123;
+  r.window_ended_asleep = true;
+  const std::string line = format_journal_record(r);
+  ASSERT_EQ(line.back(), '\n');
+  const JournalRecord back = parse_journal_record(line.substr(0, line.size() - 1));
+  EXPECT_EQ(format_journal_record(back), line);
+  EXPECT_EQ(back.arch_span, r.arch_span);
+  EXPECT_EQ(back.duration_s, r.duration_s);
+  EXPECT_EQ(back.state_hash, r.state_hash);
+  EXPECT_EQ(back.seed, r.seed);
+  EXPECT_TRUE(back.window_ended_asleep);
+  EXPECT_EQ(back.key(), r.key());
+}
+
+TEST(Journal, HeaderHasTheDocumentedColumns) {
+  const std::string h = journal_header();
+  EXPECT_EQ(h.rfind("shape,aperture,run,seed,outcome,s,censored,remaining,arch_size,", 0), 0u);
+  for (const char* col :
+       {"arch_span", "arch_height", "duration_s", "flow_time_s", "flow_rate", "fill_height",
+        "settle_time_s", "window_ended_asleep", "discharge_steps", "state_hash", "wall_s"})
+    EXPECT_NE(h.find(col), std::string::npos) << col;
+  EXPECT_EQ(journal_columns().size(), static_cast<size_t>(std::count(h.begin(), h.end(), ',') + 1));
+}
+
+TEST(Journal, ParseErrorsNameTheColumn) {
+  std::string line = format_journal_record(record(Shape::kDisk, 3, 1, Outcome::kClogged, 5));
+  line.pop_back();
+  std::string bad = line;
+  bad.replace(0, 4, "blob");
+  try {
+    parse_journal_record(bad);
+    FAIL();
+  } catch (const JournalError& e) {
+    EXPECT_NE(std::string(e.what()).find("column shape"), std::string::npos) << e.what();
+  }
+  EXPECT_THROW(parse_journal_record(line + ",extra"), JournalError);
+  EXPECT_THROW(parse_journal_record("disk,3"), JournalError);
+}
+
+TEST(Journal, ReadsBackAndIgnoresATornLastLine) {
+  const std::string dir = temp_dir("torn");
+  const std::string path = dir + "/runs.csv";
+  {
+    JournalWriter w(path, /*create=*/true);
+    w.append(record(Shape::kDisk, 3, 0, Outcome::kClogged, 5, 4));
+    w.append(record(Shape::kDisk, 3, 1, Outcome::kDischarged, 60));
+  }
+  const uint64_t good_size = std::filesystem::file_size(path);
+  {
+    std::ofstream out(path, std::ios::app | std::ios::binary);
+    out << "disk,3,2,123,clog";  // a kill in the middle of a write
+  }
+  JournalContents c = read_journal(path);
+  ASSERT_EQ(c.records.size(), 2u);
+  EXPECT_TRUE(c.torn_tail);
+  EXPECT_EQ(c.complete_bytes, good_size);
+  EXPECT_EQ(c.records[1].outcome, Outcome::kDischarged);
+
+  // Resuming cuts the torn line off before appending.
+  {
+    JournalWriter w(path, /*create=*/false, c.complete_bytes);
+    w.append(record(Shape::kDisk, 3, 2, Outcome::kClogged, 7, 5));
+  }
+  c = read_journal(path);
+  EXPECT_FALSE(c.torn_tail);
+  ASSERT_EQ(c.records.size(), 3u);
+  EXPECT_EQ(c.records[2].s, 7);
+  std::filesystem::remove_all(dir);
+}
+
+TEST(Journal, RejectsForeignFilesAndDuplicateKeys) {
+  const std::string dir = temp_dir("bad");
+  { std::ofstream(dir + "/a.csv") << "x,y\n1,2\n"; }
+  EXPECT_THROW(read_journal(dir + "/a.csv"), JournalError);
+  {
+    std::ofstream out(dir + "/b.csv");
+    out << journal_header()
+        << format_journal_record(record(Shape::kDisk, 3, 0, Outcome::kClogged, 1))
+        << format_journal_record(record(Shape::kDisk, 3, 0, Outcome::kClogged, 2));
+  }
+  try {
+    read_journal(dir + "/b.csv");
+    FAIL();
+  } catch (const JournalError& e) {
+    EXPECT_NE(std::string(e.what()).find("line 3"), std::string::npos) << e.what();
+  }
+  EXPECT_THROW(read_journal(dir + "/missing.csv"), JournalError);
+  EXPECT_THROW(JournalWriter(dir + "/b.csv", /*create=*/true), std::runtime_error);  // exists
+  std::filesystem::remove_all(dir);
+}
+
+TEST(Journal, ConcurrentAppendsKeepWholeLines) {
+  const std::string dir = temp_dir("threads");
+  const std::string path = dir + "/runs.csv";
+  {
+    JournalWriter w(path, true);
+    std::vector<std::thread> threads;
+    for (int t = 0; t < 4; ++t)
+      threads.emplace_back([&w, t] {
+        for (int i = 0; i < 200; ++i)
+          w.append(record(Shape::kSquare, 2.5, t * 1000 + i, Outcome::kClogged, i, 3));
+      });
+    for (auto& t : threads) t.join();
+  }
+  const JournalContents c = read_journal(path);
+  EXPECT_EQ(c.records.size(), 800u);
+  EXPECT_FALSE(c.torn_tail);
+  std::filesystem::remove_all(dir);
+}
+
+TEST(Journal, AtomicWriteReplacesWholeFile) {
+  const std::string dir = temp_dir("atomic");
+  const std::string path = dir + "/summary.csv";
+  write_file_atomically(path, "old\n");
+  write_file_atomically(path, "new content\n");
+  EXPECT_EQ(slurp(path), "new content\n");
+  int files = 0;
+  for ([[maybe_unused]] const auto& e : std::filesystem::directory_iterator(dir)) ++files;
+  EXPECT_EQ(files, 1);  // no temporary left behind
+  EXPECT_THROW(write_file_atomically(dir + "/no/such/dir/x", "y"), std::runtime_error);
+  std::filesystem::remove_all(dir);
+}
+
+TEST(JournalStatistics, GroupsCountsAndJamming) {
+  std::vector<JournalRecord> rs = {
+      record(Shape::kSquare, 3, 0, Outcome::kClogged, 4, 5),
+      record(Shape::kSquare, 3, 1, Outcome::kClogged, 20, 7),
+      record(Shape::kSquare, 3, 2, Outcome::kDischarged, 60),
+      record(Shape::kSquare, 3, 3, Outcome::kUnsettled, 0),
+      record(Shape::kSquare, 3, 4, Outcome::kClogged, 4, 6),
+      record(Shape::kDisk, 2.5, 0, Outcome::kClogged, 1, 3),
+  };
+  const auto groups = journal_statistics(rs, {15, 50});
+  ASSERT_EQ(groups.size(), 2u);
+  // Key order: disk before square.
+  EXPECT_EQ(groups[0].shape, Shape::kDisk);
+  const GroupStatistics& sq = groups[1];
+  EXPECT_EQ(sq.summary.runs, 5);
+  EXPECT_EQ(sq.summary.unsettled, 1);
+  EXPECT_EQ(sq.summary.clogs, 3);
+  EXPECT_EQ(sq.summary.censored, 1);
+  EXPECT_EQ(sq.avalanches, 4);
+  // J_15: two clogs with s < 15 out of four avalanches (the censored one included).
+  EXPECT_EQ(sq.summary.jamming.at(15).successes, 2);
+  EXPECT_EQ(sq.summary.jamming.at(15).trials, 4);
+  EXPECT_DOUBLE_EQ(sq.summary.jamming.at(15).value, 0.5);
+  EXPECT_DOUBLE_EQ(sq.summary.jamming.at(50).value, 0.75);
+  EXPECT_DOUBLE_EQ(sq.summary.mean_arch, 6.0);
+  EXPECT_EQ(sq.size_counts.at(4), 2);
+  EXPECT_EQ(sq.size_counts.count(60), 0u);  // censored sizes are not in n_s
+
+  const std::string summary = summary_csv(groups, {15, 50});
+  EXPECT_EQ(summary.substr(0, summary.find('\n')),
+            "shape,aperture,runs,clogs,censored,unsettled,timeouts,mean_s,median_s,J_15,J_15_low,"
+            "J_15_high,J_50,J_50_low,J_50_high,mean_arch,mean_flow_rate,tail_s_min,tail_scale,"
+            "tail_scale_error");
+  EXPECT_NE(summary.find("\nsquare,3,5,3,1,1,0,"), std::string::npos) << summary;
+
+  const std::string dist = distribution_csv(groups);
+  EXPECT_EQ(dist,
+            "shape,aperture,s,count,fraction\ndisk,2.5,1,1,1\nsquare,3,4,2,0.5\n"
+            "square,3,20,1,0.25\n");
+  const std::string table = summary_table(groups, {15});
+  EXPECT_NE(table.find("J_15"), std::string::npos);
+  EXPECT_NE(table.find("0.500"), std::string::npos);
+}
