@@ -83,7 +83,7 @@ bool shot_due(const ViewerOptions& o, const Snapshot& snap) {
     case ShotWhen::kDischarging:
       return s.phase == Phase::kDischarging && s.passed >= std::max(3, s.total / 50);
     case ShotWhen::kEnd:
-      return phase_is_final(s.phase);
+      return phase_is_final(s.phase) && snap.total_runs >= o.screenshot_runs;
   }
   return false;
 }
@@ -104,6 +104,29 @@ std::string view_file_name(const Snapshot& snap) {
   return name;
 }
 
+// --profile: where a UI frame's time goes, averaged over about a second.
+struct Profile {
+  int frames = 0;
+  double scene = 0, draw = 0, ui = 0, busy = 0, swap = 0;
+  Clock::time_point since = Clock::now();
+  static double ms(Clock::time_point a, Clock::time_point b) {
+    return std::chrono::duration<double, std::milli>(b - a).count();
+  }
+  void report(const Snapshot& snap) {
+    const double elapsed = std::chrono::duration<double>(Clock::now() - since).count();
+    if (elapsed < 1) return;
+    std::printf(
+        "profile: %.1f fps; per frame: scene %.2f ms, silo GL %.2f ms, ImGui %.2f ms, swap %.2f "
+        "ms, "
+        "busy %.2f ms; simulation %.0f steps/s, publish %.2f ms, %zu grains, %s\n",
+        frames / elapsed, scene / frames, draw / frames, ui / frames, swap / frames, busy / frames,
+        snap.steps_per_second, 1000 * snap.publish_seconds, snap.frame.grains.size(),
+        snap.status.phase_text.c_str());
+    std::fflush(stdout);
+    *this = Profile{};
+  }
+};
+
 int run(const ViewerOptions& options) {
   Window window(options.window_width, options.window_height, "clogbox-viewer");
   render::GlRenderer renderer;
@@ -122,6 +145,7 @@ int run(const ViewerOptions& options) {
   const auto start = Clock::now();
   auto last_frame = start;
   bool dragging = false, shot_taken = false;
+  Profile profile;
   int exit_code = -1;
   for (int64_t frame_index = 0; !window.should_close() && exit_code < 0; ++frame_index) {
     const auto frame_start = Clock::now();
@@ -157,6 +181,7 @@ int run(const ViewerOptions& options) {
     const render::Viewport viewport{layout.scene.x * fbs, layout.scene.y * fbs,
                                     layout.scene.w * fbs, layout.scene.h * fbs};
     render::DrawList scene;
+    const auto t_scene = Clock::now();
     if (snap->has_frame) {
       const render::Camera& camera = app.view.update(snap->frame, viewport, style);
       if (app.save_view_requested) {
@@ -183,13 +208,22 @@ int run(const ViewerOptions& options) {
       render::build_scene(snap->frame, camera, style, scene);
     }
 
+    const auto t_draw = Clock::now();
     window.clear(0.12f, 0.12f, 0.13f);
     render::GlTarget target;
     target.framebuffer_width = window.framebuffer_width();
     target.framebuffer_height = window.framebuffer_height();
     target.clear = false;
     renderer.draw(scene, target);
+    const auto t_ui = Clock::now();
     window.render_ui();
+    if (options.profile) {
+      const auto t_end = Clock::now();
+      ++profile.frames;
+      profile.scene += Profile::ms(t_scene, t_draw);
+      profile.draw += Profile::ms(t_draw, t_ui);
+      profile.ui += Profile::ms(t_ui, t_end);
+    }
 
     // Automated checks: the whole window (panels included), once the moment has come.
     if (!options.screenshot.empty() && !shot_taken && frame_index >= 2 &&
@@ -200,7 +234,7 @@ int run(const ViewerOptions& options) {
       if (options.exit_after_screenshot) exit_code = 0;
     }
     if (options.exit_after_clog && phase_is_final(snap->status.phase) &&
-        (options.screenshot.empty() || shot_taken)) {
+        snap->total_runs >= options.screenshot_runs && (options.screenshot.empty() || shot_taken)) {
       std::cout << "verdict: " << snap->status.verdict << '\n';
       exit_code = snap->status.phase == Phase::kClogged ? 0 : 1;
     }
@@ -212,7 +246,14 @@ int run(const ViewerOptions& options) {
         render::write_png(window.read_back_buffer(), options.screenshot);
       exit_code = 1;
     }
+    const auto t_swap = Clock::now();
     window.swap();
+    if (options.profile) {
+      const auto t_end = Clock::now();
+      profile.swap += Profile::ms(t_swap, t_end);
+      profile.busy += Profile::ms(frame_start, t_end);
+      profile.report(*snap);
+    }
     // Xvfb and some drivers ignore the swap interval: cap the loop at ~60 fps so the UI does not
     // take the core the simulation thread needs.
     const auto next = frame_start + std::chrono::microseconds(16667);

@@ -58,6 +58,10 @@ ParseResult parse_options(int argc, const char* const* argv, ViewerOptions& opti
       ->type_name("FILE");
   app.add_option("--screenshot-when", shot_when, "settling, settled, discharging or end")
       ->check(CLI::IsMember({"settling", "settled", "discharging", "end"}));
+  app.add_option(
+         "--screenshot-runs", options.screenshot_runs,
+         "--screenshot-when end and --exit-after-clog wait for this many recorded runs (Auto)")
+      ->check(CLI::Range(1, 1000000));
   app.add_flag("--exit-after-clog", options.exit_after_clog,
                "exit once the run has a verdict (after --screenshot); 0 if it clogged");
   app.add_flag("--exit-after-screenshot", options.exit_after_screenshot,
@@ -72,6 +76,8 @@ ParseResult parse_options(int argc, const char* const* argv, ViewerOptions& opti
   app.add_option("--timeout", options.timeout,
                  "give up (exit 1) after this many wall-clock seconds; 0 = never")
       ->check(CLI::NonNegativeNumber);
+  app.add_flag("--profile", options.profile,
+               "print UI frame rate, drawing and simulation timings once a second");
   app.add_flag("--paused", options.start_paused, "start paused (the fill is placed, not stepped)");
 
   try {

@@ -24,6 +24,7 @@ struct ViewerOptions {
   bool auto_mode = false;                     // start in Auto
   std::string screenshot;                     // save the whole window here (PNG) ...
   ShotWhen screenshot_when = ShotWhen::kEnd;  // ... at this moment
+  int screenshot_runs = 1;       // with kEnd: once this many runs have a verdict (Auto)
   bool exit_after_clog = false;  // exit once the run has a verdict (and the screenshot is saved)
   bool exit_after_screenshot = false;
   bool zoom_aperture = false;   // start with the camera on the aperture
@@ -31,6 +32,7 @@ struct ViewerOptions {
   int window_width = 1600, window_height = 1000;
   double timeout = 0;  // wall seconds before giving up (0 = never), for CI
   bool start_paused = false;
+  bool profile = false;  // print frame and simulation timings once a second
 };
 
 struct ParseResult {

@@ -78,6 +78,7 @@ bool SimRunner::has_work_locked() const {
 
 void SimRunner::publish(bool filling, const std::string* message) {
   // Built outside the lock: frame() copies every grain, and the UI must never wait for that.
+  const auto start = Clock::now();
   auto snap = std::make_shared<Snapshot>();
   if (const Simulation* sim = session_.simulation()) {
     snap->frame = sim->frame();
@@ -100,6 +101,9 @@ void SimRunner::publish(bool filling, const std::string* message) {
   snap->total_runs = session_.log().total_runs();
   snap->filling = filling;
   snap->steps_per_second = step_seconds_ > 0 ? 1.0 / step_seconds_ : 0;
+  const double cost = std::chrono::duration<double>(Clock::now() - start).count();
+  publish_seconds_ = publish_seconds_ == 0 ? cost : 0.9 * publish_seconds_ + 0.1 * cost;
+  snap->publish_seconds = publish_seconds_;
   {
     std::lock_guard lock(mutex_);
     if (message) message_ = *message;

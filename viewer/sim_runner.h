@@ -34,6 +34,7 @@ struct Snapshot {
   std::string message;          // why the last command was refused ("" when it was done)
   bool filling = false;         // a fill is being placed right now
   double steps_per_second = 0;  // measured simulation throughput
+  double publish_seconds = 0;   // what one publication (Frame copy included) costs the thread
   uint64_t commands_done = 0;   // commands executed so far (to wait for one)
 };
 
@@ -97,6 +98,7 @@ class SimRunner {
   bool was_finished_ = false;
   std::string message_;
   double step_seconds_ = 0.005;  // running estimate of one step's cost
+  double publish_seconds_ = 0;   // running estimate of one publication's cost
 };
 
 }  // namespace clogbox::viewer

@@ -75,13 +75,18 @@ render::Plot jamming_plot(const GroupStats& g) {
   high.label = "";
   low.color = high.color = kBandColor;
   low.line_px = high.line_px = 1;
+  // J_N is defined at integer N and jumps just above each observed s: drawn as a staircase
+  // (flat from N to N + 1), not as ramps between the integers.
+  auto stair = [](render::Series& s, double n, double y) {
+    s.x.push_back(n);
+    s.y.push_back(y);
+    s.x.push_back(n + 1);
+    s.y.push_back(y);
+  };
   for (const auto& p : g.jamming) {
-    j.x.push_back(p.n);
-    j.y.push_back(p.j.value);
-    low.x.push_back(p.n);
-    low.y.push_back(p.j.low);
-    high.x.push_back(p.n);
-    high.y.push_back(p.j.high);
+    stair(j, p.n, p.j.value);
+    stair(low, p.n, p.j.low);
+    stair(high, p.n, p.j.high);
   }
   plot.series = {low, high, j};
   // The current run's value: J_N at N = its s, on the curve.

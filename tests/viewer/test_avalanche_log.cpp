@@ -111,7 +111,13 @@ TEST(StatsPlots, JammingCurveWithBandAndCurrentValue) {
   const render::Plot plot = jamming_plot(g);
   ASSERT_EQ(plot.series.size(), 4u);  // low, high, J_N, latest
   const auto& j = plot.series[2];
-  ASSERT_EQ(j.x.size(), g.jamming.size());
+  ASSERT_EQ(j.x.size(), 2 * g.jamming.size());  // a staircase: two points per N
+  for (size_t i = 0; i < g.jamming.size(); ++i) {
+    EXPECT_EQ(j.x[2 * i], g.jamming[i].n);
+    EXPECT_EQ(j.x[2 * i + 1], g.jamming[i].n + 1);
+    EXPECT_EQ(j.y[2 * i], g.jamming[i].j.value);
+    EXPECT_EQ(j.y[2 * i + 1], g.jamming[i].j.value);
+  }
   for (size_t i = 0; i < j.x.size(); ++i) {
     EXPECT_LE(plot.series[0].y[i], j.y[i]);
     EXPECT_GE(plot.series[1].y[i], j.y[i]);
