@@ -210,22 +210,28 @@ void add_batch_command(CLI::App& app, std::vector<std::shared_ptr<BatchPlugin>> 
       "DIR/metadata.json; prints the summary.");
   sub->add_option("--shapes", o->shapes,
                   "comma-separated shapes (" + shape_names_joined() + ") or all [default: --shape]")
-      ->type_name("LIST");
+      ->type_name("LIST")
+      ->multi_option_policy(CLI::MultiOptionPolicy::TakeLast);
   sub->add_option("--apertures", o->apertures,
                   "comma-separated apertures in d, each a number or start:stop:step (inclusive) "
                   "[default: --aperture]")
-      ->type_name("LIST");
+      ->type_name("LIST")
+      ->multi_option_policy(CLI::MultiOptionPolicy::TakeLast);
   sub->add_option("--runs", o->runs, "runs per shape and aperture")
       ->capture_default_str()
-      ->check(CLI::Range(int64_t{1}, int64_t{100000000}));
+      ->check(CLI::Range(int64_t{1}, int64_t{100000000}))
+      ->multi_option_policy(CLI::MultiOptionPolicy::TakeLast);
   sub->add_option("--out", o->out, "output directory (created if needed)")
       ->required()
-      ->type_name("DIR");
+      ->type_name("DIR")
+      ->multi_option_policy(CLI::MultiOptionPolicy::TakeLast);
   sub->add_option("--threads", o->threads, "worker threads, one world each [default: all cores]")
-      ->check(CLI::Range(0, 4096));
+      ->check(CLI::Range(0, 4096))
+      ->multi_option_policy(CLI::MultiOptionPolicy::TakeLast);
   sub->add_option("--shard", o->shard,
                   "run only shard i of n (0-based, 0 <= i < n, as Slurm's SLURM_ARRAY_TASK_ID): "
                   "unit k of the sweep goes to shard k mod n; merge shards with clogbox stats")
+      ->multi_option_policy(CLI::MultiOptionPolicy::TakeLast)
       ->capture_default_str()
       ->type_name("i/n");
   sub->add_flag("--resume", o->resume,

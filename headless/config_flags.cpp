@@ -16,6 +16,7 @@ void add_config_flags(CLI::App& app, ConfigOptions& options) {
   app.add_option("--config", options.config_file,
                  "JSON configuration file (keys as the flags below); flags override it")
       ->type_name("FILE")
+      ->multi_option_policy(CLI::MultiOptionPolicy::TakeLast)
       ->group("Configuration");
   const Config defaults;
   for (const auto& field : config_fields()) {
@@ -39,6 +40,7 @@ void add_config_flags(CLI::App& app, ConfigOptions& options) {
                options.overrides.emplace_back(name, text);
              },
              help)
+          ->multi_option_policy(CLI::MultiOptionPolicy::TakeLast)  // the last one given wins
           ->type_name(field.type == FieldType::kReal ? "REAL"
                       : field.type == FieldType::kInteger || field.type == FieldType::kUnsigned
                           ? "INT"

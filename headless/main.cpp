@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <exception>
 #include <memory>
+#include <string>
 #include <vector>
 
 #include "batch_plugin.h"
@@ -18,6 +19,10 @@ int main(int argc, char** argv) {
   app.name("clogbox");
   app.set_version_flag("--version", CLOGBOX_VERSION);
   app.require_subcommand(1);
+  // Parse errors in the same one-line form as every other input error.
+  app.failure_message([](const CLI::App*, const CLI::Error& e) {
+    return "clogbox: error: " + std::string(e.what()) + " (see clogbox <command> --help)\n";
+  });
 
   std::vector<std::shared_ptr<BatchPlugin>> batch_plugins;
 #ifdef CLOGBOX_HAS_SNAPSHOT
@@ -27,6 +32,8 @@ int main(int argc, char** argv) {
   add_run_command(app);
   add_batch_command(app, batch_plugins);
   add_stats_command(app);
+  add_reproduce_command(app);
+  add_plot_command(app);
 #ifdef CLOGBOX_HAS_SNAPSHOT
   add_snapshot_command(app);
 #endif
