@@ -81,7 +81,7 @@ bool shot_due(const ViewerOptions& o, const Snapshot& snap) {
     case ShotWhen::kSettled:
       return s.phase == Phase::kSettled;
     case ShotWhen::kDischarging:
-      return s.phase == Phase::kDischarging && s.passed >= std::max(3, s.total / 50);
+      return s.phase == Phase::kDischarging && s.passed >= 3;
     case ShotWhen::kEnd:
       return phase_is_final(s.phase) && snap.total_runs >= o.screenshot_runs;
   }

@@ -37,6 +37,10 @@ render::Plot histogram_plot(const GroupStats& g) {
   render::Plot plot;
   plot.title = "n_s, " + g.label;
   plot.annotations = {runs_note(g)};
+  // s = 0 (the arch was there when the aperture opened) has no place on a log axis: say so.
+  int64_t zeros = 0;
+  for (const auto& a : g.samples) zeros += a.size == 0 && !a.censored;
+  if (zeros > 0) plot.annotations.push_back(std::to_string(zeros) + " with s = 0 not shown");
   plot.x = {"avalanche size s", render::AxisScale::kLog, std::nullopt, std::nullopt};
   plot.y = {"n_s (normalised)", render::AxisScale::kLog, std::nullopt, std::nullopt};
   render::Series bins;
