@@ -55,6 +55,9 @@ class BatchPlugin;  // batch_plugin.h
 void add_run_command(CLI::App& app);
 void add_batch_command(CLI::App& app, std::vector<std::shared_ptr<BatchPlugin>> plugins);
 void add_stats_command(CLI::App& app);
+// The paper's study and its figures (headless/cmd_reproduce.cpp, headless/cmd_plot.cpp).
+void add_reproduce_command(CLI::App& app);
+void add_plot_command(CLI::App& app);
 
 // Rendering commands (headless/cmd_snapshot.cpp, headless/cmd_figure1.cpp). main.cpp calls
 // them when CMake found the files: CLOGBOX_HAS_SNAPSHOT / CLOGBOX_HAS_FIGURE1.

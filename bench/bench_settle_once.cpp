@@ -1,0 +1,106 @@
+// Settle once, discharge many (issue 5, item 3): the cost per avalanche of a sweep over k
+// apertures when each packing is settled once and discharged through every aperture (what the
+// batch engine does), against settling a new packing for every run. Both sides run the same
+// avalanches (the seed of a run does not depend on D), so the only difference is the settling.
+//   sweep/settle_once/k   one settle_packing, then k discharge_packing
+//   sweep/settle_each/k   k run_avalanche (settle + discharge each)
+// Medium silo: 600 squares in 20 x 60 d, the paper's 5 s clog window. The ratio per k is printed
+// after the table.
+#include <benchmark/benchmark.h>
+
+#include <chrono>
+#include <cstdio>
+#include <map>
+#include <mutex>
+#include <vector>
+
+#include "clogbox/batch.h"
+#include "clogbox/simulation.h"
+
+using namespace clogbox;
+
+namespace {
+
+std::map<std::pair<bool, int>, double> g_per_avalanche;  // (settle once?, k) -> seconds
+std::mutex g_mutex;
+
+Config medium_silo() {
+  Config c;
+  c.shape = Shape::kSquare;
+  c.grains = 600;
+  c.width = 20;
+  c.height = 60;
+  return c;
+}
+
+// k apertures spread over the paper's range, 1.5 .. 7 d.
+std::vector<double> apertures(int k) {
+  std::vector<double> out;
+  for (int i = 0; i < k; ++i) out.push_back(k == 1 ? 3.5 : 1.5 + 5.5 * i / (k - 1));
+  return out;
+}
+
+void sweep(benchmark::State& state, bool settle_once) {
+  const int k = static_cast<int>(state.range(0));
+  const Config base = medium_silo();
+  const auto ds = apertures(k);
+  int64_t packing = 0;
+  double seconds = 0;
+  int64_t avalanches = 0;
+  for (auto _ : state) {
+    const auto t0 = std::chrono::steady_clock::now();
+    const uint64_t seed = derive_run_seed(base.seed, base.shape, packing++);
+    if (settle_once) {
+      const Packing p = settle_packing(base, seed);
+      for (double d : ds)
+        benchmark::DoNotOptimize(discharge_packing(run_config(base, base.shape, d), p, seed));
+    } else {
+      for (double d : ds)
+        benchmark::DoNotOptimize(run_avalanche(run_config(base, base.shape, d), seed));
+    }
+    seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    avalanches += k;
+  }
+  state.counters["s_per_avalanche"] = seconds / static_cast<double>(avalanches);
+  std::lock_guard<std::mutex> lock(g_mutex);
+  g_per_avalanche[{settle_once, k}] = seconds / static_cast<double>(avalanches);
+}
+
+void BM_SettleOnce(benchmark::State& state) { sweep(state, true); }
+void BM_SettleEach(benchmark::State& state) { sweep(state, false); }
+
+// Each iteration is whole avalanches (seconds each): a few iterations are enough.
+BENCHMARK(BM_SettleOnce)
+    ->Name("sweep/settle_once")
+    ->Arg(1)
+    ->Arg(4)
+    ->Arg(12)
+    ->Iterations(2)
+    ->Unit(benchmark::kSecond)
+    ->UseRealTime();
+BENCHMARK(BM_SettleEach)
+    ->Name("sweep/settle_each")
+    ->Arg(1)
+    ->Arg(4)
+    ->Arg(12)
+    ->Iterations(2)
+    ->Unit(benchmark::kSecond)
+    ->UseRealTime();
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  benchmark::Initialize(&argc, argv);
+  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  std::printf("\nsettle once vs settle each, cost per avalanche (600 squares, 20 x 60 d):\n");
+  for (const auto& [key, once] : g_per_avalanche) {
+    if (!key.first) continue;
+    const auto each = g_per_avalanche.find({false, key.second});
+    if (each == g_per_avalanche.end()) continue;
+    std::printf("  k = %2d apertures: %.2f s vs %.2f s per avalanche, settle-once speed-up x%.2f\n",
+                key.second, once, each->second, each->second / once);
+  }
+  return 0;
+}

@@ -1,0 +1,85 @@
+// `clogbox plot DIR...`: the figures of `clogbox reproduce` again, from journals alone. One
+// directory: figures written there. Several (the shards of one sweep): merged by the stats
+// subcommand into --out (runs.csv, batch.json, summaries), then figures there.
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <memory>
+#include <sstream>
+
+#include "batch_files.h"
+#include "commands.h"
+#include "reproduce_batch.h"
+#include "reproduce_outputs.h"
+#include "reproduce_preset.h"
+
+namespace clogbox::cli {
+
+namespace {
+
+struct PlotOptions {
+  std::vector<std::string> inputs;
+  std::string out;
+  FigureFlags figures;
+};
+
+std::string slurp(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+void plot_command(const PlotOptions& o) {
+  namespace fs = std::filesystem;
+  for (const auto& dir : o.inputs)
+    if (!fs::is_directory(dir) || !fs::exists(BatchPaths(dir).journal))
+      throw UsageError(dir + ": not a batch directory (no runs.csv)");
+  if (o.inputs.size() > 1 && o.out.empty())
+    throw UsageError("--out: several directories are merged into a new one; give --out DIR");
+  // The settings reproduce used, from the first input that has them.
+  std::string info_text;
+  for (const auto& dir : o.inputs)
+    if (fs::exists(dir + "/reproduce.json")) {
+      info_text = slurp(dir + "/reproduce.json");
+      break;
+    }
+  FigureSettings settings =
+      info_text.empty() ? FigureSettings{} : figure_settings_from_json(info_text, "reproduce.json");
+  o.figures.apply(settings);
+  FigureSizes sizes;
+  o.figures.apply(sizes);
+
+  std::string dir = o.inputs.front();
+  if (!o.out.empty()) {
+    std::vector<std::string> args = o.inputs;
+    std::string ns;
+    for (int n : settings.ns) ns += (ns.empty() ? "" : ",") + std::to_string(n);
+    args.insert(args.end(), {"--out", o.out, "--N", ns});
+    run_stats_subcommand(args);  // checks the shards belong together; prints the table
+    if (!info_text.empty()) write_file_atomically(o.out + "/reproduce.json", info_text);
+    dir = o.out;
+  }
+  report_outputs(make_directory_outputs(dir, settings, sizes), "plot");
+}
+
+}  // namespace
+
+void add_plot_command(CLI::App& app) {
+  auto o = std::make_shared<PlotOptions>();
+  CLI::App* sub = app.add_subcommand(
+      "plot",
+      "Re-make the figures of clogbox reproduce (figure2, figure3, figure1_montage: PNG + CSV) "
+      "from the run journals alone. Several directories (shards) are merged into --out first.");
+  sub->add_option("inputs", o->inputs, "batch or reproduce directories")
+      ->required()
+      ->type_name("DIR...");
+  sub->add_option("--out", o->out,
+                  "merge the inputs into this new directory (runs.csv, batch.json, summaries) "
+                  "and draw the figures there")
+      ->type_name("DIR");
+  o->figures.add_to(*sub);
+  sub->callback([o] { plot_command(*o); });
+}
+
+}  // namespace clogbox::cli

@@ -1,0 +1,138 @@
+// `clogbox reproduce --preset paper|quick --out DIR`: the seed paper's study in one command. A
+// batch over the preset's sweep (run by the batch subcommand itself: same journal, resume, shards,
+// summaries), then Figures 2 and 3 and a Figure 1 montage from the sweep's own clogs, each PNG
+// next to the CSV it is drawn from. Any grid, sample size or config flag overrides the preset.
+#include <unistd.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <memory>
+
+#include "batch_files.h"
+#include "clogbox/config_io.h"
+#include "clogbox/journal.h"
+#include "commands.h"
+#include "reproduce_batch.h"
+#include "reproduce_outputs.h"
+#include "reproduce_preset.h"
+#include "reproduce_progress.h"
+
+namespace clogbox::cli {
+
+namespace {
+
+struct ReproduceOptions {
+  std::string preset, out, shapes, apertures, shard = "0/1";
+  int64_t runs = 0;  // 0: the preset's
+  int threads = 0;
+  bool resume = false, quiet = false;
+  ConfigOptions config;
+  FigureFlags figures;
+};
+
+// defaults < preset's config < --config FILE < flags.
+Config resolve_over_preset(const ReproduceOptions& o, const Preset& preset) {
+  Config c = preset_config(preset);
+  if (!o.config.config_file.empty()) c = load_config_file(o.config.config_file, c);
+  for (const auto& [field, text] : o.config.overrides)
+    if (auto error = set_config_field(c, field, text))
+      throw UsageError("--" + field + ": " + *error);
+  return c;
+}
+
+// The resolved configuration goes to the batch as a config file; removed when done.
+struct TempConfigFile {
+  explicit TempConfigFile(const Config& c)
+      : path((std::filesystem::temp_directory_path() /
+              ("clogbox-reproduce-" + std::to_string(::getpid()) + ".json"))
+                 .string()) {
+    write_file_atomically(path, config_to_json(c));
+  }
+  ~TempConfigFile() {
+    std::error_code ec;
+    std::filesystem::remove(path, ec);
+  }
+  std::string path;
+};
+
+std::string ns_text(const std::vector<int>& ns) {
+  std::string s;
+  for (int n : ns) s += (s.empty() ? "" : ",") + std::to_string(n);
+  return s;
+}
+
+void reproduce_command(const ReproduceOptions& o) {
+  const Preset preset = load_preset(o.preset);
+  const Config config = resolve_over_preset(o, preset);
+  FigureSettings settings = preset.figures;
+  o.figures.apply(settings);
+  FigureSizes sizes;
+  o.figures.apply(sizes);
+  if (!o.quiet) {
+    std::fprintf(stderr, "clogbox reproduce: preset %s (%s)\n%s\n", preset.name.c_str(),
+                 preset.path.c_str(), preset.description.c_str());
+    const auto changed = config_differences(Config{}, config);
+    std::string list;
+    for (const auto& f : changed) {
+      if (f == "shape" || f == "aperture") continue;
+      list += (list.empty() ? "" : ", ") + f + " = " + get_config_field(config, f);
+    }
+    std::fprintf(stderr, "changed from the paper's defaults: %s\n",
+                 list.empty() ? "nothing" : list.c_str());
+  }
+
+  const TempConfigFile file(config);
+  std::vector<std::string> args = {
+      "--out",       o.out,
+      "--config",    file.path,
+      "--shapes",    o.shapes.empty() ? preset.shapes : o.shapes,
+      "--apertures", o.apertures.empty() ? preset.apertures : o.apertures,
+      "--runs",      std::to_string(o.runs > 0 ? o.runs : preset.runs),
+      "--threads",   std::to_string(o.threads),
+      "--shard",     o.shard,
+      "--N",         ns_text(settings.ns),
+      "--quiet"};  // the batch's bar is replaced by ReproduceProgress
+  if (o.resume) args.push_back("--resume");
+  run_batch_subcommand(args, {std::make_shared<ReproduceProgress>(o.quiet)});
+
+  // The figures and window counts come from the files alone, as `clogbox plot DIR` makes them.
+  write_file_atomically(o.out + "/reproduce.json", reproduce_info_json(preset, settings));
+  report_outputs(make_directory_outputs(o.out, settings, sizes), "reproduce");
+}
+
+}  // namespace
+
+void add_reproduce_command(CLI::App& app) {
+  auto o = std::make_shared<ReproduceOptions>();
+  CLI::App* sub = app.add_subcommand(
+      "reproduce",
+      "Reproduce the seed paper: a batch over a preset's sweep (assets/reproduce/NAME.json: "
+      "paper = the whole study, quick = a reduced one for a first look), then DIR/figure2.png, "
+      "DIR/figure3.png and DIR/figure1_montage.png beside the CSVs they are drawn from. Flags "
+      "override the preset; --resume and --shard work as for batch.");
+  sub->add_option("--preset", o->preset, "a preset name (paper, quick) or a preset file")
+      ->required()
+      ->type_name("NAME");
+  sub->add_option("--out", o->out, "output directory (created if needed)")
+      ->required()
+      ->type_name("DIR");
+  sub->add_option("--shapes", o->shapes, "override the preset's shapes")->type_name("LIST");
+  sub->add_option("--apertures", o->apertures,
+                  "override the preset's apertures (numbers or start:stop:step)")
+      ->type_name("LIST");
+  sub->add_option("--runs", o->runs, "override the preset's runs per shape and aperture")
+      ->check(CLI::Range(int64_t{1}, int64_t{100000000}));
+  sub->add_option("--threads", o->threads, "worker threads [default: all cores]")
+      ->check(CLI::Range(0, 4096));
+  sub->add_option("--shard", o->shard,
+                  "run only shard i of n (0-based); merge the shards with clogbox plot")
+      ->capture_default_str()
+      ->type_name("i/n");
+  sub->add_flag("--resume", o->resume, "finish a killed or stopped reproduce in --out");
+  sub->add_flag("--quiet", o->quiet, "no progress on stderr");
+  o->figures.add_to(*sub);
+  add_config_flags(*sub, o->config);
+  sub->callback([o] { reproduce_command(*o); });
+}
+
+}  // namespace clogbox::cli

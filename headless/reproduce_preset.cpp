@@ -1,0 +1,259 @@
+#include "reproduce_preset.h"
+
+#include <unistd.h>
+
+#include <algorithm>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "clogbox/batch.h"
+#include "clogbox/config_io.h"
+#include "cmd_snapshot.h"
+#include "commands.h"
+#include "figures_write.h"
+
+namespace clogbox::cli {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+namespace {
+
+std::string executable_dir() {
+  std::error_code ec;
+  const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
+  return ec ? std::string() : exe.parent_path().string();
+}
+
+std::string read_text(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw UsageError("--preset: cannot read " + path);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+std::vector<std::string> presets_in(const std::string& dir) {
+  std::vector<std::string> names;
+  std::error_code ec;
+  for (const auto& e : fs::directory_iterator(dir, ec))
+    if (e.path().extension() == ".json") names.push_back(e.path().stem().string());
+  std::sort(names.begin(), names.end());
+  return names;
+}
+
+FigureSettings figures_from(const json& j, const std::string& source) {
+  FigureSettings f;
+  if (!j.is_object()) throw UsageError(source + ": \"figures\" must be an object");
+  for (const auto& [key, v] : j.items()) {
+    if (key == "figure2_aperture")
+      f.figure2_aperture = v.get<double>();
+    else if (key == "montage_aperture")
+      f.montage_aperture = v.get<double>();
+    else if (key == "montage_shapes")
+      f.montage_shapes = v.get<std::string>();
+    else if (key == "ns")
+      f.ns = v.get<std::vector<int>>();
+    else if (key == "note")
+      f.note = v.get<std::string>();
+    else
+      throw UsageError(source + ": unknown key figures." + key +
+                       "; allowed: figure2_aperture, montage_aperture, montage_shapes, ns, note");
+  }
+  for (int n : f.ns)
+    if (n < 1) throw UsageError(source + ": figures.ns: " + std::to_string(n) + " is not >= 1");
+  return f;
+}
+
+json figures_to(const FigureSettings& f) {
+  return {{"figure2_aperture", f.figure2_aperture},
+          {"montage_aperture", f.montage_aperture},
+          {"montage_shapes", f.montage_shapes},
+          {"ns", f.ns},
+          {"note", f.note}};
+}
+
+}  // namespace
+
+std::vector<std::string> preset_directories() {
+  std::vector<std::string> candidates;
+  const std::string exe = executable_dir();
+  if (!exe.empty()) {
+    candidates.push_back(exe + "/../share/clogbox/reproduce");
+    candidates.push_back(exe + "/assets/reproduce");
+  }
+  candidates.push_back(std::string(CLOGBOX_SOURCE_DIR) + "/assets/reproduce");
+  std::vector<std::string> found;
+  for (const auto& c : candidates) {
+    std::error_code ec;
+    if (!fs::is_directory(c, ec)) continue;
+    const std::string canon = fs::weakly_canonical(c, ec).string();
+    if (std::find(found.begin(), found.end(), canon) == found.end()) found.push_back(canon);
+  }
+  return found;
+}
+
+Preset parse_preset(const std::string& text, const std::string& source) {
+  Preset p;
+  p.path = source;
+  try {
+    const json j = json::parse(text);
+    if (!j.is_object()) throw UsageError(source + ": a preset is a JSON object");
+    for (const auto& [key, v] : j.items()) {
+      if (key == "description") {
+        p.description = v.get<std::string>();
+      } else if (key == "sweep") {
+        for (const auto& [k, s] : v.items()) {
+          if (k == "shapes")
+            p.shapes = s.get<std::string>();
+          else if (k == "apertures")
+            p.apertures = s.get<std::string>();
+          else if (k == "runs")
+            p.runs = s.get<int64_t>();
+          else
+            throw UsageError(source + ": unknown key sweep." + k +
+                             "; allowed: shapes, apertures, runs");
+        }
+      } else if (key == "config") {
+        p.config_json = v.dump();
+      } else if (key == "figures") {
+        p.figures = figures_from(v, source);
+      } else {
+        throw UsageError(source + ": unknown key " + key +
+                         "; allowed: description, sweep, config, figures");
+      }
+    }
+  } catch (const json::exception& e) {
+    throw UsageError(source + ": " + e.what());
+  }
+  if (p.shapes.empty() || p.apertures.empty() || p.runs < 1)
+    throw UsageError(source + ": sweep needs shapes, apertures and runs >= 1");
+  // Malformed config overrides are reported now, naming the preset file.
+  try {
+    (void)config_from_json(p.config_json, source + " (config)");
+  } catch (const ConfigFileError& e) {
+    throw UsageError(e.what());
+  }
+  return p;
+}
+
+Preset load_preset(const std::string& name_or_path, const std::string& flag) {
+  std::error_code ec;
+  const bool is_path =
+      name_or_path.find('/') != std::string::npos || fs::path(name_or_path).extension() == ".json";
+  if (is_path) {
+    if (!fs::is_regular_file(name_or_path, ec))
+      throw UsageError(flag + ": no preset file " + name_or_path);
+    Preset p = parse_preset(read_text(name_or_path), name_or_path);
+    p.name = fs::path(name_or_path).stem().string();
+    return p;
+  }
+  const auto dirs = preset_directories();
+  std::string listing;
+  for (const auto& dir : dirs) {
+    const std::string file = dir + "/" + name_or_path + ".json";
+    if (fs::is_regular_file(file, ec)) {
+      Preset p = parse_preset(read_text(file), file);
+      p.name = name_or_path;
+      return p;
+    }
+    std::string names;
+    for (const auto& n : presets_in(dir)) names += (names.empty() ? "" : ", ") + n;
+    listing += "; in " + dir + ": " + (names.empty() ? "none" : names);
+  }
+  if (dirs.empty())
+    listing = "; no preset directory found (looked beside the executable and in " +
+              std::string(CLOGBOX_SOURCE_DIR) + "/assets/reproduce)";
+  throw UsageError(flag + ": no preset named '" + name_or_path + "'" + listing +
+                   " (or give the path of a preset file)");
+}
+
+Config preset_config(const Preset& preset) {
+  try {
+    return config_from_json(preset.config_json, preset.path + " (config)");
+  } catch (const ConfigFileError& e) {
+    throw UsageError(e.what());
+  }
+}
+
+std::string reproduce_info_json(const Preset& preset, const FigureSettings& figures) {
+  json j = {{"preset", preset.name},
+            {"preset_file", preset.path},
+            {"description", preset.description},
+            {"figures", figures_to(figures)}};
+  return j.dump(2) + "\n";
+}
+
+FigureSettings figure_settings_from_json(const std::string& text, const std::string& source) {
+  try {
+    const json j = json::parse(text);
+    if (!j.contains("figures")) return {};
+    return figures_from(j.at("figures"), source);
+  } catch (const json::exception& e) {
+    throw UsageError(source + ": " + e.what());
+  }
+}
+
+}  // namespace clogbox::cli
+
+namespace clogbox::cli {
+
+void FigureFlags::add_to(CLI::App& app) {
+  app.add_option("--figure2-aperture", figure2_aperture,
+                 "D of Figure 2, in d (the sweep's nearest D) [default: the preset's, 3.5]")
+      ->check(CLI::PositiveNumber);
+  app.add_option("--montage-aperture", montage_aperture,
+                 "D of the Figure 1 montage, in d (the sweep's nearest D) [default: the preset's]")
+      ->check(CLI::PositiveNumber);
+  app.add_option("--montage-shapes", montage_shapes,
+                 "the montage's shapes, left to right [default: triangle,square,pentagon]")
+      ->type_name("LIST");
+  app.add_option("--N", ns, "the N of Figure 3's panels and the J_N columns [default: 15,50]")
+      ->delimiter(',')
+      ->type_name("LIST");
+  app.add_option("--figure2-size", figure2_size, "Figure 2 in pixels [default: 1200x900]")
+      ->type_name("WxH");
+  app.add_option("--figure3-size", figure3_size, "Figure 3 in pixels [default: 2000x900]")
+      ->type_name("WxH");
+  app.add_option("--montage-size", montage_size,
+                 "the Figure 1 montage in pixels [default: 1800x800]")
+      ->type_name("WxH");
+  app.add_option("--supersample", supersample,
+                 "anti-aliasing: N x N samples per pixel [default: 3]")
+      ->check(CLI::Range(1, 4));
+}
+
+void FigureFlags::apply(FigureSizes& sizes) const {
+  const auto set = [](const std::string& text, const char* flag, int& w, int& h) {
+    if (text.empty()) return;
+    const ImageSize size = parse_image_size(text, flag);
+    w = size.width;
+    h = size.height;
+  };
+  set(figure2_size, "--figure2-size", sizes.figure2_width, sizes.figure2_height);
+  set(figure3_size, "--figure3-size", sizes.figure3_width, sizes.figure3_height);
+  set(montage_size, "--montage-size", sizes.montage_width, sizes.montage_height);
+  if (supersample > 0) sizes.supersample = supersample;
+}
+
+void FigureFlags::apply(FigureSettings& settings) const {
+  if (figure2_aperture > 0) settings.figure2_aperture = figure2_aperture;
+  if (montage_aperture > 0) settings.montage_aperture = montage_aperture;
+  if (!montage_shapes.empty()) {
+    try {
+      (void)parse_shape_list(montage_shapes);
+    } catch (const std::invalid_argument& e) {
+      throw UsageError(std::string("--montage-shapes: ") + e.what());
+    }
+    settings.montage_shapes = montage_shapes;
+  }
+  if (!ns.empty()) {
+    for (int n : ns)
+      if (n < 1) throw UsageError("--N: " + std::to_string(n) + "; allowed: integers >= 1");
+    settings.ns = ns;
+  }
+}
+
+}  // namespace clogbox::cli

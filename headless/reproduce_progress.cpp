@@ -1,0 +1,76 @@
+#include "reproduce_progress.h"
+
+#include <unistd.h>
+
+#include <filesystem>
+
+#include "batch_files.h"
+#include "clogbox/config_io.h"
+#include "clogbox/journal.h"
+
+namespace clogbox::cli {
+
+void ReproduceProgress::start(const BatchStartInfo& info) {
+  start_ = std::chrono::steady_clock::now();
+  for (const auto& unit : plan_work(info.sweep, info.shard))
+    for (double d : unit.apertures) ++points_[{unit.shape, d}].expected;
+  int64_t already = 0, total = 0;
+  if (info.resumed) {
+    const BatchPaths paths(info.out_dir);
+    std::error_code ec;
+    if (std::filesystem::exists(paths.journal, ec))
+      for (const auto& r : read_journal(paths.journal).records) {
+        Point& p = points_[{r.shape, r.aperture}];
+        ++p.done;
+        if (r.outcome == Outcome::kClogged) ++p.clogs;
+        if (r.outcome == Outcome::kClogged && r.s < 15) ++p.small15;
+      }
+  }
+  for (const auto& [key, p] : points_) {
+    already += p.done;
+    total += p.expected;
+    if (p.expected > 0 && p.done >= p.expected) ++points_done_;
+  }
+  if (!quiet_)
+    std::fprintf(out_, "clogbox reproduce: %zu points (shape, D), %lld runs, %lld already done\n",
+                 points_.size(), static_cast<long long>(total), static_cast<long long>(already));
+  overall_ = std::make_unique<Progress>(already, total, quiet_, out_);
+}
+
+void ReproduceProgress::point_line(const std::pair<Shape, double>& key, const Point& p) {
+  const double elapsed =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+  // On a terminal the bar is on the current line: clear it, print, and let the bar redraw.
+  const bool tty = ::isatty(::fileno(out_)) == 1;
+  std::fprintf(out_, "%spoint %lld/%zu done: %s D=%s, %lld runs, %lld clogs, J_15 = %.2f (%s)\n",
+               tty ? "\r\033[K" : "", static_cast<long long>(points_done_), points_.size(),
+               shape_name(key.first).c_str(), format_double(key.second).c_str(),
+               static_cast<long long>(p.done), static_cast<long long>(p.clogs),
+               p.done > 0 ? static_cast<double>(p.small15) / static_cast<double>(p.done) : 0.0,
+               Progress::format_duration(elapsed).c_str());
+  std::fflush(out_);
+}
+
+void ReproduceProgress::on_run(const FinishedRun& run) {
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    const std::pair<Shape, double> key{run.key.shape, run.key.aperture};
+    Point& p = points_[key];
+    ++p.done;
+    if (run.result.outcome == Outcome::kClogged) {
+      ++p.clogs;
+      if (run.result.size < 15) ++p.small15;
+    }
+    if (p.done == p.expected) {
+      ++points_done_;
+      if (!quiet_) point_line(key, p);
+    }
+  }
+  overall_->tick();
+}
+
+void ReproduceProgress::finish() {
+  if (overall_) overall_->finish();
+}
+
+}  // namespace clogbox::cli

@@ -1,0 +1,39 @@
+// Progress of a whole reproduce sweep on stderr: the overall bar with rate and ETA (progress.h)
+// and a line for every (shape, D) point as it completes, with its own J_N so far and how long the
+// point took. Plugged into the batch as a BatchPlugin, so it sees every finished run.
+#pragma once
+
+#include <chrono>
+#include <cstdio>
+#include <map>
+#include <memory>
+#include <mutex>
+
+#include "batch_plugin.h"
+#include "progress.h"
+
+namespace clogbox::cli {
+
+class ReproduceProgress : public BatchPlugin {
+ public:
+  explicit ReproduceProgress(bool quiet, std::FILE* out = stderr) : quiet_(quiet), out_(out) {}
+  void add_flags(CLI::App& /*batch*/) override {}
+  void start(const BatchStartInfo& info) override;
+  void on_run(const FinishedRun& run) override;
+  void finish() override;
+
+ private:
+  struct Point {
+    int64_t expected = 0, done = 0, clogs = 0, small15 = 0;
+  };
+  void point_line(const std::pair<Shape, double>& key, const Point& p);
+  bool quiet_;
+  std::FILE* out_;
+  std::mutex mutex_;
+  std::map<std::pair<Shape, double>, Point> points_;
+  int64_t points_done_ = 0;
+  std::unique_ptr<Progress> overall_;
+  std::chrono::steady_clock::time_point start_;
+};
+
+}  // namespace clogbox::cli
