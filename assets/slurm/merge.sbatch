@@ -1,0 +1,15 @@
+#!/bin/bash
+# Merges the shards written by paper_sweep.sbatch into one batch directory ($OUT/merged):
+# runs.csv sorted by (shape, D, run), summary.csv, distribution.csv, metadata.json, batch.json.
+# `clogbox stats` refuses shards of different configurations and reports missing runs.
+#SBATCH --job-name=clogbox-merge
+#SBATCH --cpus-per-task=1
+#SBATCH --time=00:30:00
+#SBATCH --output=clogbox-merge-%j.log
+
+set -euo pipefail
+CLOGBOX=${CLOGBOX:-clogbox}
+OUT=${OUT:-$PWD/paper-sweep}
+
+rm -rf "$OUT/merged"
+"$CLOGBOX" stats "$OUT"/shard-* --N 15,50 --out "$OUT/merged"

@@ -1,0 +1,37 @@
+#!/bin/bash
+# The paper's sweep as a Slurm job array: each array task is one shard of the same batch, with its
+# own output directory, resumable (a requeued or re-submitted task finishes its shard without
+# losing or repeating a run). Merge the shards afterwards with merge.sbatch.
+#
+#   sbatch --array=0-15 assets/slurm/paper_sweep.sbatch
+#   sbatch --dependency=afterok:<jobid> assets/slurm/merge.sbatch
+#
+# Every shard must be started with the same flags; change the sweep here, not per task.
+#SBATCH --job-name=clogbox
+#SBATCH --cpus-per-task=8
+#SBATCH --time=24:00:00
+#SBATCH --requeue
+#SBATCH --signal=B:TERM@120
+#SBATCH --output=clogbox-%A_%a.log
+
+set -euo pipefail
+
+CLOGBOX=${CLOGBOX:-clogbox}
+OUT=${OUT:-$PWD/paper-sweep}
+PRESET=${PRESET:-$(dirname "$0")/../presets/paper.json}
+SHAPES=${SHAPES:-disk,triangle,square,pentagon,hexagon,heptagon}
+APERTURES=${APERTURES:-2.5:6:0.5}
+RUNS=${RUNS:-1500}
+SEED=${SEED:-1}
+
+# Slurm's array ids are 0-based like --shard; the count is the size of the array.
+: "${SLURM_ARRAY_TASK_ID:?submit with sbatch --array=0-(n-1)}"
+SHARD="${SLURM_ARRAY_TASK_ID}/${SLURM_ARRAY_TASK_COUNT}"
+
+mkdir -p "$OUT"
+# --resume starts the shard if its directory is new and finishes it otherwise. SIGTERM (sent by
+# --signal before the time limit) stops it after the runs in flight; the requeued task resumes.
+# exec, so the batch itself receives the signal.
+exec "$CLOGBOX" batch --config "$PRESET" --shapes "$SHAPES" --apertures "$APERTURES" \
+  --runs "$RUNS" --seed "$SEED" --threads "${SLURM_CPUS_PER_TASK:-1}" \
+  --shard "$SHARD" --out "$OUT/shard-${SLURM_ARRAY_TASK_ID}" --resume
