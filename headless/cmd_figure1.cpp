@@ -72,9 +72,9 @@ void figure1_command(const Figure1Options& o) {
   for (size_t i = 0; i < shapes.size(); ++i) {
     FoundClog found = jobs[i].get();
     if (found.run < 0) {
-      throw std::runtime_error("no clog of " + plural(shapes[i]) + " at D = " +
-                               std::to_string(base.aperture) + " in " + std::to_string(o.tries) +
-                               " runs; try a smaller --aperture or more --tries");
+      throw std::runtime_error(
+          "no clog of " + plural(shapes[i]) + " at D = " + std::to_string(base.aperture) + " in " +
+          std::to_string(o.tries) + " runs; try a smaller --aperture or more --tries");
     }
     std::printf("(%c) %s: run %lld, s = %d, arch of %zu grains\n", static_cast<char>('a' + i),
                 plural(shapes[i]).c_str(), static_cast<long long>(found.run), found.frame.passed,
@@ -104,7 +104,9 @@ void add_figure1_command(CLI::App& app) {
   sub->add_option("--shapes", o->shapes, "the panels' shapes, left to right")
       ->type_name("LIST")
       ->capture_default_str();
-  sub->add_option("--size", o->size, "picture size in pixels")->type_name("WxH")->capture_default_str();
+  sub->add_option("--size", o->size, "picture size in pixels")
+      ->type_name("WxH")
+      ->capture_default_str();
   sub->add_option("--color", o->color, "grain colours: plain, speed or contacts")
       ->check(CLI::IsMember({"plain", "speed", "contacts"}))
       ->capture_default_str();

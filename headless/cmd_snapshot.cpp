@@ -33,8 +33,8 @@ ImageSize parse_image_size(std::string_view text, const std::string& flag) {
     const int w = std::stoi(m[1].str()), h = std::stoi(m[2].str());
     if (w >= 16 && h >= 16 && w <= 16384 && h <= 16384) return {w, h};
   }
-  throw UsageError(flag + ": expected WxH in pixels, each from 16 to 16384 (e.g. 1600x1200), got '" +
-                   s + "'");
+  throw UsageError(
+      flag + ": expected WxH in pixels, each from 16 to 16384 (e.g. 1600x1200), got '" + s + "'");
 }
 
 void check_output_path(const std::string& path, const std::string& flag) {
@@ -154,9 +154,10 @@ void snapshot_command(const SnapshotOptions& o) {
 class SnapshotBatchPlugin final : public BatchPlugin {
  public:
   void add_flags(CLI::App& batch) override {
-    batch.add_option("--snapshots", k_,
-                     "write PNGs of the first K clogs of every (shape, D) into DIR, named "
-                     "snapshot_<shape>_D<D>_run<R>.png")
+    batch
+        .add_option("--snapshots", k_,
+                    "write PNGs of the first K clogs of every (shape, D) into DIR, named "
+                    "snapshot_<shape>_D<D>_run<R>.png")
         ->type_name("K")
         ->check(CLI::NonNegativeNumber);
     add_look_flags(batch, look_, "snapshot-");

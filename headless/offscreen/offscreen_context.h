@@ -19,7 +19,7 @@ class OffscreenContext {
   virtual ~OffscreenContext() = default;
   // Makes this context current on the calling thread (one thread at a time).
   virtual void make_current() = 0;
-  virtual int width() const = 0;   // of the drawable, in pixels
+  virtual int width() const = 0;  // of the drawable, in pixels
   virtual int height() const = 0;
   virtual std::string description() const = 0;  // backend and GL renderer, for error messages
 };

@@ -9,19 +9,38 @@
 
 namespace clogbox::offscreen {
 
+namespace {
+
+// This thread's context and the renderer whose textures live in it. The renderer is destroyed
+// first (members in reverse order), while the context still exists.
+struct ThreadRenderer {
+  std::unique_ptr<OffscreenContext> context;
+  render::GlRenderer renderer;
+  ~ThreadRenderer() {
+    if (context) {
+      context->make_current();
+      renderer.release();
+    }
+  }
+};
+
+ThreadRenderer& thread_renderer() {
+  thread_local ThreadRenderer tr;
+  if (!tr.context) tr.context = create_offscreen_context(kBufferWidth, kBufferHeight);
+  tr.context->make_current();
+  return tr;
+}
+
+}  // namespace
+
 render::Image render_offscreen(const render::DrawList& list, int width, int height,
                                int supersample) {
-  const int ss = std::max(1, supersample);
-  auto context = create_offscreen_context(std::clamp(width * ss, 1, kMaxBufferSide),
-                                          std::clamp(height * ss, 1, kMaxBufferSide));
-  render::GlRenderer renderer;
+  ThreadRenderer& tr = thread_renderer();
   render::RenderOptions options;
-  options.supersample = ss;
-  options.drawable_width = context->width();
-  options.drawable_height = context->height();
-  render::Image image = render::render_to_image(list, width, height, renderer, options);
-  renderer.release();  // while the context is still current
-  return image;
+  options.supersample = std::clamp(supersample, 1, 6);
+  options.drawable_width = tr.context->width();
+  options.drawable_height = tr.context->height();
+  return render::render_to_image(list, width, height, tr.renderer, options);
 }
 
 render::Image render_frame_offscreen(const Frame& frame, render::View view,

@@ -1,6 +1,7 @@
 // Pictures without a display: a temporary off-screen context, the shared GL path of
-// clogbox/render/render.h, and the context gone again. Safe to call from several threads at once
-// (each call has its own context).
+// clogbox/render/render.h. Each thread keeps one context (and its compiled shaders and font
+// textures) for all its pictures, so several threads may render at once and a batch does not pay
+// llvmpipe's start-up for every snapshot.
 #pragma once
 
 #include "clogbox/frame.h"
@@ -11,8 +12,10 @@
 
 namespace clogbox::offscreen {
 
-// Largest off-screen buffer side: bigger pictures are drawn in tiles (bounded memory).
-inline constexpr int kMaxBufferSide = 4096;
+// The off-screen buffer: pictures bigger than this are drawn in tiles (bounded memory). 2400 x
+// 1800 is the default 1600 x 1200 snapshot at 3x supersampling in exactly 2 x 2 tiles, and a
+// multiple of 2 and 3 on both sides so tiles are whole output pixels.
+inline constexpr int kBufferWidth = 2400, kBufferHeight = 1800;
 
 render::Image render_offscreen(const render::DrawList& list, int width, int height,
                                int supersample = 3);

@@ -2,8 +2,8 @@
 // display, so it runs in CI with DISPLAY unset.
 #include <GL/osmesa.h>
 
+#include <memory>
 #include <string>
-#include <vector>
 
 #include "offscreen/offscreen_context.h"
 
@@ -18,20 +18,27 @@ class OsmesaContext final : public OffscreenContext {
                            "x" + std::to_string(height));
     // Compatibility profile: the renderer uses OpenGL 1.1 fixed-function calls. No depth or
     // stencil buffer: a 2D scene drawn in order needs neither.
-    const int attribs[] = {OSMESA_FORMAT,       OSMESA_RGBA, OSMESA_DEPTH_BITS,
-                           0,                   OSMESA_STENCIL_BITS,
-                           0,                   OSMESA_ACCUM_BITS,
-                           0,                   OSMESA_PROFILE,
-                           OSMESA_COMPAT_PROFILE, 0};
+    const int attribs[] = {OSMESA_FORMAT,
+                           OSMESA_RGBA,
+                           OSMESA_DEPTH_BITS,
+                           0,
+                           OSMESA_STENCIL_BITS,
+                           0,
+                           OSMESA_ACCUM_BITS,
+                           0,
+                           OSMESA_PROFILE,
+                           OSMESA_COMPAT_PROFILE,
+                           0};
     ctx_ = OSMesaCreateContextAttribs(attribs, nullptr);
     if (!ctx_) throw OffscreenError("OSMesaCreateContextAttribs failed (Mesa's libOSMesa)");
-    buffer_.resize(static_cast<size_t>(width) * static_cast<size_t>(height) * 4);
+    // Not zeroed: GL clears what it draws into, and zeroing 17 MB costs page faults for nothing.
+    buffer_.reset(new unsigned char[static_cast<size_t>(width) * static_cast<size_t>(height) * 4]);
     make_current();
   }
   ~OsmesaContext() override { OSMesaDestroyContext(ctx_); }
 
   void make_current() override {
-    if (!OSMesaMakeCurrent(ctx_, buffer_.data(), GL_UNSIGNED_BYTE, width_, height_))
+    if (!OSMesaMakeCurrent(ctx_, buffer_.get(), GL_UNSIGNED_BYTE, width_, height_))
       throw OffscreenError("OSMesaMakeCurrent failed for a " + std::to_string(width_) + "x" +
                            std::to_string(height_) + " buffer");
   }
@@ -45,7 +52,7 @@ class OsmesaContext final : public OffscreenContext {
  private:
   int width_, height_;
   OSMesaContext ctx_ = nullptr;
-  std::vector<unsigned char> buffer_;
+  std::unique_ptr<unsigned char[]> buffer_;
 };
 
 }  // namespace

@@ -18,8 +18,8 @@ inline Frame empty_silo(double width = 12, double height = 30, double aperture =
   f.aperture = aperture;
   f.aperture_open = true;
   const double l = (width - aperture) / 2, r = (width + aperture) / 2;
-  f.walls = {{{0, 0}, {0, height}}, {{width, 0}, {width, height}}, {{0, 0}, {l, 0}},
-             {{r, 0}, {width, 0}}};
+  f.walls = {
+      {{0, 0}, {0, height}}, {{width, 0}, {width, height}}, {{0, 0}, {l, 0}}, {{r, 0}, {width, 0}}};
   f.phase = Phase::kDischarged;
   return f;
 }

@@ -1,8 +1,7 @@
 // Cameras: the world <-> pixel mapping, the two framings of a snapshot, zoom and pan.
-#include "clogbox/render/camera.h"
-
 #include <gtest/gtest.h>
 
+#include "clogbox/render/camera.h"
 #include "frames.h"
 
 namespace clogbox::render {

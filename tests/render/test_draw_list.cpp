@@ -1,10 +1,10 @@
 // DrawList: every primitive becomes triangles covering exactly the intended area; clip
 // rectangles split batches; text is kept aside for the backend.
-#include "clogbox/render/draw_list.h"
-
 #include <gtest/gtest.h>
 
 #include <cmath>
+
+#include "clogbox/render/draw_list.h"
 
 namespace clogbox::render {
 namespace {

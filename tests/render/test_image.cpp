@@ -1,10 +1,11 @@
-// Images: the supersampling filter and PNG files (atomic writes, clear errors, nothing left behind).
-#include "clogbox/render/image.h"
-
+// Images: the supersampling filter and PNG files (atomic writes, clear errors, nothing left
+// behind).
 #include <gtest/gtest.h>
 #include <unistd.h>
 
 #include <filesystem>
+
+#include "clogbox/render/image.h"
 
 namespace clogbox::render {
 namespace {

@@ -1,8 +1,7 @@
 // Figure 1's layout: equal panels, background gaps between them, one label each.
-#include "clogbox/render/panels.h"
-
 #include <gtest/gtest.h>
 
+#include "clogbox/render/panels.h"
 #include "frames.h"
 
 namespace clogbox::render {
@@ -25,7 +24,8 @@ TEST(Panels, ViewportsAreEqualAndSeparated) {
 
 TEST(Panels, OneSceneAndOneLabelPerPanel) {
   std::vector<Panel> panels;
-  for (int i = 0; i < 3; ++i) panels.push_back({test::clogged_silo(), panel_letter(i) + " squares"});
+  for (int i = 0; i < 3; ++i)
+    panels.push_back({test::clogged_silo(), panel_letter(i) + " squares"});
   Style style;
   const DrawList list = build_panels(panels, 1200, 500, style);
   int labels = 0;

@@ -1,10 +1,9 @@
 // The scene as a draw list: what is drawn, where, in which colour, without any GL.
-#include "clogbox/render/scene.h"
-
 #include <gtest/gtest.h>
 
 #include <algorithm>
 
+#include "clogbox/render/scene.h"
 #include "frames.h"
 
 namespace clogbox::render {

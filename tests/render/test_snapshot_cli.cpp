@@ -11,8 +11,8 @@
 #include <iterator>
 #include <set>
 #include <sstream>
-#include <vector>
 #include <string>
+#include <vector>
 
 #include "clogbox/render/camera.h"
 #include "clogbox/render/image.h"
@@ -51,7 +51,8 @@ std::string bytes(const std::string& path) {
 class SnapshotCli : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
-    dir_ = new fs::path(fs::temp_directory_path() / ("clogbox_snapshot_test_" + std::to_string(getpid())));
+    dir_ = new fs::path(fs::temp_directory_path() /
+                        ("clogbox_snapshot_test_" + std::to_string(getpid())));
     fs::create_directories(*dir_);
   }
   static void TearDownTestSuite() {
@@ -84,8 +85,8 @@ Camera aperture_view_camera(double aperture) {
 
 TEST_F(SnapshotCli, ClogSnapshotShowsPileWallsGapAndArch) {
   const std::string png = path("clog.png");
-  const CliRun r = run_clogbox(std::string("snapshot ") + kClog + " " + kSmall +
-                            " --size 400x400 --png " + png);
+  const CliRun r =
+      run_clogbox(std::string("snapshot ") + kClog + " " + kSmall + " --size 400x400 --png " + png);
   ASSERT_EQ(r.code, 0) << r.output;
   ASSERT_NE(r.output.find("clogged"), std::string::npos) << r.output;
   const Image img = read_png(png);
@@ -121,7 +122,8 @@ TEST_F(SnapshotCli, ClogSnapshotShowsPileWallsGapAndArch) {
 
 TEST_F(SnapshotCli, SameStateRenderedTwiceGivesIdenticalPixels) {
   const std::string a = path("same_a.png"), b = path("same_b.png");
-  const std::string args = std::string("snapshot ") + kClog + " " + kSmall + " --size 320x240 --color speed --png ";
+  const std::string args =
+      std::string("snapshot ") + kClog + " " + kSmall + " --size 320x240 --color speed --png ";
   ASSERT_EQ(run_clogbox(args + a).code, 0);
   ASSERT_EQ(run_clogbox(args + b).code, 0);
   EXPECT_EQ(read_png(a).rgba, read_png(b).rgba);
@@ -131,7 +133,7 @@ TEST_F(SnapshotCli, SameStateRenderedTwiceGivesIdenticalPixels) {
 TEST_F(SnapshotCli, DischargedSnapshotHasNoArch) {
   const std::string png = path("discharged.png");
   const CliRun r = run_clogbox(std::string("snapshot ") + kDischarge + " " + kSmall +
-                            " --size 400x400 --png " + png);
+                               " --size 400x400 --png " + png);
   ASSERT_EQ(r.code, 0) << r.output;
   ASSERT_NE(r.output.find("discharged"), std::string::npos) << r.output;
   const Image img = read_png(png);
@@ -140,15 +142,16 @@ TEST_F(SnapshotCli, DischargedSnapshotHasNoArch) {
   // Over the open aperture nothing is left: background from the base up.
   const Camera cam = aperture_view_camera(9);
   const Point lo = cam.to_pixels(4.5, 0.5), hi = cam.to_pixels(7.5, 5);
-  EXPECT_GT(test::fraction_color(img, static_cast<int>(lo.x), static_cast<int>(hi.y),
-                                 static_cast<int>(hi.x), static_cast<int>(lo.y), style.background, 4),
-            0.99);
+  EXPECT_GT(
+      test::fraction_color(img, static_cast<int>(lo.x), static_cast<int>(hi.y),
+                           static_cast<int>(hi.x), static_cast<int>(lo.y), style.background, 4),
+      0.99);
 }
 
 TEST_F(SnapshotCli, WholeSiloIsMostlyBackgroundAwayFromIt) {
   const std::string png = path("silo.png");
   const CliRun r = run_clogbox(std::string("snapshot ") + kClog + " " + kSmall +
-                            " --view silo --size 300x600 --png " + png);
+                               " --view silo --size 300x600 --png " + png);
   ASSERT_EQ(r.code, 0) << r.output;
   const Image img = read_png(png);
   ASSERT_EQ(img.width, 300);
@@ -170,7 +173,8 @@ int panel_count(const Image& img, Color background) {
   bool inside = false;
   for (int x = 0; x < img.width; ++x) {
     bool blank = true;
-    for (int y = 0; y < img.height && blank; ++y) blank = near_color(img.pixel(x, y), background, 3);
+    for (int y = 0; y < img.height && blank; ++y)
+      blank = near_color(img.pixel(x, y), background, 3);
     if (!blank && !inside) ++runs;
     inside = !blank;
   }
@@ -180,7 +184,7 @@ int panel_count(const Image& img, Color background) {
 TEST_F(SnapshotCli, Figure1HasThreeLabelledPanels) {
   const std::string png = path("fig1.png");
   const CliRun r = run_clogbox(std::string("figure1 --aperture 3 --seed 5 ") + kSmall +
-                            " --size 900x400 --out " + png);
+                               " --size 900x400 --out " + png);
   ASSERT_EQ(r.code, 0) << r.output;
   for (const char* label : {"(a) triangles", "(b) squares", "(c) pentagons"})
     EXPECT_NE(r.output.find(label), std::string::npos) << r.output;
@@ -199,9 +203,9 @@ TEST_F(SnapshotCli, Figure1HasThreeLabelledPanels) {
 
 TEST_F(SnapshotCli, BatchWritesTheFirstKClogsBesideTheJournal) {
   const fs::path out = *dir_ / "batch";
-  const CliRun r = run_clogbox(std::string("batch --shapes triangle --apertures 3 --runs 4 --seed 5 ") +
-                               kSmall + " --threads 2 --quiet --snapshots 2 --snapshot-size 160x120 --out " +
-                               out.string());
+  const CliRun r = run_clogbox(
+      std::string("batch --shapes triangle --apertures 3 --runs 4 --seed 5 ") + kSmall +
+      " --threads 2 --quiet --snapshots 2 --snapshot-size 160x120 --out " + out.string());
   ASSERT_EQ(r.code, 0) << r.output;
   // The clogs of the journal, by run index: columns shape, aperture, run, seed, outcome.
   std::ifstream journal(out / "runs.csv");
@@ -233,7 +237,8 @@ TEST_F(SnapshotCli, BatchWritesTheFirstKClogsBesideTheJournal) {
 TEST_F(SnapshotCli, BadSizeIsAUsageErrorAndWritesNothing) {
   const std::string png = path("bad_size.png");
   for (const char* size : {"10x10", "1600", "axb", "0x100", "20000x100"}) {
-    const CliRun r = run_clogbox(std::string("snapshot ") + kSmall + " --size " + size + " --png " + png);
+    const CliRun r =
+        run_clogbox(std::string("snapshot ") + kSmall + " --size " + size + " --png " + png);
     EXPECT_EQ(r.code, 2) << size << ": " << r.output;
     EXPECT_NE(r.output.find("--size"), std::string::npos) << r.output;
     EXPECT_FALSE(fs::exists(png));

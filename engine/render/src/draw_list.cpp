@@ -68,15 +68,31 @@ void DrawList::fill_convex(const std::vector<Point>& pts, Color c) {
   }
 }
 
-void DrawList::fill_circle(Point centre, float radius, Color c, int segments) {
-  if (radius <= 0) return;
+std::vector<Point> DrawList::circle_points(Point centre, float radius, int segments) {
   if (segments < 3) segments = 3;
   std::vector<Point> pts(static_cast<size_t>(segments));
   for (int i = 0; i < segments; ++i) {
     const float a = 2.0f * kPi * static_cast<float>(i) / static_cast<float>(segments);
-    pts[static_cast<size_t>(i)] = {centre.x + radius * std::cos(a), centre.y + radius * std::sin(a)};
+    pts[static_cast<size_t>(i)] = {centre.x + radius * std::cos(a),
+                                   centre.y + radius * std::sin(a)};
   }
-  fill_convex(pts, c);
+  return pts;
+}
+
+void DrawList::fill_circle(Point centre, float radius, Color c, int segments) {
+  if (radius <= 0) return;
+  fill_convex(circle_points(centre, radius, segments), c);
+}
+
+void DrawList::fill_ring(const std::vector<Point>& outer, const std::vector<Point>& inner,
+                         Color c) {
+  const size_t n = outer.size();
+  if (n < 3 || inner.size() != n) return;
+  auto& tris = current().triangles;
+  for (size_t i = 0; i < n; ++i) {
+    const size_t j = (i + 1) % n;
+    push_quad(tris, outer[i], outer[j], inner[j], inner[i], c);
+  }
 }
 
 void DrawList::stroke_closed(const std::vector<Point>& pts, float width, Color c) {
@@ -148,7 +164,8 @@ void DrawList::stroke_polyline(const std::vector<Point>& pts, float width, Color
     in_l[i] = out_l[i] = l;
     in_r[i] = out_r[i] = r;
   }
-  for (size_t i = 0; i + 1 < n; ++i) push_quad(tris, out_l[i], in_l[i + 1], in_r[i + 1], out_r[i], c);
+  for (size_t i = 0; i + 1 < n; ++i)
+    push_quad(tris, out_l[i], in_l[i + 1], in_r[i + 1], out_r[i], c);
 }
 
 void DrawList::line(Point a, Point b, float width, Color c) {

@@ -21,10 +21,9 @@ constexpr const char* kDefaultFont = "/usr/share/fonts/truetype/dejavu/DejaVuSan
 struct Range {
   uint32_t first, last;
 };
-constexpr Range kRanges[] = {{0x20, 0x7E},     {0xA0, 0xFF},     {0x391, 0x3C9},
-                             {0x2070, 0x209C}, {0x2212, 0x2212}, {0x2248, 0x2248},
-                             {0x2264, 0x2265}, {0x2013, 0x2014}, {0x2022, 0x2022},
-                             {0xFFFD, 0xFFFD}};
+constexpr Range kRanges[] = {{0x20, 0x7E},     {0xA0, 0xFF},     {0x391, 0x3C9},   {0x2070, 0x209C},
+                             {0x2212, 0x2212}, {0x2248, 0x2248}, {0x2264, 0x2265}, {0x2013, 0x2014},
+                             {0x2022, 0x2022}, {0xFFFD, 0xFFFD}};
 
 }  // namespace
 
@@ -63,7 +62,6 @@ std::vector<uint32_t> decode_utf8(std::string_view s) {
 
 const Glyph* GlyphAtlas::find(uint32_t codepoint) const {
   auto it = glyphs.find(codepoint);
-  if (it == glyphs.end()) it = glyphs.find('?');
   return it == glyphs.end() ? nullptr : &it->second;
 }
 
@@ -101,27 +99,30 @@ float Font::width(std::string_view text, float size_px) const {
   return w;
 }
 
-const GlyphAtlas& Font::atlas(int size_px) {
+const GlyphAtlas& Font::atlas(int size_px, int page) {
   std::lock_guard<std::mutex> lock(mutex_);
   if (size_px < 1) size_px = 1;
-  auto& slot = atlases_[size_px];
+  auto& slot = atlases_[{size_px, page}];
   if (slot) return *slot;
 
   std::vector<int> codepoints;
   for (const Range& r : kRanges)
     for (uint32_t cp = r.first; cp <= r.last; ++cp)
-      if (stbtt_FindGlyphIndex(&impl_->info, static_cast<int>(cp)) != 0 || cp == '?')
+      if (page_of(cp) == page && (stbtt_FindGlyphIndex(&impl_->info, static_cast<int>(cp)) != 0))
         codepoints.push_back(static_cast<int>(cp));
 
   auto atlas = std::make_unique<GlyphAtlas>();
   atlas->size_px = size_px;
   std::vector<stbtt_packedchar> packed(codepoints.size());
-  // Grow a square power-of-two atlas until every glyph fits (power of two: any GL 1.1 accepts it).
-  for (int side = 128; side <= 8192; side *= 2) {
-    atlas->width = atlas->height = side;
-    atlas->coverage.assign(static_cast<size_t>(side) * static_cast<size_t>(side), 0);
+  // Grow a power-of-two atlas (any GL 1.1 accepts it), doubling width and height in turn, until
+  // every glyph fits: the smallest texture is the quickest to upload.
+  for (int step = 0; step < 14; ++step) {
+    const int w = 128 << ((step + 1) / 2), h = 128 << (step / 2);
+    atlas->width = w;
+    atlas->height = h;
+    atlas->coverage.assign(static_cast<size_t>(w) * static_cast<size_t>(h), 0);
     stbtt_pack_context pc;
-    if (!stbtt_PackBegin(&pc, atlas->coverage.data(), side, side, 0, 1, nullptr)) continue;
+    if (!stbtt_PackBegin(&pc, atlas->coverage.data(), w, h, 0, 1, nullptr)) continue;
     stbtt_pack_range range{};
     range.font_size = static_cast<float>(size_px);
     range.array_of_unicode_codepoints = codepoints.data();
@@ -130,7 +131,8 @@ const GlyphAtlas& Font::atlas(int size_px) {
     const int ok = stbtt_PackFontRanges(&pc, impl_->data.data(), 0, &range, 1);
     stbtt_PackEnd(&pc);
     if (ok) break;
-    if (side == 8192) throw std::runtime_error("font atlas too large for size " + std::to_string(size_px));
+    if (step == 13)
+      throw std::runtime_error("font atlas too large for size " + std::to_string(size_px));
   }
   for (size_t i = 0; i < codepoints.size(); ++i) {
     const stbtt_packedchar& p = packed[i];
@@ -141,6 +143,8 @@ const GlyphAtlas& Font::atlas(int size_px) {
   return *slot;
 }
 
-float text_width(const std::string& text, float size_px) { return Font::shared().width(text, size_px); }
+float text_width(const std::string& text, float size_px) {
+  return Font::shared().width(text, size_px);
+}
 
 }  // namespace clogbox::render

@@ -24,9 +24,9 @@ struct Glyph {
 struct GlyphAtlas {
   int size_px = 0;
   int width = 0, height = 0;
-  std::vector<uint8_t> coverage;    // width * height, row 0 at the top
-  std::map<uint32_t, Glyph> glyphs;  // by Unicode code point
-  const Glyph* find(uint32_t codepoint) const;  // falls back to '?'
+  std::vector<uint8_t> coverage;                // width * height, row 0 at the top
+  std::map<uint32_t, Glyph> glyphs;             // by Unicode code point
+  const Glyph* find(uint32_t codepoint) const;  // nullptr when not on this page
 };
 
 class Font {
@@ -39,14 +39,17 @@ class Font {
 
   // Horizontal advance of `text` (UTF-8) at `size_px` (ascender-to-descender height).
   float width(std::string_view text, float size_px) const;
-  // The atlas for one integer pixel size, built on first use and kept.
-  const GlyphAtlas& atlas(int size_px);
+  // Glyphs come in two pages: 0 holds printable ASCII (nearly all text, so its atlas is small
+  // and quick to upload), 1 the rest of the supported ranges. page_of() says which.
+  static int page_of(uint32_t codepoint) { return codepoint >= 0x20 && codepoint <= 0x7E ? 0 : 1; }
+  // The atlas of one page at one integer pixel size, built on first use and kept.
+  const GlyphAtlas& atlas(int size_px, int page = 0);
 
  private:
   struct Impl;
   std::unique_ptr<Impl> impl_;
   std::mutex mutex_;
-  std::map<int, std::unique_ptr<GlyphAtlas>> atlases_;
+  std::map<std::pair<int, int>, std::unique_ptr<GlyphAtlas>> atlases_;  // (size, page)
 };
 
 // The font file used: $CLOGBOX_FONT if set, else DejaVuSans.ttf from fonts-dejavu-core.

@@ -13,7 +13,8 @@
 namespace clogbox::render {
 namespace {
 
-// Saves every piece of state the backend touches, so the viewer's own drawing (ImGui) is unaffected.
+// Saves every piece of state the backend touches, so the viewer's own drawing (ImGui) is
+// unaffected.
 class SavedState {
  public:
   SavedState() {
@@ -58,9 +59,9 @@ void GlRenderer::release() {
   textures_.clear();
 }
 
-unsigned GlRenderer::texture_for(int size_px) {
-  if (auto it = textures_.find(size_px); it != textures_.end()) return it->second;
-  const GlyphAtlas& atlas = Font::shared().atlas(size_px);
+unsigned GlRenderer::texture_for(int size_px, int page) {
+  if (auto it = textures_.find({size_px, page}); it != textures_.end()) return it->second;
+  const GlyphAtlas& atlas = Font::shared().atlas(size_px, page);
   GLuint tex = 0;
   glGenTextures(1, &tex);
   glBindTexture(GL_TEXTURE_2D, tex);
@@ -71,12 +72,13 @@ unsigned GlRenderer::texture_for(int size_px) {
   glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP);
   glTexImage2D(GL_TEXTURE_2D, 0, GL_ALPHA, atlas.width, atlas.height, 0, GL_ALPHA, GL_UNSIGNED_BYTE,
                atlas.coverage.data());
-  textures_[size_px] = tex;
+  textures_[{size_px, page}] = tex;
   return tex;
 }
 
 void GlRenderer::draw(const DrawList& list, const GlTarget& target) {
-  if (target.framebuffer_width <= 0 || target.framebuffer_height <= 0 || !(target.scale > 0)) return;
+  if (target.framebuffer_width <= 0 || target.framebuffer_height <= 0 || !(target.scale > 0))
+    return;
   SavedState saved;
   const int fbw = target.framebuffer_width, fbh = target.framebuffer_height;
   glViewport(0, 0, fbw, fbh);
@@ -116,14 +118,32 @@ void GlRenderer::draw(const DrawList& list, const GlTarget& target) {
       const long y1 = std::lround((batch.clip_max.y - target.origin.y) * target.scale);
       glEnable(GL_SCISSOR_TEST);
       glScissor(static_cast<GLint>(x0), static_cast<GLint>(fbh - y1),
-                static_cast<GLsizei>(std::max(0L, x1 - x0)), static_cast<GLsizei>(std::max(0L, y1 - y0)));
+                static_cast<GLsizei>(std::max(0L, x1 - x0)),
+                static_cast<GLsizei>(std::max(0L, y1 - y0)));
     } else {
       glDisable(GL_SCISSOR_TEST);
     }
-    const DrawList::Vertex* v = batch.triangles.data();
-    glVertexPointer(2, GL_FLOAT, sizeof(DrawList::Vertex), &v->p);
-    glColorPointer(4, GL_FLOAT, sizeof(DrawList::Vertex), &v->c);
-    glDrawArrays(GL_TRIANGLES, 0, static_cast<GLsizei>(batch.triangles.size()));
+    const std::vector<DrawList::Vertex>& tris = batch.triangles;
+    glVertexPointer(2, GL_FLOAT, sizeof(DrawList::Vertex), &tris[0].p);
+    glColorPointer(4, GL_FLOAT, sizeof(DrawList::Vertex), &tris[0].c);
+    // Blend only runs of triangles that are translucent: llvmpipe fills opaque ones much faster,
+    // and almost everything in a scene is opaque. Order is kept, so the picture is the same.
+    size_t start = 0;
+    while (start < tris.size()) {
+      const bool opaque =
+          tris[start].c.a >= 1 && tris[start + 1].c.a >= 1 && tris[start + 2].c.a >= 1;
+      size_t end = start + 3;
+      while (end + 2 < tris.size() &&
+             (tris[end].c.a >= 1 && tris[end + 1].c.a >= 1 && tris[end + 2].c.a >= 1) == opaque)
+        end += 3;
+      if (opaque)
+        glDisable(GL_BLEND);
+      else
+        glEnable(GL_BLEND);
+      glDrawArrays(GL_TRIANGLES, static_cast<GLint>(start), static_cast<GLsizei>(end - start));
+      start = end;
+    }
+    glEnable(GL_BLEND);
   }
   glDisable(GL_SCISSOR_TEST);
   glDisableClientState(GL_COLOR_ARRAY);
@@ -135,19 +155,32 @@ void GlRenderer::draw_texts(const DrawList& list, const GlTarget& target) {
   glEnable(GL_TEXTURE_2D);
   glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_MODULATE);
   glEnableClientState(GL_TEXTURE_COORD_ARRAY);
-  std::vector<TexVertex> quads;
+  std::vector<TexVertex> quads[2];  // by font page
   const float s = target.scale;
+  Font& font = Font::shared();
   for (const TextItem& item : list.texts()) {
     // Rasterise at the framebuffer's pixel size, and place glyphs on whole framebuffer pixels.
     const int px = std::max(1, static_cast<int>(std::lround(item.size_px * s)));
-    const GlyphAtlas& atlas = Font::shared().atlas(px);
-    glBindTexture(GL_TEXTURE_2D, texture_for(px));
-    const std::vector<uint32_t> cps = decode_utf8(item.text);
+    const GlyphAtlas* pages[2] = {&font.atlas(px, 0), nullptr};
+    struct Placed {
+      const Glyph* glyph;
+      int page;
+    };
+    std::vector<Placed> glyphs;
     float width = 0;  // in framebuffer pixels
-    for (uint32_t cp : cps)
-      if (const Glyph* g = atlas.find(cp)) width += g->advance;
-    float shift = item.anchor == TextAnchor::kLeft ? 0 : item.anchor == TextAnchor::kCenter ? width / 2 : width;
-    // Pen in framebuffer pixels, rounded; dir is the baseline direction, up the glyphs' up.
+    for (uint32_t cp : decode_utf8(item.text)) {
+      const int page = Font::page_of(cp);
+      if (page == 1 && !pages[1]) pages[1] = &font.atlas(px, 1);
+      Placed g{pages[page]->find(cp), page};
+      if (!g.glyph) g = {pages[0]->find('?'), 0};  // as Font::width() counts it
+      if (!g.glyph) continue;
+      glyphs.push_back(g);
+      width += g.glyph->advance;
+    }
+    const float shift = item.anchor == TextAnchor::kLeft     ? 0
+                        : item.anchor == TextAnchor::kCenter ? width / 2
+                                                             : width;
+    // Pen in framebuffer pixels, rounded; vertical text turns the offsets 90 degrees.
     const float px0 = std::round((item.pos.x - target.origin.x) * s);
     const float py0 = std::round((item.pos.y - target.origin.y) * s);
     auto to_list = [&](float fx, float fy) {  // framebuffer offset from the pen -> list point
@@ -155,24 +188,31 @@ void GlRenderer::draw_texts(const DrawList& list, const GlTarget& target) {
       return Point{target.origin.x + (px0 + rx) / s, target.origin.y + (py0 + ry) / s};
     };
     float pen = std::round(-shift);
-    quads.clear();
-    const float iw = 1.0f / atlas.width, ih = 1.0f / atlas.height;
-    for (uint32_t cp : cps) {
-      const Glyph* g = atlas.find(cp);
-      if (!g) continue;
+    for (const Placed& pg : glyphs) {
+      const Glyph* g = pg.glyph;
+      const GlyphAtlas& atlas = *pages[pg.page];
+      const float iw = 1.0f / atlas.width, ih = 1.0f / atlas.height;
       const float gx0 = std::round(pen) + g->xoff, gx1 = std::round(pen) + g->xoff2;
       const Point a = to_list(gx0, g->yoff), b = to_list(gx1, g->yoff), c = to_list(gx1, g->yoff2),
                   d = to_list(gx0, g->yoff2);
       const float u0 = g->x0 * iw, u1 = g->x1 * iw, v0 = g->y0 * ih, v1 = g->y1 * ih;
-      quads.insert(quads.end(), {{a.x, a.y, u0, v0}, {b.x, b.y, u1, v0}, {c.x, c.y, u1, v1},
-                                 {a.x, a.y, u0, v0}, {c.x, c.y, u1, v1}, {d.x, d.y, u0, v1}});
+      quads[pg.page].insert(quads[pg.page].end(), {{a.x, a.y, u0, v0},
+                                                   {b.x, b.y, u1, v0},
+                                                   {c.x, c.y, u1, v1},
+                                                   {a.x, a.y, u0, v0},
+                                                   {c.x, c.y, u1, v1},
+                                                   {d.x, d.y, u0, v1}});
       pen += g->advance;
     }
-    if (quads.empty()) continue;
     glColor4f(item.color.r, item.color.g, item.color.b, item.color.a);
-    glVertexPointer(2, GL_FLOAT, sizeof(TexVertex), &quads[0].x);
-    glTexCoordPointer(2, GL_FLOAT, sizeof(TexVertex), &quads[0].u);
-    glDrawArrays(GL_TRIANGLES, 0, static_cast<GLsizei>(quads.size()));
+    for (int page = 0; page < 2; ++page) {
+      if (quads[page].empty()) continue;
+      glBindTexture(GL_TEXTURE_2D, texture_for(px, page));
+      glVertexPointer(2, GL_FLOAT, sizeof(TexVertex), &quads[page][0].x);
+      glTexCoordPointer(2, GL_FLOAT, sizeof(TexVertex), &quads[page][0].u);
+      glDrawArrays(GL_TRIANGLES, 0, static_cast<GLsizei>(quads[page].size()));
+      quads[page].clear();
+    }
   }
   glDisableClientState(GL_TEXTURE_COORD_ARRAY);
   glDisable(GL_TEXTURE_2D);

@@ -39,11 +39,13 @@ Image downsample(const Image& src, int factor) {
 }
 
 void write_png(const Image& image, const std::string& path) {
-  if (image.width <= 0 || image.height <= 0) throw std::runtime_error("cannot write an empty image to " + path);
+  if (image.width <= 0 || image.height <= 0)
+    throw std::runtime_error("cannot write an empty image to " + path);
   // A name unique to this process and call, in the destination's directory, so the rename is
   // atomic and concurrent writers never share a temporary.
   static std::atomic<unsigned> counter{0};
-  const std::string tmp = path + ".tmp." + std::to_string(getpid()) + "." + std::to_string(counter++);
+  const std::string tmp =
+      path + ".tmp." + std::to_string(getpid()) + "." + std::to_string(counter++);
   std::vector<uint8_t> rgb(static_cast<size_t>(image.width) * image.height * 3);
   for (size_t i = 0, j = 0; j < rgb.size(); i += 4, j += 3) {
     rgb[j] = image.rgba[i];
@@ -54,7 +56,8 @@ void write_png(const Image& image, const std::string& path) {
   if (!stbi_write_png(tmp.c_str(), image.width, image.height, 3, rgb.data(), image.width * 3)) {
     const int err = errno;
     std::remove(tmp.c_str());
-    throw std::runtime_error("cannot write PNG " + path + (err ? ": " + std::string(std::strerror(err)) : ""));
+    throw std::runtime_error("cannot write PNG " + path +
+                             (err ? ": " + std::string(std::strerror(err)) : ""));
   }
   if (std::rename(tmp.c_str(), path.c_str()) != 0) {
     const int err = errno;

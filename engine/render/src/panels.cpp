@@ -16,7 +16,8 @@ std::vector<Viewport> panel_viewports(int count, int width, int height, const Pa
   std::vector<Viewport> out;
   if (count <= 0) return out;
   const float header = layout.label_px * 1.7f;
-  const float w = std::max(1.0f, (width - 2 * layout.margin_px - (count - 1) * layout.gap_px) / count);
+  const float w =
+      std::max(1.0f, (width - 2 * layout.margin_px - (count - 1) * layout.gap_px) / count);
   const float h = std::max(1.0f, height - 2 * layout.margin_px - header);
   for (int i = 0; i < count; ++i)
     out.push_back({layout.margin_px + i * (w + layout.gap_px), layout.margin_px + header, w, h});
@@ -34,8 +35,12 @@ DrawList build_panels(const std::vector<Panel>& panels, int width, int height, c
     build_scene(panels[i].frame, make_camera(layout.view, panels[i].frame, vp, style), style, list);
     const float x0 = vp.x, y0 = vp.y, x1 = vp.x + vp.width, y1 = vp.y + vp.height;
     list.stroke_closed({{x0, y0}, {x1, y0}, {x1, y1}, {x0, y1}}, 1.5f, layout.border);
-    list.text({{vp.x + vp.width / 2, vp.y - layout.label_px * 0.5f}, panels[i].label,
-               layout.label_px, style.text, TextAnchor::kCenter, false});
+    list.text({{vp.x + vp.width / 2, vp.y - layout.label_px * 0.5f},
+               panels[i].label,
+               layout.label_px,
+               style.text,
+               TextAnchor::kCenter,
+               false});
   }
   return list;
 }

@@ -1,6 +1,6 @@
-// The picture of a silo. Grains are drawn as a dark shape with the fill inset by the outline
-// width on top of it, which gives clean outlines at every corner and keeps each grain inside its
-// true boundary (touching grains show two outlines, as in the paper's snapshots).
+// The picture of a silo. A grain is its fill inset by the outline width plus the band between
+// the inset and the true shape in the outline colour: clean outlines at every corner, each grain
+// inside its true boundary (touching grains show two outlines, as in the paper's snapshots).
 #include "clogbox/render/scene.h"
 
 #include <algorithm>
@@ -29,7 +29,8 @@ std::string format_d(double v) {
 // square, so the aperture's gap keeps exactly its width.
 void draw_walls(const Frame& frame, const Camera& cam, const Style& style, DrawList& list) {
   const double t = style.wall_thickness;
-  const Vec2 inside{frame.width / 2, frame.base_offset + std::max(frame.wall_top, frame.height) / 2};
+  const Vec2 inside{frame.width / 2,
+                    frame.base_offset + std::max(frame.wall_top, frame.height) / 2};
   auto meets_other = [&](size_t self, Vec2 p) {
     for (size_t j = 0; j < frame.walls.size(); ++j) {
       if (j == self) continue;
@@ -48,10 +49,10 @@ void draw_walls(const Frame& frame, const Camera& cam, const Style& style, DrawL
     if (n.x * (inside.x - mid.x) + n.y * (inside.y - mid.y) > 0) n = {-n.x, -n.y};  // outward
     if (meets_other(i, a)) a = {a.x - u.x * t, a.y - u.y * t};
     if (meets_other(i, b)) b = {b.x + u.x * t, b.y + u.y * t};
-    list.fill_convex({cam.to_pixels(a.x, a.y), cam.to_pixels(b.x, b.y),
-                      cam.to_pixels(b.x + n.x * t, b.y + n.y * t),
-                      cam.to_pixels(a.x + n.x * t, a.y + n.y * t)},
-                     style.wall);
+    list.fill_convex(
+        {cam.to_pixels(a.x, a.y), cam.to_pixels(b.x, b.y),
+         cam.to_pixels(b.x + n.x * t, b.y + n.y * t), cam.to_pixels(a.x + n.x * t, a.y + n.y * t)},
+        style.wall);
   }
 }
 
@@ -60,8 +61,8 @@ void draw_grains(const Frame& frame, const Camera& cam, const Style& style, Draw
   const double r = geo.circumradius;
   const float r_px = static_cast<float>(r * cam.scale);
   const float outline = std::min(style.outline_px, static_cast<float>(0.08 * cam.scale));
-  const double inset = geo.inradius > 0 ? std::max(0.0, 1.0 - outline / (geo.inradius * cam.scale))
-                                        : 1.0;
+  const double inset =
+      geo.inradius > 0 ? std::max(0.0, 1.0 - outline / (geo.inradius * cam.scale)) : 1.0;
   const int segments = std::clamp(static_cast<int>(2 * 3.14159265 * r_px / 2.5), 12, 96);
   const double speed_max = scene_speed_max(frame, style);
   std::unordered_set<int> arch(frame.arch.begin(), frame.arch.end());
@@ -74,20 +75,22 @@ void draw_grains(const Frame& frame, const Camera& cam, const Style& style, Draw
       continue;  // outside the picture
     const bool in_arch = g.in_arch || arch.count(g.id) > 0;
     const Color fill = grain_color(g, in_arch, style, speed_max);
-    if (geo.vertices == 0) {
-      list.fill_circle(c, r_px, style.outline, segments);
-      list.fill_circle(c, r_px - outline, fill, segments);
-      continue;
-    }
     outer.clear();
     inner.clear();
-    const double ca = std::cos(g.angle), sa = std::sin(g.angle);
-    for (const Vec2& v : geo.local_vertices) {
-      const double x = ca * v.x - sa * v.y, y = sa * v.x + ca * v.y;
-      outer.push_back(cam.to_pixels(g.x + x, g.y + y));
-      inner.push_back(cam.to_pixels(g.x + x * inset, g.y + y * inset));
+    if (geo.vertices == 0) {
+      outer = DrawList::circle_points(c, r_px, segments);
+      inner = DrawList::circle_points(c, r_px - outline, segments);
+    } else {
+      const double ca = std::cos(g.angle), sa = std::sin(g.angle);
+      for (const Vec2& v : geo.local_vertices) {
+        const double x = ca * v.x - sa * v.y, y = sa * v.x + ca * v.y;
+        outer.push_back(cam.to_pixels(g.x + x, g.y + y));
+        inner.push_back(cam.to_pixels(g.x + x * inset, g.y + y * inset));
+      }
     }
-    list.fill_convex(outer, style.outline);
+    // The outline is the band between the shape and its inset copy, so no pixel is drawn twice
+    // (big grains in the aperture view are mostly fill).
+    list.fill_ring(outer, inner, style.outline);
     list.fill_convex(inner, fill);
   }
 }
@@ -107,14 +110,23 @@ void draw_scale_bar(const Camera& cam, const Style& style, DrawList& list) {
   list.fill_rect({x0 + len_px - thick * 0.6f, y - thick * 2}, {x0 + len_px, y + thick * 2},
                  style.text);
   list.text({{x0 + len_px + style.font_px * 0.5f, y + style.font_px * 0.35f},
-             format_d(length) + " d", style.font_px, style.text, TextAnchor::kLeft, false});
+             format_d(length) + " d",
+             style.font_px,
+             style.text,
+             TextAnchor::kLeft,
+             false});
 }
 
-void draw_aperture_label(const Frame& frame, const Camera& cam, const Style& style, DrawList& list) {
+void draw_aperture_label(const Frame& frame, const Camera& cam, const Style& style,
+                         DrawList& list) {
   const Viewport& vp = cam.viewport;
   const float y = vp.y + vp.height - style.annotation_px / 2 + style.font_px * 0.35f;
-  list.text({{vp.x + vp.width - kPadPx, y}, "D = " + format_d(frame.aperture) + " d",
-             style.font_px, style.text, TextAnchor::kRight, false});
+  list.text({{vp.x + vp.width - kPadPx, y},
+             "D = " + format_d(frame.aperture) + " d",
+             style.font_px,
+             style.text,
+             TextAnchor::kRight,
+             false});
 }
 
 // A white box in the top-right corner holding the colour scale of the speed / contacts modes.
@@ -128,8 +140,12 @@ void draw_legend(const Frame& frame, const Camera& cam, const Style& style, Draw
   const float x0 = tl.x + f * 0.6f, x1 = tl.x + box_w - f * 0.6f;
   const float bar_top = tl.y + f * 1.5f, bar_bottom = bar_top + f * 0.8f;
   if (style.color == ColorMode::kSpeed) {
-    list.text({{tl.x + box_w / 2, tl.y + f * 1.1f}, "speed (d/s)", f, style.text,
-               TextAnchor::kCenter, false});
+    list.text({{tl.x + box_w / 2, tl.y + f * 1.1f},
+               "speed (d/s)",
+               f,
+               style.text,
+               TextAnchor::kCenter,
+               false});
     constexpr int kSteps = 32;
     for (int i = 0; i < kSteps; ++i) {
       const float a = x0 + (x1 - x0) * i / kSteps, b = x0 + (x1 - x0) * (i + 1) / kSteps;
@@ -141,14 +157,22 @@ void draw_legend(const Frame& frame, const Camera& cam, const Style& style, Draw
     list.text({{x0, ty}, "0", f, style.text, TextAnchor::kLeft, false});
     list.text({{x1, ty}, top, f, style.text, TextAnchor::kRight, false});
   } else {
-    list.text({{tl.x + box_w / 2, tl.y + f * 1.1f}, "contacts", f, style.text,
-               TextAnchor::kCenter, false});
+    list.text({{tl.x + box_w / 2, tl.y + f * 1.1f},
+               "contacts",
+               f,
+               style.text,
+               TextAnchor::kCenter,
+               false});
     constexpr int kCounts = 7;
     for (int i = 0; i < kCounts; ++i) {
       const float a = x0 + (x1 - x0) * i / kCounts, b = x0 + (x1 - x0) * (i + 1) / kCounts;
       list.fill_rect({a, bar_top}, {b, bar_bottom}, contacts_color(i));
-      list.text({{(a + b) / 2, bar_bottom + f * 1.0f}, i == 6 ? "6+" : std::to_string(i), f * 0.9f,
-                 style.text, TextAnchor::kCenter, false});
+      list.text({{(a + b) / 2, bar_bottom + f * 1.0f},
+                 i == 6 ? "6+" : std::to_string(i),
+                 f * 0.9f,
+                 style.text,
+                 TextAnchor::kCenter,
+                 false});
     }
   }
   list.stroke_closed({tl, {tl.x + box_w, tl.y}, {tl.x + box_w, tl.y + box_h}, {tl.x, tl.y + box_h}},
@@ -161,20 +185,19 @@ void draw_label(const Camera& cam, const Style& style, DrawList& list) {
   const float w = text_width(style.label, f);
   const Point tl{vp.x + kPadPx, vp.y + kPadPx};
   list.fill_rect(tl, {tl.x + w + f * 0.8f, tl.y + f * 1.5f}, {1, 1, 1, 0.9f});
-  list.text({{tl.x + f * 0.4f, tl.y + f * 1.1f}, style.label, f, style.text, TextAnchor::kLeft,
-             false});
+  list.text(
+      {{tl.x + f * 0.4f, tl.y + f * 1.1f}, style.label, f, style.text, TextAnchor::kLeft, false});
 }
 
 }  // namespace
 
 Color speed_color(double fraction) {
   // Samples of matplotlib's viridis (CC0): dark blue (still) -> green -> yellow (fast).
-  static const Color kStops[] = {{0.267f, 0.005f, 0.329f, 1}, {0.283f, 0.141f, 0.458f, 1},
-                                 {0.254f, 0.265f, 0.530f, 1}, {0.207f, 0.372f, 0.553f, 1},
-                                 {0.164f, 0.471f, 0.558f, 1}, {0.128f, 0.567f, 0.551f, 1},
-                                 {0.135f, 0.659f, 0.518f, 1}, {0.267f, 0.749f, 0.441f, 1},
-                                 {0.478f, 0.821f, 0.318f, 1}, {0.741f, 0.873f, 0.150f, 1},
-                                 {0.993f, 0.906f, 0.144f, 1}};
+  static const Color kStops[] = {
+      {0.267f, 0.005f, 0.329f, 1}, {0.283f, 0.141f, 0.458f, 1}, {0.254f, 0.265f, 0.530f, 1},
+      {0.207f, 0.372f, 0.553f, 1}, {0.164f, 0.471f, 0.558f, 1}, {0.128f, 0.567f, 0.551f, 1},
+      {0.135f, 0.659f, 0.518f, 1}, {0.267f, 0.749f, 0.441f, 1}, {0.478f, 0.821f, 0.318f, 1},
+      {0.741f, 0.873f, 0.150f, 1}, {0.993f, 0.906f, 0.144f, 1}};
   constexpr int kLast = static_cast<int>(sizeof kStops / sizeof kStops[0]) - 1;
   const double f = std::clamp(fraction, 0.0, 1.0) * kLast;
   const int i = std::min(static_cast<int>(f), kLast - 1);
@@ -201,9 +224,12 @@ double scene_speed_max(const Frame& frame, const Style& style) {
 Color grain_color(const GrainState& g, bool in_arch, const Style& style, double speed_max) {
   if (in_arch && style.highlight_arch) return style.arch;
   switch (style.color) {
-    case ColorMode::kPlain: return style.grain;
-    case ColorMode::kSpeed: return speed_color(g.speed / speed_max);
-    case ColorMode::kContacts: return contacts_color(g.contacts);
+    case ColorMode::kPlain:
+      return style.grain;
+    case ColorMode::kSpeed:
+      return speed_color(g.speed / speed_max);
+    case ColorMode::kContacts:
+      return contacts_color(g.contacts);
   }
   return style.grain;
 }

@@ -21,9 +21,12 @@ Style default_style(int width, int height) {
 
 const char* color_mode_name(ColorMode mode) {
   switch (mode) {
-    case ColorMode::kPlain: return "plain";
-    case ColorMode::kSpeed: return "speed";
-    case ColorMode::kContacts: return "contacts";
+    case ColorMode::kPlain:
+      return "plain";
+    case ColorMode::kSpeed:
+      return "speed";
+    case ColorMode::kContacts:
+      return "contacts";
   }
   return "plain";
 }

@@ -21,7 +21,7 @@ struct Point {
 enum class TextAnchor { kLeft, kCenter, kRight };
 
 struct TextItem {
-  Point pos;       // baseline start (kLeft), baseline centre (kCenter) or baseline end (kRight)
+  Point pos;  // baseline start (kLeft), baseline centre (kCenter) or baseline end (kRight)
   std::string text;
   float size_px = 14;
   Color color;
@@ -35,6 +35,12 @@ class DrawList {
   void fill_convex(const std::vector<Point>& pts, Color c);
   // Filled circle approximated by `segments` sides.
   void fill_circle(Point centre, float radius, Color c, int segments = 48);
+  // The band between two closed polygons with corresponding vertices (an outline drawn inside a
+  // shape, with no overdraw of the shape's fill): quads from outer[i], outer[i+1] to inner[i+1],
+  // inner[i]. Both must have the same number of points.
+  void fill_ring(const std::vector<Point>& outer, const std::vector<Point>& inner, Color c);
+  // Circle of `segments` points (the ones fill_circle uses), for rings and custom shapes.
+  static std::vector<Point> circle_points(Point centre, float radius, int segments);
   // Closed outline of a polygon, `width` pixels wide (drawn as quads, so any width works).
   void stroke_closed(const std::vector<Point>& pts, float width, Color c);
   // Open polyline.

@@ -9,6 +9,7 @@
 #pragma once
 
 #include <map>
+#include <utility>
 
 #include "clogbox/render/draw_list.h"
 
@@ -16,9 +17,9 @@ namespace clogbox::render {
 
 struct GlTarget {
   int framebuffer_width = 0, framebuffer_height = 0;  // the drawable, in pixels
-  float scale = 1;      // framebuffer pixels per draw-list pixel (supersampling, HiDPI)
-  Point origin{0, 0};   // the draw-list point shown at the framebuffer's top-left (tiles)
-  bool clear = true;    // clear the framebuffer to clear_color first
+  float scale = 1;     // framebuffer pixels per draw-list pixel (supersampling, HiDPI)
+  Point origin{0, 0};  // the draw-list point shown at the framebuffer's top-left (tiles)
+  bool clear = true;   // clear the framebuffer to clear_color first
   Color clear_color{1, 1, 1, 1};
 };
 
@@ -34,9 +35,9 @@ class GlRenderer {
   void release();
 
  private:
-  unsigned texture_for(int size_px);
+  unsigned texture_for(int size_px, int page);
   void draw_texts(const DrawList& list, const GlTarget& target);
-  std::map<int, unsigned> textures_;  // font atlas textures by pixel size
+  std::map<std::pair<int, int>, unsigned> textures_;  // font atlas textures by (size, page)
 };
 
 }  // namespace clogbox::render

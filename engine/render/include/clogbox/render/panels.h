@@ -18,9 +18,9 @@ struct Panel {
 };
 
 struct PanelLayout {
-  float margin_px = 16;     // around the figure
-  float gap_px = 24;        // between panels (background)
-  float label_px = 26;      // label text height
+  float margin_px = 16;  // around the figure
+  float gap_px = 24;     // between panels (background)
+  float label_px = 26;   // label text height
   View view = View::kAperture;
   Color border{0.55f, 0.55f, 0.58f, 1};  // thin frame around each panel
 };

@@ -26,8 +26,7 @@ Image render_to_image(const DrawList& list, int width, int height, GlRenderer& r
                       const RenderOptions& options);
 
 // The silo of `frame` seen by `camera` (normally a camera whose viewport is the whole image).
-Image render_frame_to_image(const Frame& frame, const Camera& camera, const Style& style,
-                            int width, int height, GlRenderer& renderer,
-                            const RenderOptions& options);
+Image render_frame_to_image(const Frame& frame, const Camera& camera, const Style& style, int width,
+                            int height, GlRenderer& renderer, const RenderOptions& options);
 
 }  // namespace clogbox::render

@@ -22,8 +22,8 @@ const char* color_mode_name(ColorMode mode);
 struct Style {
   ColorMode color = ColorMode::kPlain;
   Color background{1, 1, 1, 1};
-  Color grain{0.72f, 0.80f, 0.90f, 1};   // light steel blue
-  Color arch{0.86f, 0.18f, 0.14f, 1};    // red, distinct from every colour-mode palette's ends
+  Color grain{0.72f, 0.80f, 0.90f, 1};  // light steel blue
+  Color arch{0.86f, 0.18f, 0.14f, 1};   // red, distinct from every colour-mode palette's ends
   Color outline{0.10f, 0.10f, 0.12f, 1};
   Color wall{0.25f, 0.25f, 0.28f, 1};
   Color text{0, 0, 0, 1};
