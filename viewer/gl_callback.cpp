@@ -12,8 +12,8 @@ void GlCallbacks::begin_frame(int fb_w, int fb_h, float fb_scale) {
   target_.clear = false;
 }
 
-void GlCallbacks::add(ImDrawList* target, render::DrawList list) {
-  items_.push_back({this, std::move(list)});
+void GlCallbacks::add(ImDrawList* target, render::DrawList list, float ui_scale) {
+  items_.push_back({this, std::move(list), ui_scale});
   target->AddCallback(&GlCallbacks::run, &items_.back());
   // The GL backend restores the state it changes, but ImGui's own state is cheap to set again.
   target->AddCallback(ImDrawCallback_ResetRenderState, nullptr);
@@ -21,7 +21,9 @@ void GlCallbacks::add(ImDrawList* target, render::DrawList list) {
 
 void GlCallbacks::run(const ImDrawList*, const ImDrawCmd* cmd) {
   const auto* item = static_cast<const Item*>(cmd->UserCallbackData);
-  item->owner->renderer_.draw(item->list, item->owner->target_);
+  render::GlTarget target = item->owner->target_;
+  target.scale *= item->ui_scale;
+  item->owner->renderer_.draw(item->list, target);
 }
 
 }  // namespace clogbox::viewer

@@ -18,13 +18,15 @@ class GlCallbacks {
   explicit GlCallbacks(render::GlRenderer& renderer) : renderer_(renderer) {}
   // Clears the previous frame's lists (call before building the UI).
   void begin_frame(int framebuffer_width, int framebuffer_height, float framebuffer_scale);
-  // Queues `list` (in ImGui units) on `target`, drawn where the callback sits in ImGui's order.
-  void add(ImDrawList* target, render::DrawList list);
+  // Queues `list` on `target`, drawn where the callback sits in ImGui's order. The list's units
+  // are ImGui units divided by `ui_scale` (so a plot laid out at nominal size grows with HiDPI).
+  void add(ImDrawList* target, render::DrawList list, float ui_scale = 1);
 
  private:
   struct Item {
     GlCallbacks* owner;
     render::DrawList list;
+    float ui_scale;
   };
   static void run(const ImDrawList*, const ImDrawCmd* cmd);
   render::GlRenderer& renderer_;

@@ -169,7 +169,7 @@ int run(const ViewerOptions& options) {
       draw_params_panel(app, *snap);
     ImGui::End();
     begin_panel("status and statistics", layout.right);
-    draw_status_panel(app, *snap, gl);
+    draw_status_panel(app, *snap, gl, window.ui_scale());
     ImGui::End();
 
     // The silo, through the same scene builder and GL backend as the headless snapshots.

@@ -6,6 +6,15 @@ namespace clogbox::viewer {
 
 namespace {
 
+// Continues the current row when the button fits, else starts a new one: narrow windows and
+// large UI scales wrap the row instead of cutting buttons off.
+void same_line_if_fits(const char* next_label) {
+  const ImGuiStyle& style = ImGui::GetStyle();
+  const float w = ImGui::CalcTextSize(next_label).x + 2 * style.FramePadding.x;
+  const float right = ImGui::GetWindowPos().x + ImGui::GetWindowContentRegionMax().x;
+  if (ImGui::GetItemRectMax().x + style.ItemSpacing.x + w <= right) ImGui::SameLine();
+}
+
 bool button(const char* label, const char* key_hint, bool enabled = true) {
   ImGui::BeginDisabled(!enabled);
   const bool pressed = ImGui::Button(label);
@@ -23,22 +32,24 @@ void draw_controls_panel(App& app, const Snapshot& snap) {
       snap.status.has_silo && (phase == Phase::kSettled || phase == Phase::kSettling);
 
   if (button("New fill", "N")) app.new_fill();
-  ImGui::SameLine();
+  same_line_if_fits("Open aperture");
   if (button("Open aperture", "O", can_open)) app.open_aperture();
-  ImGui::SameLine();
-  if (button(app.running ? "Pause" : "Run", "space")) app.toggle_run();
-  ImGui::SameLine();
+  const char* run_label = app.running ? "Pause" : "Run";
+  same_line_if_fits(run_label);
+  if (button(run_label, "space")) app.toggle_run();
+  same_line_if_fits("Step");
   if (button("Step", nullptr)) app.step();
-  ImGui::SameLine();
+  same_line_if_fits("Reset");
   if (button("Reset", nullptr)) app.reset();
   if (ImGui::IsItemHovered()) ImGui::SetTooltip("drop the silo and the recorded avalanches");
 
   bool auto_on = snap.status.auto_mode;
-  if (ImGui::Checkbox("Auto (A): refill, settle, open, clog, record, repeat", &auto_on))
-    app.toggle_auto(!auto_on);
+  if (ImGui::Checkbox("Auto (A)", &auto_on)) app.toggle_auto(!auto_on);
+  if (ImGui::IsItemHovered())
+    ImGui::SetTooltip("avalanche after avalanche: refill, settle, open, clog, record, repeat");
+  same_line_if_fits("open once settled  ");
   bool open_settled = app.open_when_settled;
-  if (ImGui::Checkbox("open the aperture once settled", &open_settled))
-    app.set_open_when_settled(open_settled);
+  if (ImGui::Checkbox("open once settled", &open_settled)) app.set_open_when_settled(open_settled);
   if (snap.status.auto_mode) {
     ImGui::SetNextItemWidth(ImGui::GetContentRegionAvail().x * 0.4f);
     if (ImGui::SliderFloat("hold each verdict (s)", &app.auto_hold, 0, 3, "%.2f"))
@@ -52,7 +63,8 @@ void draw_controls_panel(App& app, const Snapshot& snap) {
   ImGui::SameLine();
   ImGui::RadioButton("x real time", &mode, static_cast<int>(SpeedMode::kRealTime));
   ImGui::SameLine();
-  ImGui::RadioButton("as fast as possible", &mode, static_cast<int>(SpeedMode::kMax));
+  ImGui::RadioButton("max", &mode, static_cast<int>(SpeedMode::kMax));
+  if (ImGui::IsItemHovered()) ImGui::SetTooltip("as fast as the simulation thread can step");
   app.speed_mode = static_cast<SpeedMode>(mode);
   ImGui::SetNextItemWidth(ImGui::GetContentRegionAvail().x * 0.6f);
   if (app.speed_mode == SpeedMode::kStepsPerFrame)
@@ -61,9 +73,11 @@ void draw_controls_panel(App& app, const Snapshot& snap) {
   else if (app.speed_mode == SpeedMode::kRealTime)
     ImGui::SliderFloat("x real time", &app.real_time_factor, 0.01f, 20.0f, "%.2f",
                        ImGuiSliderFlags_Logarithmic);
+  ImGui::PushTextWrapPos(0);
   ImGui::TextDisabled("simulation: %.0f steps/s = %.2f x real time; UI %.0f fps",
                       snap.steps_per_second, snap.steps_per_second * snap.running.dt(),
                       ImGui::GetIO().Framerate);
+  ImGui::PopTextWrapPos();
 
   ImGui::Separator();
   ImGui::TextUnformatted("view");
@@ -88,9 +102,8 @@ void draw_controls_panel(App& app, const Snapshot& snap) {
   ImGui::SameLine();
   ImGui::RadioButton("contacts", &colour, static_cast<int>(render::ColorMode::kContacts));
   app.style.color = static_cast<render::ColorMode>(colour);
-  if (button("Save PNG", "S", snap.has_frame)) app.save_view_requested = true;
-  ImGui::SameLine();
-  ImGui::TextDisabled("the view, as the headless snapshots");
+  if (button("Save PNG", "S: the view, drawn as the headless snapshots", snap.has_frame))
+    app.save_view_requested = true;
 }
 
 }  // namespace clogbox::viewer

@@ -17,15 +17,18 @@ ImVec4 arch_colour(const App& app) {
 namespace {
 
 // Reserves a w x h rectangle in the window and queues `plot` into it (shared plot layout).
-void plot_here(GlCallbacks& gl, const render::Plot& plot, float w, float h) {
+// Laid out at the nominal (unscaled) size and magnified by `ui`, so its text grows with HiDPI
+// like the panels' own.
+void plot_here(GlCallbacks& gl, const render::Plot& plot, float w, float h, float ui) {
   const ImVec2 p = ImGui::GetCursorScreenPos();
   ImGui::Dummy(ImVec2(w, h));
   if (!ImGui::IsItemVisible()) return;
-  const render::PixelRect area{p.x, p.y, p.x + w, p.y + h};
+  const render::PixelRect area{p.x / ui, p.y / ui, (p.x + w) / ui, (p.y + h) / ui};
   render::DrawList list;
   render::layout_plot_into(
-      plot, area, render::default_plot_style(static_cast<int>(w), static_cast<int>(h)), list);
-  gl.add(ImGui::GetWindowDrawList(), std::move(list));
+      plot, area, render::default_plot_style(static_cast<int>(w / ui), static_cast<int>(h / ui)),
+      list);
+  gl.add(ImGui::GetWindowDrawList(), std::move(list), ui);
 }
 
 void status_section(App& app, const Snapshot& snap) {
@@ -37,8 +40,9 @@ void status_section(App& app, const Snapshot& snap) {
                 static_cast<unsigned long long>(s.seed));
     const bool opened = s.phase == Phase::kDischarging || s.phase == Phase::kClogged ||
                         s.phase == Phase::kDischarged || s.phase == Phase::kTimedOut;
-    ImGui::Text("simulated time: %.3f s %s (step %lld)", s.time,
-                opened ? "since opening" : "since the fill", static_cast<long long>(s.step_count));
+    ImGui::TextWrapped("simulated time: %.3f s %s (step %lld)", s.time,
+                       opened ? "since opening" : "since the fill",
+                       static_cast<long long>(s.step_count));
     ImGui::Text("grains passed: %d of %d (%d in the silo)", s.passed, s.total, s.in_silo);
     if (opened) {
       const float frac =
@@ -50,8 +54,8 @@ void status_section(App& app, const Snapshot& snap) {
       ImGui::TextUnformatted("since the last grain:");
       ImGui::SameLine();
       ImGui::ProgressBar(frac, ImVec2(-1, 0), overlay);
-      ImGui::Text("flow rate: %.1f grains/s (last %.0f s: %.1f)", s.flow_rate, Session::kFlowWindow,
-                  s.recent_flow_rate);
+      ImGui::TextWrapped("flow rate: %.1f grains/s (last %.0f s: %.1f)", s.flow_rate,
+                         Session::kFlowWindow, s.recent_flow_rate);
     }
   }
   if (!s.verdict.empty()) {
@@ -69,7 +73,7 @@ void status_section(App& app, const Snapshot& snap) {
   }
 }
 
-void stats_section(const Snapshot& snap, GlCallbacks& gl) {
+void stats_section(const Snapshot& snap, GlCallbacks& gl, float ui) {
   const GroupStats* g = snap.stats.get();
   const Config& c = snap.running;
   if (!g) {
@@ -79,27 +83,27 @@ void stats_section(const Snapshot& snap, GlCallbacks& gl) {
     ImGui::TextDisabled("count too.");
     return;
   }
-  ImGui::Text("%s: %lld runs, %lld clogs, %lld censored, %lld unsettled", g->label.c_str(),
-              static_cast<long long>(g->runs), static_cast<long long>(g->clogs),
-              static_cast<long long>(g->censored), static_cast<long long>(g->unsettled));
+  ImGui::TextWrapped("%s: %lld runs, %lld clogs, %lld censored, %lld unsettled", g->label.c_str(),
+                     static_cast<long long>(g->runs), static_cast<long long>(g->clogs),
+                     static_cast<long long>(g->censored), static_cast<long long>(g->unsettled));
   double mean_arch = 0;
   for (int a : g->arch_sizes) mean_arch += a;
   if (!g->arch_sizes.empty()) mean_arch /= g->arch_sizes.size();
-  ImGui::Text("mean s = %.1f, mean arch = %.2f grains, latest s = %d", g->mean_s, mean_arch,
-              g->last_size);
+  ImGui::TextWrapped("mean s = %.1f, mean arch = %.2f grains, latest s = %d", g->mean_s, mean_arch,
+                     g->last_size);
   if (g->samples.empty()) return;
   const float w = ImGui::GetContentRegionAvail().x;
   const float h = std::max(120.0f, std::min(w * 0.72f, (ImGui::GetContentRegionAvail().y - 8) / 2));
-  plot_here(gl, histogram_plot(*g), w, h);
-  plot_here(gl, jamming_plot(*g), w, h);
+  plot_here(gl, histogram_plot(*g), w, h, ui);
+  plot_here(gl, jamming_plot(*g), w, h, ui);
 }
 
 }  // namespace
 
-void draw_status_panel(App& app, const Snapshot& snap, GlCallbacks& gl) {
+void draw_status_panel(App& app, const Snapshot& snap, GlCallbacks& gl, float ui_scale) {
   if (ImGui::CollapsingHeader("status", ImGuiTreeNodeFlags_DefaultOpen)) status_section(app, snap);
   if (ImGui::CollapsingHeader("avalanches at this (shape, D)", ImGuiTreeNodeFlags_DefaultOpen))
-    stats_section(snap, gl);
+    stats_section(snap, gl, ui_scale);
 }
 
 }  // namespace clogbox::viewer

@@ -16,7 +16,8 @@ void draw_controls_panel(App& app, const Snapshot& snap);
 void draw_params_panel(App& app, const Snapshot& snap);
 // Phase, clock, flow and verdict; then the avalanches recorded at this (shape, D) with the
 // shared plots of n_s and J_N.
-void draw_status_panel(App& app, const Snapshot& snap, GlCallbacks& gl);
+// `ui_scale`: the window's UI scale (HiDPI), for the plots' text.
+void draw_status_panel(App& app, const Snapshot& snap, GlCallbacks& gl, float ui_scale);
 
 // The red of invalid values and of the arch (the snapshots' arch colour).
 ImVec4 error_colour();
