@@ -3,7 +3,11 @@
 // copying. Text is drawn last from per-size glyph atlases uploaded as GL_ALPHA textures.
 #include "clogbox/render/gl_backend.h"
 
+// Prototypes of the GL 1.5-3.0 binding calls used to step out of a shader-based caller's state
+// (ImGui's OpenGL3 backend); both libGL and libOSMesa export them.
+#define GL_GLEXT_PROTOTYPES 1
 #include <GL/gl.h>
+#include <GL/glext.h>
 
 #include <cmath>
 #include <vector>
@@ -14,10 +18,21 @@ namespace clogbox::render {
 namespace {
 
 // Saves every piece of state the backend touches, so the viewer's own drawing (ImGui) is
-// unaffected.
+// unaffected, and steps out of a shader-based caller's state: with a program or a vertex buffer
+// bound, fixed-function client arrays would not be used (or would read from the buffer).
 class SavedState {
  public:
   SavedState() {
+    const auto* version = reinterpret_cast<const char*>(glGetString(GL_VERSION));
+    modern_ = version && version[0] >= '3' && version[0] <= '9';
+    if (modern_) {
+      glGetIntegerv(GL_CURRENT_PROGRAM, &program_);
+      glGetIntegerv(GL_VERTEX_ARRAY_BINDING, &vertex_array_);
+      glGetIntegerv(GL_ARRAY_BUFFER_BINDING, &array_buffer_);
+      glUseProgram(0);
+      glBindVertexArray(0);
+      glBindBuffer(GL_ARRAY_BUFFER, 0);
+    }
     glPushAttrib(GL_ALL_ATTRIB_BITS);
     glPushClientAttrib(GL_CLIENT_ALL_ATTRIB_BITS);
     glMatrixMode(GL_TEXTURE);
@@ -36,7 +51,18 @@ class SavedState {
     glPopMatrix();
     glPopClientAttrib();
     glPopAttrib();
+    if (modern_) {
+      glBindBuffer(GL_ARRAY_BUFFER, static_cast<GLuint>(array_buffer_));
+      glBindVertexArray(static_cast<GLuint>(vertex_array_));
+      glUseProgram(static_cast<GLuint>(program_));
+    }
   }
+  SavedState(const SavedState&) = delete;
+  SavedState& operator=(const SavedState&) = delete;
+
+ private:
+  bool modern_ = false;
+  GLint program_ = 0, vertex_array_ = 0, array_buffer_ = 0;
 };
 
 struct TexVertex {

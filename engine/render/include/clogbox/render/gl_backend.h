@@ -3,9 +3,10 @@
 // compatibility context provides; this library links no GL library itself: each program links its
 // own (libGL for the viewer, libOSMesa for the headless program).
 //
-// Requirements on the caller: a compatibility-profile context is current, no shader program and no
-// GL_ARRAY_BUFFER is bound (the ImGui OpenGL3 backend restores both after drawing). All GL state
-// the backend changes is saved and restored (glPushAttrib / glPushClientAttrib / matrix stacks).
+// Requirements on the caller: a compatibility-profile context is current (GLFW's default, OSMesa's
+// default). It may be called from inside an ImGui draw callback: a bound shader program, vertex
+// array and GL_ARRAY_BUFFER are unbound for the drawing and bound again afterwards, and all other
+// state the backend changes is saved and restored (glPushAttrib / glPushClientAttrib / matrices).
 #pragma once
 
 #include <map>
