@@ -34,7 +34,8 @@ struct App {
   float auto_hold = 0.75f;  // s a verdict stays on screen in Auto
 
   bool save_view_requested = false;
-  std::string ui_message;  // what the UI itself refused or did ("saved view.png")
+  std::string save_view_path;  // where Save PNG writes; empty: a name from shape, D, run, phase
+  std::string ui_message;      // what the UI itself refused or did ("saved view.png")
 
   // Commands, shared by buttons and keys.
   void new_fill();

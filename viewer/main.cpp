@@ -144,7 +144,7 @@ int run(const ViewerOptions& options) {
 
   const auto start = Clock::now();
   auto last_frame = start;
-  bool dragging = false, shot_taken = false;
+  bool dragging = false, shot_taken = false, exit_after_shot = false;
   Profile profile;
   int exit_code = -1;
   for (int64_t frame_index = 0; !window.should_close() && exit_code < 0; ++frame_index) {
@@ -194,7 +194,9 @@ int run(const ViewerOptions& options) {
         ro.drawable_width = window.framebuffer_width();
         ro.drawable_height = window.framebuffer_height();
         ro.background = style.background;
-        const std::string path = view_file_name(*snap);
+        const std::string path =
+            app.save_view_path.empty() ? view_file_name(*snap) : app.save_view_path;
+        app.save_view_path.clear();
         try {
           const render::Image image = render::render_frame_to_image(
               snap->frame, image_camera, style, static_cast<int>(viewport.width),
@@ -231,9 +233,16 @@ int run(const ViewerOptions& options) {
       render::write_png(window.read_back_buffer(), options.screenshot);
       shot_taken = true;
       std::cout << "screenshot: " << options.screenshot << " (" << snap->status.phase_text << ")\n";
-      if (options.exit_after_screenshot) exit_code = 0;
+      // --save-view: the S key's picture of the same moment, saved on the next frame.
+      if (!options.save_view.empty()) {
+        app.save_view_requested = true;
+        app.save_view_path = options.save_view;
+      }
+      exit_after_shot = options.exit_after_screenshot;
     }
-    if (options.exit_after_clog && phase_is_final(snap->status.phase) &&
+    const bool view_pending = app.save_view_requested;
+    if (exit_after_shot && !view_pending) exit_code = 0;
+    if (options.exit_after_clog && !view_pending && phase_is_final(snap->status.phase) &&
         snap->total_runs >= options.screenshot_runs && (options.screenshot.empty() || shot_taken)) {
       std::cout << "verdict: " << snap->status.verdict << '\n';
       exit_code = snap->status.phase == Phase::kClogged ? 0 : 1;

@@ -56,6 +56,9 @@ ParseResult parse_options(int argc, const char* const* argv, ViewerOptions& opti
                "start in Auto: refill, settle, open, clog, record, repeat");
   app.add_option("--screenshot", options.screenshot, "save the whole window as PNG")
       ->type_name("FILE");
+  app.add_option("--save-view", options.save_view,
+                 "with --screenshot: also save the silo view alone, as the S key does")
+      ->type_name("FILE");
   app.add_option("--screenshot-when", shot_when, "settling, settled, discharging or end")
       ->check(CLI::IsMember({"settling", "settled", "discharging", "end"}));
   app.add_option(
