@@ -7,7 +7,12 @@
 set -euo pipefail
 viewer=${1:?usage: $0 clogbox-viewer png_check [out_dir]}
 check=${2:?usage: $0 clogbox-viewer png_check [out_dir]}
-out=${3:-$(mktemp -d)}
+if [[ -n "${3:-}" ]]; then
+  out=$3
+else
+  out=$(mktemp -d)
+  trap 'rm -rf "$out"' EXIT  # kept only when the caller names the directory
+fi
 mkdir -p "$out"
 
 # 1. Bad value.
