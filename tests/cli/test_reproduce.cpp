@@ -236,8 +236,9 @@ TEST_F(Reproduce, FigureNumbersAreTheJournalsStatistics) {
     EXPECT_EQ(binned[shape], clogs) << shape;
     EXPECT_NEAR(fraction[shape], double(clogs) / double(samples.size()), 1e-9) << shape;
     const auto tail = clogbox::fit_exponential_tail(samples, clogbox::default_tail_start(samples));
-    for (size_t i = 1; i < f2.size(); ++i)
+    for (size_t i = 1; i < f2.size(); ++i) {
       if (f2[i][0] == shape && tail.ok) EXPECT_DOUBLE_EQ(std::stod(f2[i][9]), tail.scale);
+    }
   }
 }
 

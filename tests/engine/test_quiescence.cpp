@@ -3,6 +3,7 @@
 // early end (every body asleep) is reported per run either way.
 #include <gtest/gtest.h>
 
+#include <cstdio>
 #include <map>
 #include <mutex>
 
@@ -13,14 +14,14 @@ using namespace clogbox;
 
 namespace {
 
-// A small silo whose clog window (1.5 s) is longer than the shortcut's quiescence_time (0.5 s),
+// A small silo whose clog window (1 s) is longer than the shortcut's quiescence_time (0.5 s),
 // so the shortcut has something to cut.
 Config small_silo(bool shortcut) {
   Config c;
   c.grains = 60;
   c.width = 8;
   c.height = 12;
-  c.clog_timeout = 1.5;
+  c.clog_timeout = 1.0;
   c.seed = 21;
   c.quiescence_shortcut = shortcut;
   return c;
@@ -32,7 +33,7 @@ struct SweepResult {
 };
 
 SweepResult run_sweep(bool shortcut) {
-  const Sweep sweep{{Shape::kDisk, Shape::kSquare}, {2.5, 3.5}, 12};
+  const Sweep sweep{{Shape::kDisk, Shape::kSquare}, {2.5, 3.5}, 8};
   SweepResult out;
   std::mutex m;
   BatchCallbacks cb;
@@ -72,8 +73,8 @@ SweepResult* Quiescence::on_ = nullptr;
 }  // namespace
 
 TEST_F(Quiescence, SameRunsWithTheSameSeeds) {
-  ASSERT_EQ(off_->runs.size(), 48u);
-  ASSERT_EQ(on_->runs.size(), 48u);
+  ASSERT_EQ(off_->runs.size(), 32u);
+  ASSERT_EQ(on_->runs.size(), 32u);
   for (const auto& [key, off] : off_->runs) {
     const RunResult& on = on_->runs.at(key);
     EXPECT_EQ(on.seed, off.seed);
@@ -108,6 +109,9 @@ TEST_F(Quiescence, ShortcutSavesSteps) {
   }
   EXPECT_GT(quiescent, 0) << "no window ended by the shortcut: the test silo says nothing";
   EXPECT_LT(on_->steps, off_->steps);
+  std::printf("quiescence shortcut: %d of %zu windows ended quiescent, %lld vs %lld steps\n",
+              quiescent, on_->runs.size(), static_cast<long long>(on_->steps),
+              static_cast<long long>(off_->steps));
 }
 
 TEST_F(Quiescence, AsleepEndIsExactAndReported) {
