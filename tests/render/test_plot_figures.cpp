@@ -179,8 +179,9 @@ TEST(PlotFigures, EveryCharacterOfTheFiguresHasAGlyph) {
   std::vector<ShapeSweep> sweeps;
   uint64_t seed = 40;
   for (Shape s : all_shapes()) {
+    ++seed;
     shapes.push_back(
-        make_shape_distribution(s, avalanches(20, 300 + static_cast<int>(seed), ++seed)));
+        make_shape_distribution(s, avalanches(20, 300 + static_cast<int>(seed), seed)));
     ShapeSweep sw{s, {}};
     for (double D : {2.0, 3.0}) {
       SweepPoint pt{D, {}};
@@ -197,8 +198,9 @@ TEST(PlotFigures, EveryCharacterOfTheFiguresHasAGlyph) {
   int checked = 0;
   for (const DrawList* d : {&d2, &d3})
     for (const auto& t : d->texts()) {
-      const GlyphAtlas& atlas = Font::shared().atlas(static_cast<int>(std::lround(t.size_px)));
+      const int size = static_cast<int>(std::lround(t.size_px));
       for (uint32_t cp : decode_utf8(t.text)) {
+        const GlyphAtlas& atlas = Font::shared().atlas(size, Font::page_of(cp));
         EXPECT_TRUE(atlas.glyphs.count(cp)) << "U+" << std::hex << cp << " in '" << t.text << "'";
         ++checked;
       }
