@@ -98,7 +98,7 @@ TEST_F(CliBatch, ThreeShardsMergedByStatsGiveTheSameRuns) {
   TempDir dir("shards");
   std::vector<std::string> dirs;
   for (int i = 0; i < 3; ++i) {
-    dirs.push_back(dir / ("s" + std::to_string(i)));
+    dirs.push_back(dir.path + "/s" + std::to_string(i));
     const Output o =
         run(batch(dirs.back(), {"--shard", std::to_string(i) + "/3", "--threads", "1"}));
     ASSERT_EQ(o.code, 0) << o.err;
@@ -141,6 +141,25 @@ TEST_F(CliBatch, ResumeAfterSigkillGivesExactlyTheUninterruptedRuns) {
   const std::string lines = slurp(journal);
   EXPECT_EQ(run(batch(dir / "b", {"--resume"})).code, 0);
   EXPECT_EQ(slurp(journal), lines);
+}
+
+TEST_F(CliBatch, SigtermStopsCleanlyAndResumeFinishes) {
+  TempDir dir("term");
+  const std::string journal = dir / "b/runs.csv";
+  const pid_t pid = start(batch(dir / "b", {"--threads", "2"}));
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
+  while (count_lines(journal) < 1 + 3 && std::chrono::steady_clock::now() < deadline)
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  ::kill(pid, SIGTERM);
+  // Stops after the runs in flight, writes the summaries of what is done, exits 128 + 15.
+  EXPECT_EQ(wait_for(pid), 128 + SIGTERM);
+  const int done = count_lines(journal) - 1;
+  ASSERT_LT(done, 12) << "the batch finished before it could be stopped";
+  ASSERT_TRUE(exists(dir / "b/summary.csv"));
+  EXPECT_FALSE(nlohmann::json::parse(slurp(dir / "b/metadata.json")).at("complete").get<bool>());
+  const Output o = run(batch(dir / "b", {"--resume"}));
+  ASSERT_EQ(o.code, 0) << o.err;
+  EXPECT_EQ(comparable_runs(journal), comparable_runs(ref("runs.csv")));
 }
 
 TEST_F(CliBatch, RefusesToOverwriteOrResumeAnotherConfiguration) {
