@@ -10,7 +10,9 @@
 #include "clogbox/frame.h"
 #include "clogbox/geometry.h"
 #include "clogbox/render/camera.h"
+#include "clogbox/render/render.h"
 #include "clogbox/render/scene.h"
+#include "offscreen/offscreen_context.h"
 #include "offscreen/offscreen_render.h"
 
 namespace {
@@ -67,6 +69,28 @@ void BM_SnapshotApertureDisks(benchmark::State& s) {
 }
 void BM_SnapshotSiloDisks(benchmark::State& s) { snapshot(s, Shape::kDisk, render::View::kSilo); }
 
+// What one `clogbox snapshot` process pays: a new context each time (llvmpipe compiles its
+// shaders per context) and new font textures, then the same 1600 x 1200 picture.
+void BM_SnapshotApertureTrianglesNewContext(benchmark::State& state) {
+  const Frame frame = paper_frame(Shape::kTriangle);
+  const render::Style style = render::default_style(1600, 1200);
+  const render::Camera cam =
+      render::make_camera(render::View::kAperture, frame, {0, 0, 1600, 1200}, style);
+  render::DrawList list;
+  render::build_scene(frame, cam, style, list);
+  for (auto _ : state) {
+    auto context =
+        offscreen::create_offscreen_context(offscreen::kBufferWidth, offscreen::kBufferHeight);
+    render::GlRenderer renderer;
+    render::RenderOptions options;
+    options.drawable_width = context->width();
+    options.drawable_height = context->height();
+    render::Image img = render::render_to_image(list, 1600, 1200, renderer, options);
+    renderer.release();
+    benchmark::DoNotOptimize(img.rgba.data());
+  }
+}
+
 // The CPU half alone: Frame -> DrawList for every grain of the silo.
 void BM_BuildSceneSiloDisks(benchmark::State& state) {
   const Frame frame = paper_frame(Shape::kDisk);
@@ -91,6 +115,7 @@ BENCHMARK(BM_SnapshotApertureTriangles)
 BENCHMARK(BM_SnapshotSiloTriangles)->Arg(3)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_SnapshotApertureDisks)->Arg(3)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_SnapshotSiloDisks)->Arg(3)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_SnapshotApertureTrianglesNewContext)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_BuildSceneSiloDisks)->Unit(benchmark::kMillisecond);
 
 BENCHMARK_MAIN();
