@@ -237,7 +237,8 @@ TEST_F(Reproduce, FigureNumbersAreTheJournalsStatistics) {
     EXPECT_NEAR(fraction[shape], double(clogs) / double(samples.size()), 1e-9) << shape;
     const auto tail = clogbox::fit_exponential_tail(samples, clogbox::default_tail_start(samples));
     for (size_t i = 1; i < f2.size(); ++i) {
-      if (f2[i][0] == shape && tail.ok) EXPECT_DOUBLE_EQ(std::stod(f2[i][9]), tail.scale);
+      if (f2[i][0] != shape || !tail.ok) continue;
+      EXPECT_DOUBLE_EQ(std::stod(f2[i][9]), tail.scale);
     }
   }
 }
@@ -246,7 +247,8 @@ TEST_F(Reproduce, ThreeShardsMergedByPlotEqualOneRun) {
   TempDir dir("shards");
   std::vector<std::string> inputs;
   for (int i = 0; i < 3; ++i) {
-    const std::string out = dir / ("s" + std::to_string(i));
+    // Appended: "s" + std::to_string(i) trips GCC 12's -Wrestrict false positive.
+    const std::string out = dir / std::string("s").append(std::to_string(i));
     const Output o =
         run(reproduce(preset(), out, {"--threads", "1", "--shard", std::to_string(i) + "/3"}));
     ASSERT_EQ(o.code, 0) << o.err;
