@@ -11,7 +11,7 @@
 #SBATCH --cpus-per-task=8
 #SBATCH --time=24:00:00
 #SBATCH --requeue
-#SBATCH --signal=B:TERM@120
+#SBATCH --signal=B:TERM@300
 #SBATCH --output=clogbox-%A_%a.log
 
 set -euo pipefail

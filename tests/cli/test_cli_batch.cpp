@@ -183,9 +183,17 @@ TEST_F(CliBatch, RefusesToOverwriteOrResumeAnotherConfiguration) {
   EXPECT_NE(o.err.find("shard: 0/1 vs 1/2"), std::string::npos) << o.err;
   EXPECT_EQ(slurp(dir / "b/runs.csv"), journal);
   EXPECT_EQ(slurp(dir / "b/summary.csv"), summary);
-  // stats refuses to merge batches of different configurations.
-  const Output s = run({"stats", ref(""), dir / "b"});
-  EXPECT_EQ(s.code, 0) << s.err;  // the same batch twice is fine: identical runs
+  // The same batch twice merges (identical runs); batches of different configurations do not.
+  const Output same = run({"stats", ref(""), dir / "b"});
+  EXPECT_EQ(same.code, 0) << same.err;
+  const Output other =
+      run(concat({"batch", "--out", dir / "other", "--runs", "1", "--quiet", "--seed", "5"},
+                 concat(tiny_silo(), {"--grains", "70"})));
+  ASSERT_EQ(other.code, 0) << other.err;
+  const Output mixed = run({"stats", ref(""), dir / "other", "--out", dir / "mixed"});
+  EXPECT_EQ(mixed.code, 2);
+  EXPECT_NE(mixed.err.find("grains: 60 vs 70"), std::string::npos) << mixed.err;
+  EXPECT_FALSE(exists(dir / "mixed"));
 }
 
 TEST_F(CliBatch, StatsRecomputesWithOtherN) {
