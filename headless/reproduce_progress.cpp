@@ -2,6 +2,7 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <filesystem>
 
 #include "batch_files.h"
@@ -26,7 +27,9 @@ void ReproduceProgress::start(const BatchStartInfo& info) {
         if (r.outcome == Outcome::kClogged && r.s < 15) ++p.small15;
       }
   }
+  level_ = points_.empty() ? 0 : points_.begin()->second.done;
   for (const auto& [key, p] : points_) {
+    level_ = std::min(level_, p.done);
     already += p.done;
     total += p.expected;
     if (p.expected > 0 && p.done >= p.expected) ++points_done_;
@@ -34,7 +37,24 @@ void ReproduceProgress::start(const BatchStartInfo& info) {
   if (!quiet_)
     std::fprintf(out_, "clogbox reproduce: %zu points (shape, D), %lld runs, %lld already done\n",
                  points_.size(), static_cast<long long>(total), static_cast<long long>(already));
+  already_ = done_ = already;
+  total_ = total;
   overall_ = std::make_unique<Progress>(already, total, quiet_, out_);
+}
+
+void ReproduceProgress::level_line(int64_t level) {
+  const double elapsed =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+  const double rate = elapsed > 0 ? static_cast<double>(done_ - already_) / elapsed : 0;
+  const double eta = rate > 0 ? static_cast<double>(total_ - done_) / rate : -1;
+  int64_t runs = 0;
+  for (const auto& [key, p] : points_) runs = std::max(runs, p.expected);
+  const bool tty = ::isatty(::fileno(out_)) == 1;
+  std::fprintf(out_, "%severy point has %lld of its %lld runs (%zu points), elapsed %s, ETA %s\n",
+               tty ? "\r\033[K" : "", static_cast<long long>(level), static_cast<long long>(runs),
+               points_.size(), Progress::format_duration(elapsed).c_str(),
+               Progress::format_duration(eta).c_str());
+  std::fflush(out_);
 }
 
 void ReproduceProgress::point_line(const std::pair<Shape, double>& key, const Point& p) {
@@ -61,9 +81,16 @@ void ReproduceProgress::on_run(const FinishedRun& run) {
       ++p.clogs;
       if (run.result.size < 15) ++p.small15;
     }
+    ++done_;
     if (p.done == p.expected) {
       ++points_done_;
       if (!quiet_) point_line(key, p);
+    }
+    int64_t level = p.done;
+    for (const auto& [k, q] : points_) level = std::min(level, q.done);
+    if (level > level_) {
+      level_ = level;
+      if (!quiet_ && points_done_ < static_cast<int64_t>(points_.size())) level_line(level);
     }
   }
   overall_->tick();

@@ -1,5 +1,6 @@
 // Progress of a whole reproduce sweep on stderr: the overall bar with rate and ETA (progress.h)
-// and a line for every (shape, D) point as it completes, with its own J_N so far and how long the
+// a line each time every point has one more run, with the ETA, and a line for every (shape, D)
+// point as it completes, with its own J_N so far and how long the
 // point took. Plugged into the batch as a BatchPlugin, so it sees every finished run.
 #pragma once
 
@@ -27,11 +28,16 @@ class ReproduceProgress : public BatchPlugin {
     int64_t expected = 0, done = 0, clogs = 0, small15 = 0;
   };
   void point_line(const std::pair<Shape, double>& key, const Point& p);
+  // Runs go by run index across every point, so the points advance together: a line each time
+  // the least advanced point gains a run says where every point is.
+  void level_line(int64_t level);
   bool quiet_;
   std::FILE* out_;
   std::mutex mutex_;
   std::map<std::pair<Shape, double>, Point> points_;
   int64_t points_done_ = 0;
+  int64_t level_ = 0;  // runs done at the least advanced point
+  int64_t already_ = 0, total_ = 0, done_ = 0;
   std::unique_ptr<Progress> overall_;
   std::chrono::steady_clock::time_point start_;
 };
