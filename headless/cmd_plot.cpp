@@ -10,6 +10,7 @@
 #include "batch_files.h"
 #include "commands.h"
 #include "reproduce_batch.h"
+#include "reproduce_flags.h"
 #include "reproduce_outputs.h"
 #include "reproduce_preset.h"
 

@@ -13,6 +13,7 @@
 #include "clogbox/journal.h"
 #include "commands.h"
 #include "reproduce_batch.h"
+#include "reproduce_flags.h"
 #include "reproduce_outputs.h"
 #include "reproduce_preset.h"
 #include "reproduce_progress.h"

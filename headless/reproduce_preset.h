@@ -3,7 +3,7 @@
 // the executable or in the source tree, so an installed program and a build directory both work.
 #pragma once
 
-#include <CLI/CLI.hpp>
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -49,24 +49,5 @@ Config preset_config(const Preset& preset);
 std::string reproduce_info_json(const Preset& preset, const FigureSettings& figures);
 // The figure settings of a reproduce.json (defaults for absent keys). Throws UsageError.
 FigureSettings figure_settings_from_json(const std::string& text, const std::string& source);
-
-}  // namespace clogbox::cli
-
-namespace clogbox::cli {
-
-struct FigureSizes;  // figures_write.h
-
-// Flags that change the figure settings, shared by reproduce and plot.
-struct FigureFlags {
-  double figure2_aperture = -1;  // < 0: not given
-  double montage_aperture = -1;
-  std::string montage_shapes;
-  std::vector<int> ns;
-  std::string figure2_size, figure3_size, montage_size;  // "WxH"; empty: the defaults
-  int supersample = 0;                                   // 0: the default
-  void add_to(CLI::App& app);
-  void apply(FigureSettings& settings) const;  // throws UsageError for bad values
-  void apply(FigureSizes& sizes) const;        // likewise
-};
 
 }  // namespace clogbox::cli
