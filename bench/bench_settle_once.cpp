@@ -5,10 +5,10 @@
 //   sweep/settle_once/k   one settle_packing, then k discharge_packing
 //   sweep/settle_each/k   k run_avalanche (settle + discharge each)
 // Medium silo: 600 squares in 20 x 60 d, the paper's 5 s clog window. The ratio per k is printed
-// after the table.
+// after the table. Times are the benchmark thread's CPU time (the machine may be shared).
 #include <benchmark/benchmark.h>
+#include <time.h>
 
-#include <chrono>
 #include <cstdio>
 #include <map>
 #include <mutex>
@@ -40,6 +40,13 @@ std::vector<double> apertures(int k) {
   return out;
 }
 
+// CPU time of this thread: on a machine shared with other jobs, wall time measures the neighbours.
+double thread_cpu_seconds() {
+  timespec ts{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
+}
+
 void sweep(benchmark::State& state, bool settle_once) {
   const int k = static_cast<int>(state.range(0));
   const Config base = medium_silo();
@@ -48,7 +55,7 @@ void sweep(benchmark::State& state, bool settle_once) {
   double seconds = 0;
   int64_t avalanches = 0;
   for (auto _ : state) {
-    const auto t0 = std::chrono::steady_clock::now();
+    const double t0 = thread_cpu_seconds();
     const uint64_t seed = derive_run_seed(base.seed, base.shape, packing++);
     if (settle_once) {
       const Packing p = settle_packing(base, seed);
@@ -58,10 +65,10 @@ void sweep(benchmark::State& state, bool settle_once) {
       for (double d : ds)
         benchmark::DoNotOptimize(run_avalanche(run_config(base, base.shape, d), seed));
     }
-    seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    seconds += thread_cpu_seconds() - t0;
     avalanches += k;
   }
-  state.counters["s_per_avalanche"] = seconds / static_cast<double>(avalanches);
+  state.counters["cpu_s_per_avalanche"] = seconds / static_cast<double>(avalanches);
   std::lock_guard<std::mutex> lock(g_mutex);
   g_per_avalanche[{settle_once, k}] = seconds / static_cast<double>(avalanches);
 }
@@ -94,7 +101,7 @@ int main(int argc, char** argv) {
   if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
   benchmark::RunSpecifiedBenchmarks();
   benchmark::Shutdown();
-  std::printf("\nsettle once vs settle each, cost per avalanche (600 squares, 20 x 60 d):\n");
+  std::printf("\nsettle once vs settle each, CPU per avalanche (600 squares, 20 x 60 d):\n");
   for (const auto& [key, once] : g_per_avalanche) {
     if (!key.first) continue;
     const auto each = g_per_avalanche.find({false, key.second});
