@@ -85,7 +85,8 @@ std::vector<GroupStatistics> write_outputs(const std::string& dir,
                                            const std::vector<int>& ns, const MetadataInfo& info) {
   const BatchPaths paths(dir);
   auto groups = journal_statistics(records, ns);
-  write_file_atomically(paths.summary, summary_csv(groups, ns));
+  const Protocol protocol = info.manifest ? info.manifest->config.protocol : Protocol::kRefill;
+  write_file_atomically(paths.summary, summary_csv(groups, ns, protocol));
   write_file_atomically(paths.distribution, distribution_csv(groups));
   write_file_atomically(paths.metadata, metadata_json(records, ns, info));
   return groups;

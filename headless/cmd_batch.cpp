@@ -65,16 +65,15 @@ void check_sweep(const Config& base, const Sweep& sweep) {
   for (Shape shape : sweep.shapes)
     for (double d : sweep.apertures)
       check_config(run_config(base, shape, d), shape_name(shape) + " at D = " + format_double(d));
-  // The batch discharges stored packings, which is the refill protocol (and tap: the packing
-  // is tapped before it is stored). unclog reuses one silo for many avalanches: not a batch of
-  // independent packings.
-  if (base.protocol == Protocol::kUnclog)
-    throw UsageError("--protocol: unclog is not supported by batch; allowed: refill, tap");
 }
 
+// The runs (avalanche 0 keys) that are done: for unclog, only those whose whole sequence of
+// avalanches is in the journal. A sequence cut short by a kill is run again; being
+// deterministic, it gives the same avalanches, and the lines already written are not repeated.
 std::set<RunKey> keys_of(const std::vector<JournalRecord>& records) {
   std::set<RunKey> keys;
-  for (const auto& r : records) keys.insert(r.key());
+  for (const auto& r : records)
+    if (r.sequence_end) keys.insert({r.shape, r.aperture, r.run});
   return keys;
 }
 
@@ -139,7 +138,7 @@ void batch_command(const BatchOptions& o) {
     for (const auto& u : all)
       for (double d : u.apertures) planned.insert({u.shape, d, u.run});
     for (const auto& r : done)
-      if (!planned.count(r.key()))
+      if (!planned.count({r.shape, r.aperture, r.run}))
         throw UsageError("--resume: " + paths.journal + " holds run " + shape_name(r.shape) +
                          " D=" + format_double(r.aperture) + " #" + std::to_string(r.run) +
                          ", which is not in this batch's sweep and shard");
@@ -158,15 +157,18 @@ void batch_command(const BatchOptions& o) {
                           ? o.threads
                           : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   const int64_t todo = count_runs(units);
-  const int64_t total = todo + static_cast<int64_t>(done.size());
-  Progress progress(static_cast<int64_t>(done.size()), total, o.quiet);
+  const int64_t already = static_cast<int64_t>(keys_of(done).size());
+  Progress progress(already, todo + already, o.quiet);
   const auto t0 = std::chrono::steady_clock::now();
   install_signal_handlers();
   BatchCallbacks callbacks;
+  std::set<RunKey> written;
+  for (const auto& r : done) written.insert(r.key());
   callbacks.on_run = [&](const FinishedRun& run) {
+    if (written.count(run.key)) return;  // re-run of an unfinished unclog sequence (read-only)
     journal.append(make_journal_record(run.key, run.result));
     for (const auto& p : o.plugins) p->on_run(run);
-    progress.tick();
+    if (run.result.last_of_sequence) progress.tick();  // progress counts runs, not avalanches
   };
   callbacks.stop_requested = [] { return g_signal != 0; };
   run_batch(base, units, threads, callbacks);

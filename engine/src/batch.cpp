@@ -11,6 +11,14 @@
 
 namespace clogbox {
 
+namespace {
+double sequence_wall(const std::vector<RunResult>& sequence) {
+  double s = 0;
+  for (const RunResult& r : sequence) s += r.wall_seconds;
+  return s;
+}
+}  // namespace
+
 std::vector<WorkUnit> plan_work(const Sweep& sweep, ShardSpec shard, const std::set<RunKey>& done) {
   // Canonical order, which alone decides the shard of a unit: shape-major.
   struct Indexed {
@@ -83,14 +91,17 @@ int64_t run_batch(const Config& base, const std::vector<WorkUnit>& units, int th
           if (a > 0 && stop()) break;
           const Config config = run_config(base, unit.shape, unit.apertures[a]);
           t0 = std::chrono::steady_clock::now();
-          RunResult result = discharge_packing(config, packing, seed);
+          // One avalanche for refill and tap; the whole sequence of the fill for unclog.
+          std::vector<RunResult> sequence = discharge_sequence(config, packing, seed);
           // The settle time is charged to the first discharge of the packing.
-          result.wall_seconds =
-              std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() +
-              (a == 0 ? settle_wall : 0);
-          const FinishedRun finished{
-              {unit.shape, unit.apertures[a], unit.run}, config, packing, result};
-          if (callbacks.on_run) callbacks.on_run(finished);
+          sequence.front().wall_seconds +=
+              std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() -
+              sequence_wall(sequence) + (a == 0 ? settle_wall : 0);
+          for (size_t k = 0; k < sequence.size(); ++k) {
+            const FinishedRun finished{
+                {unit.shape, unit.apertures[a], unit.run, int(k)}, config, packing, sequence[k]};
+            if (callbacks.on_run) callbacks.on_run(finished);
+          }
           completed.fetch_add(1);
         }
       }

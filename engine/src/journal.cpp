@@ -20,6 +20,10 @@ namespace {
 const char* const kColumns[] = {"shape",
                                 "aperture",
                                 "run",
+                                "avalanche",
+                                "sequence_end",
+                                "first_of_fill",
+                                "perturbation_tries",
                                 "seed",
                                 "outcome",
                                 "s",
@@ -35,6 +39,7 @@ const char* const kColumns[] = {"shape",
                                 "settle_time_s",
                                 "settle_steps",
                                 "packing_fraction",
+                                "packing_fraction_before_tap",
                                 "window_ended_asleep",
                                 "window_ended_quiescent",
                                 "discharge_steps",
@@ -126,6 +131,10 @@ JournalRecord make_journal_record(const RunKey& key, const RunResult& r) {
   j.shape = key.shape;
   j.aperture = key.aperture;
   j.run = key.run;
+  j.avalanche = key.avalanche;
+  j.sequence_end = r.last_of_sequence;
+  j.first_of_fill = r.first_of_fill;
+  j.perturbation_tries = r.perturbation_tries;
   j.seed = r.seed;
   j.outcome = r.outcome;
   j.s = r.size;
@@ -141,6 +150,7 @@ JournalRecord make_journal_record(const RunKey& key, const RunResult& r) {
   j.settle_time_s = r.packing_info.settle_time;
   j.settle_steps = r.packing_info.settle_steps;
   j.packing_fraction = r.packing_info.packing_fraction;
+  j.packing_fraction_before_tap = r.packing_info.packing_fraction_before_tap;
   j.window_ended_asleep = r.window_ended_asleep;
   j.window_ended_quiescent = r.window_ended_quiescent;
   j.discharge_steps = r.discharge_steps;
@@ -176,6 +186,10 @@ std::string format_journal_record(const JournalRecord& r) {
   for (const std::string& f : {shape_name(r.shape),
                                d(r.aperture),
                                std::to_string(r.run),
+                               std::to_string(r.avalanche),
+                               std::string(b(r.sequence_end)),
+                               std::string(b(r.first_of_fill)),
+                               std::to_string(r.perturbation_tries),
                                std::to_string(r.seed),
                                std::string(outcome_name(r.outcome)),
                                std::to_string(r.s),
@@ -191,6 +205,7 @@ std::string format_journal_record(const JournalRecord& r) {
                                d(r.settle_time_s),
                                std::to_string(r.settle_steps),
                                d(r.packing_fraction),
+                               d(r.packing_fraction_before_tap),
                                std::string(b(r.window_ended_asleep)),
                                std::string(b(r.window_ended_quiescent)),
                                std::to_string(r.discharge_steps),
@@ -213,6 +228,10 @@ JournalRecord parse_journal_record(std::string_view line) {
   r.shape = in.shape();
   r.aperture = in.real();
   r.run = in.integer();
+  r.avalanche = static_cast<int>(in.integer());
+  r.sequence_end = in.boolean();
+  r.first_of_fill = in.boolean();
+  r.perturbation_tries = static_cast<int>(in.integer());
   r.seed = in.unsigned_integer();
   r.outcome = in.outcome();
   r.s = static_cast<int>(in.integer());
@@ -228,6 +247,7 @@ JournalRecord parse_journal_record(std::string_view line) {
   r.settle_time_s = in.real();
   r.settle_steps = in.integer();
   r.packing_fraction = in.real();
+  r.packing_fraction_before_tap = in.real();
   r.window_ended_asleep = in.boolean();
   r.window_ended_quiescent = in.boolean();
   r.discharge_steps = in.integer();
@@ -268,7 +288,8 @@ JournalContents read_journal(const std::string& path) {
       JournalRecord r = parse_journal_record(std::string_view(text).substr(pos, end - pos));
       if (!seen.insert(r.key()).second)
         throw JournalError("run " + shape_name(r.shape) + " D=" + format_double(r.aperture) + " #" +
-                           std::to_string(r.run) + " appears twice");
+                           std::to_string(r.run) + " avalanche " + std::to_string(r.avalanche) +
+                           " appears twice");
       out.records.push_back(r);
     } catch (const JournalError& e) {
       throw JournalError(path + ": line " + std::to_string(line_no) + ": " + e.what());

@@ -19,8 +19,21 @@ std::vector<GroupStatistics> journal_statistics(const std::vector<JournalRecord>
     g.shape = key.first;
     g.aperture = key.second;
     SummaryInput in;
-    in.runs = static_cast<int64_t>(rs.size());
+    bool unclog = false;
+    for (const JournalRecord* r : rs) unclog = unclog || !r->first_of_fill;
+    double fraction_sum = 0, before_sum = 0;
+    int64_t packings = 0;
     for (const JournalRecord* r : rs) {
+      if (r->first_of_fill && r->outcome != Outcome::kUnsettled) {  // one per packing
+        fraction_sum += r->packing_fraction;
+        before_sum += r->packing_fraction_before_tap;
+        ++packings;
+      }
+      if (unclog && r->first_of_fill && r->outcome != Outcome::kUnsettled) {
+        ++g.dropped_first_of_fill;
+        continue;
+      }
+      ++in.runs;
       if (r->outcome == Outcome::kUnsettled) {
         ++in.unsettled;  // never discharged: not an avalanche at all
         continue;
@@ -34,6 +47,10 @@ std::vector<GroupStatistics> journal_statistics(const std::vector<JournalRecord>
       if (r->s > 0) in.flow_rates.push_back(r->flow_rate);
     }
     g.avalanches = static_cast<int64_t>(in.avalanches.size());
+    if (packings > 0) {
+      g.mean_packing_fraction = fraction_sum / double(packings);
+      g.mean_packing_fraction_before_tap = before_sum / double(packings);
+    }
     g.size_counts = size_counts(in.avalanches);
     g.summary = summarize(in, ns);
     out.push_back(std::move(g));
@@ -54,11 +71,13 @@ std::string fixed(double v, int digits) {
 
 }  // namespace
 
-std::string summary_csv(const std::vector<GroupStatistics>& groups, const std::vector<int>& ns) {
+std::string summary_csv(const std::vector<GroupStatistics>& groups, const std::vector<int>& ns,
+                        Protocol protocol) {
   std::ostringstream os;
   os << "shape,aperture,runs,clogs,censored,unsettled,timeouts,mean_s,median_s";
   for (int n : ns) os << ",J_" << n << ",J_" << n << "_low,J_" << n << "_high";
-  os << ",mean_arch,mean_flow_rate,tail_s_min,tail_scale,tail_scale_error\n";
+  os << ",mean_arch,mean_flow_rate,tail_s_min,tail_scale,tail_scale_error,packing_fraction,"
+        "packing_fraction_before_tap,dropped_first_of_fill,protocol\n";
   for (const auto& g : groups) {
     const Summary& s = g.summary;
     os << shape_name(g.shape) << ',' << num(g.aperture) << ',' << s.runs << ',' << s.clogs << ','
@@ -70,7 +89,8 @@ std::string summary_csv(const std::vector<GroupStatistics>& groups, const std::v
     }
     os << ',' << num(s.mean_arch) << ',' << num(s.mean_flow_rate) << ',' << s.tail.s_min << ','
        << (s.tail.ok ? num(s.tail.scale) : "") << ',' << (s.tail.ok ? num(s.tail.scale_error) : "")
-       << '\n';
+       << ',' << num(g.mean_packing_fraction) << ',' << num(g.mean_packing_fraction_before_tap)
+       << ',' << g.dropped_first_of_fill << ',' << protocol_name(protocol) << '\n';
   }
   return os.str();
 }

@@ -15,7 +15,9 @@ std::vector<RunResult> discharge_sequence(const Config& config, const Packing& p
     if (sim.sequence_done()) break;
     sim.perturb();
   }
-  return sim.results();
+  std::vector<RunResult> out = sim.results();
+  for (size_t i = 0; i < out.size(); ++i) out[i].last_of_sequence = i + 1 == out.size();
+  return out;
 }
 
 }  // namespace clogbox

@@ -73,7 +73,7 @@ TEST(CliErrors, BadBatchInputCreatesNothing) {
       {{"--apertures", "2,7.5"}, "D = 7.5"},
       {{"--runs", "0"}, "--runs"},
       {{"--threads", "-2"}, "--threads"},
-      {{"--protocol", "unclog"}, "unclog"},
+      {{"--protocol", "tumble"}, "tumble"},
   };
   for (const auto& c : cases) {
     const Output o = run(concat(concat({"batch", "--out", out, "--quiet"}, tiny_silo()), c.args));

@@ -69,7 +69,10 @@ TEST(Journal, RecordRoundTripsBitForBit) {
 
 TEST(Journal, HeaderHasTheDocumentedColumns) {
   const std::string h = journal_header();
-  EXPECT_EQ(h.rfind("shape,aperture,run,seed,outcome,s,censored,remaining,arch_size,", 0), 0u);
+  EXPECT_EQ(h.rfind("shape,aperture,run,avalanche,sequence_end,first_of_fill,perturbation_tries,"
+                    "seed,outcome,s,censored,remaining,arch_size,",
+                    0),
+            0u);
   for (const char* col :
        {"arch_span", "arch_height", "duration_s", "flow_time_s", "flow_rate", "fill_height",
         "settle_time_s", "window_ended_asleep", "discharge_steps", "state_hash", "wall_s"})
@@ -208,7 +211,8 @@ TEST(JournalStatistics, GroupsCountsAndJamming) {
   EXPECT_EQ(summary.substr(0, summary.find('\n')),
             "shape,aperture,runs,clogs,censored,unsettled,timeouts,mean_s,median_s,J_15,J_15_low,"
             "J_15_high,J_50,J_50_low,J_50_high,mean_arch,mean_flow_rate,tail_s_min,tail_scale,"
-            "tail_scale_error");
+            "tail_scale_error,packing_fraction,packing_fraction_before_tap,dropped_first_of_fill,"
+            "protocol");
   EXPECT_NE(summary.find("\nsquare,3,5,3,1,1,0,"), std::string::npos) << summary;
 
   const std::string dist = distribution_csv(groups);

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -209,15 +210,25 @@ TEST_F(SnapshotCli, BatchWritesTheFirstKClogsBesideTheJournal) {
   ASSERT_EQ(r.code, 0) << r.output;
   // The clogs of the journal, by run index: columns shape, aperture, run, seed, outcome.
   std::ifstream journal(out / "runs.csv");
-  std::string line;
-  std::getline(journal, line);  // header
-  std::set<int> clogs;
-  while (std::getline(journal, line)) {
+  auto split = [](const std::string& line) {
     std::vector<std::string> cols;
     std::stringstream ss(line);
     for (std::string c; std::getline(ss, c, ',');) cols.push_back(c);
-    ASSERT_GE(cols.size(), 5u) << line;
-    if (cols[4] == "clogged") clogs.insert(std::stoi(cols[2]));
+    return cols;
+  };
+  std::string line;
+  std::getline(journal, line);  // header: find the columns by name
+  const std::vector<std::string> header = split(line);
+  const auto column = [&](const char* name) {
+    return size_t(std::find(header.begin(), header.end(), name) - header.begin());
+  };
+  const size_t run_col = column("run"), outcome_col = column("outcome");
+  ASSERT_LT(outcome_col, header.size()) << line;
+  std::set<int> clogs;
+  while (std::getline(journal, line)) {
+    const std::vector<std::string> cols = split(line);
+    ASSERT_EQ(cols.size(), header.size()) << line;
+    if (cols[outcome_col] == "clogged") clogs.insert(std::stoi(cols[run_col]));
   }
   ASSERT_FALSE(clogs.empty()) << "no clog in the journal: the test would prove nothing";
   std::set<std::string> expected, written;

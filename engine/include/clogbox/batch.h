@@ -48,6 +48,7 @@ struct RunKey {
   Shape shape = Shape::kDisk;
   double aperture = 0;
   int64_t run = 0;
+  int avalanche = 0;  // unclog protocol: the avalanche of the run's fill (always 0 otherwise)
   auto operator<=>(const RunKey&) const = default;
 };
 
@@ -70,7 +71,9 @@ int64_t count_runs(const std::vector<WorkUnit>& units);
 // `base` with the shape and aperture of one run (everything else, seed included, unchanged).
 Config run_config(const Config& base, Shape shape, double aperture);
 
-// One finished run, handed to BatchCallbacks::on_run on the worker thread that ran it.
+// One finished avalanche, handed to BatchCallbacks::on_run on the worker thread that ran it. A
+// run of the unclog protocol is a sequence of avalanches of one fill: on_run is called for each,
+// in order, once the whole sequence is done; the last has result.last_of_sequence set.
 struct FinishedRun {
   RunKey key;
   const Config& config;    // this run's configuration (run_config of the batch's base)

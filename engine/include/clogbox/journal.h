@@ -22,6 +22,10 @@ struct JournalRecord {
   Shape shape = Shape::kDisk;
   double aperture = 0;
   int64_t run = 0;
+  int avalanche = 0;           // unclog: index in the fill's sequence (0 otherwise)
+  bool sequence_end = true;    // unclog: the last avalanche of the fill (a run is done with it)
+  bool first_of_fill = true;   // unclog: started from a fresh fill (statistics drop these)
+  int perturbation_tries = 0;  // unclog: perturbations it took to restart the flow
   uint64_t seed = 0;
   Outcome outcome = Outcome::kUnsettled;
   int s = 0;
@@ -37,13 +41,14 @@ struct JournalRecord {
   double settle_time_s = 0;
   int64_t settle_steps = 0;
   double packing_fraction = 0;
+  double packing_fraction_before_tap = 0;  // tap protocol: of the pile before the first tap
   bool window_ended_asleep = false;
   bool window_ended_quiescent = false;
   int64_t discharge_steps = 0;
   uint64_t state_hash = 0;
   double wall_s = 0;  // real seconds: the only column that differs between identical runs
 
-  RunKey key() const { return {shape, aperture, run}; }
+  RunKey key() const { return {shape, aperture, run, avalanche}; }
 };
 
 JournalRecord make_journal_record(const RunKey& key, const RunResult& result);
@@ -105,19 +110,26 @@ struct GroupStatistics {
   double aperture = 0;
   int64_t timeouts = 0;  // outcome timeout (censored, counted among `censored` too)
   Summary summary;
-  std::map<int, int64_t> size_counts;  // n_s of the uncensored avalanches
-  int64_t avalanches = 0;              // runs that discharged (not unsettled)
+  std::map<int, int64_t> size_counts;           // n_s of the uncensored avalanches
+  int64_t avalanches = 0;                       // runs that discharged (not unsettled)
+  int64_t dropped_first_of_fill = 0;            // unclog: first avalanches of a fill, left out
+  double mean_packing_fraction = 0;             // of the packings as discharged
+  double mean_packing_fraction_before_tap = 0;  // tap protocol (0 otherwise)
 };
 
 // Groups by (shape, D) in key order and summarises each with summarize(); `ns` lists the N of
-// the J_N to report.
+// the J_N to report. In unclog journals (a group holding avalanches that are not the first of
+// their fill) the first avalanche of every fill is left out: it started from a fresh fill, not
+// from a perturbed clog (SPEC.md, "Other protocols").
 std::vector<GroupStatistics> journal_statistics(const std::vector<JournalRecord>& records,
                                                 const std::vector<int>& ns);
 
 // DIR/summary.csv: shape,aperture,runs,clogs,censored,unsettled,timeouts,mean_s,median_s,
 // then J_<N>,J_<N>_low,J_<N>_high for each N, then mean_arch,mean_flow_rate,tail_s_min,
-// tail_scale,tail_scale_error.
-std::string summary_csv(const std::vector<GroupStatistics>& groups, const std::vector<int>& ns);
+// tail_scale,tail_scale_error, then packing_fraction,packing_fraction_before_tap (means over the
+// packings), dropped_first_of_fill (unclog) and protocol (which protocol made the avalanches).
+std::string summary_csv(const std::vector<GroupStatistics>& groups, const std::vector<int>& ns,
+                        Protocol protocol = Protocol::kRefill);
 // DIR/distribution.csv: shape,aperture,s,count,fraction (fraction = count / avalanches, censored
 // included in the denominator, as n_s is normalised in SPEC.md).
 std::string distribution_csv(const std::vector<GroupStatistics>& groups);

@@ -64,6 +64,7 @@ struct RunResult {
   // unclog protocol
   int avalanche_index = 0;  // position in the sequence of avalanches of one fill
   bool first_of_fill = true;
+  bool last_of_sequence = true;  // the last avalanche of its fill (always, but for unclog)
   int perturbation_tries = 0;
   double wall_seconds = 0;  // real time spent, informative only (never hashed)
 };
