@@ -12,3 +12,7 @@ if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/bench_render.cpp AND TARGET clogbox_render
   target_include_directories(clogbox_bench_render PRIVATE ${PROJECT_SOURCE_DIR}/headless)
   target_link_libraries(clogbox_bench_render PRIVATE clogbox_render clogbox_engine benchmark::benchmark PkgConfig::OSMESA)
 endif()
+
+# Settle once, discharge many (issue 5): cost per avalanche of a sweep reusing each packing.
+add_executable(clogbox_bench_settle_once bench_settle_once.cpp)
+target_link_libraries(clogbox_bench_settle_once PRIVATE clogbox_engine benchmark::benchmark)

@@ -23,3 +23,5 @@ if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/cmd_figure1.cpp)
 endif()
 
 install(TARGETS clogbox RUNTIME DESTINATION bin)
+# The reproduce presets, where `clogbox reproduce --preset NAME` looks for an installed program.
+install(DIRECTORY ${PROJECT_SOURCE_DIR}/assets/reproduce DESTINATION share/clogbox)
