@@ -68,6 +68,19 @@ std::string metadata_json(const std::vector<JournalRecord>& records, const std::
   j["expected_runs"] = info.expected_runs;
   j["complete"] = info.complete;
   j["J_N"] = ns;
+  // How the clog windows closed: the exact early end (every grain asleep), the optional
+  // quiescence shortcut, or the full clog timeout (issue 5 asks how often each happens).
+  int64_t asleep = 0, quiescent = 0, discharged = 0;
+  for (const auto& r : records) {
+    if (r.outcome == Outcome::kUnsettled) continue;
+    ++discharged;
+    asleep += r.window_ended_asleep;
+    quiescent += r.window_ended_quiescent;
+  }
+  j["clog_window"] = {{"avalanches", discharged},
+                      {"ended_asleep", asleep},
+                      {"ended_quiescent", quiescent},
+                      {"ended_full_window", discharged - asleep - quiescent}};
   if (info.command == "batch") {
     j["threads"] = info.threads;
     j["wall_seconds"] = info.wall_seconds;

@@ -12,7 +12,10 @@ scripts/build.sh build
 (cd build && ctest --output-on-failure -j"$(nproc)")
 
 echo "== ASan/UBSan build and tests"
-scripts/build.sh build-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCLOGBOX_SANITIZE=ON -DCLOGBOX_BENCH=OFF
+# The viewer's window and the benchmarks stay out of this build (the window is tested under
+# Xvfb above; Mesa's own allocations are not ours to check); everything else is built with -O2.
+scripts/build.sh build-asan -DCMAKE_BUILD_TYPE=Release -DCMAKE_CXX_FLAGS_RELEASE=-O2 \
+  -DCLOGBOX_SANITIZE=ON -DCLOGBOX_BENCH=OFF -DCLOGBOX_VIEWER=OFF
 (cd build-asan && ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 \
   ctest --output-on-failure -j"$(nproc)" -LE gui)
 
