@@ -19,12 +19,13 @@ scripts/build.sh build-asan -DCMAKE_BUILD_TYPE=Release -DCMAKE_CXX_FLAGS_RELEASE
 (cd build-asan && ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 \
   ctest --output-on-failure -j"$(nproc)" -LE gui)
 
-echo "== Smoke batch (small silo, two shapes, two apertures)"
+echo "== Smoke test: a trimmed reproduce --preset quick (small silo, two apertures, two runs)"
 out=$(mktemp -d)
-build/headless/clogbox batch --shapes disk,square --apertures 2:3:1 --runs 4 \
-  --grains 150 --width 10 --height 25 --clog-timeout 1 --out "$out/smoke"
-for f in runs.csv summary.csv distribution.csv metadata.json; do
-  test -s "$out/smoke/$f" || { echo "smoke batch did not write $f"; exit 1; }
+build/headless/clogbox reproduce --preset quick --runs 2 --apertures 3,3.5 \
+  --grains 150 --width 10 --height 25 --out "$out/quick"
+for f in runs.csv summary.csv distribution.csv metadata.json figure2.png figure3.png \
+  figure1_montage.png; do
+  test -s "$out/quick/$f" || { echo "smoke reproduce did not write $f"; exit 1; }
 done
 rm -rf "$out"
 echo "all tests passed"
