@@ -65,6 +65,12 @@ void draw_grains(const Frame& frame, const Camera& cam, const Style& style, Draw
       geo.inradius > 0 ? std::max(0.0, 1.0 - outline / (geo.inradius * cam.scale)) : 1.0;
   const int segments = std::clamp(static_cast<int>(2 * 3.14159265 * r_px / 2.5), 12, 96);
   const double speed_max = scene_speed_max(frame, style);
+  // Line-of-sight grains get a ring a quarter of the inradius wide (at least 2 px): it has to
+  // stand out around an arch grain's red fill even in a whole-silo view.
+  const float sight_ring =
+      std::max({outline, 2.0f, static_cast<float>(0.25 * geo.inradius * cam.scale)});
+  const double sight_inset =
+      geo.inradius > 0 ? std::max(0.0, 1.0 - sight_ring / (geo.inradius * cam.scale)) : 1.0;
   std::unordered_set<int> arch(frame.arch.begin(), frame.arch.end());
   const Viewport& vp = cam.viewport;
   std::vector<Point> outer, inner;
@@ -74,23 +80,26 @@ void draw_grains(const Frame& frame, const Camera& cam, const Style& style, Draw
         c.y - r_px > vp.y + vp.height)
       continue;  // outside the picture
     const bool in_arch = g.in_arch || arch.count(g.id) > 0;
+    const bool sight = g.line_of_sight && style.highlight_line_of_sight;
     const Color fill = grain_color(g, in_arch, style, speed_max);
+    const float ring = sight ? sight_ring : outline;
+    const double k = sight ? sight_inset : inset;
     outer.clear();
     inner.clear();
     if (geo.vertices == 0) {
       outer = DrawList::circle_points(c, r_px, segments);
-      inner = DrawList::circle_points(c, r_px - outline, segments);
+      inner = DrawList::circle_points(c, std::max(0.0f, r_px - ring), segments);
     } else {
       const double ca = std::cos(g.angle), sa = std::sin(g.angle);
       for (const Vec2& v : geo.local_vertices) {
         const double x = ca * v.x - sa * v.y, y = sa * v.x + ca * v.y;
         outer.push_back(cam.to_pixels(g.x + x, g.y + y));
-        inner.push_back(cam.to_pixels(g.x + x * inset, g.y + y * inset));
+        inner.push_back(cam.to_pixels(g.x + x * k, g.y + y * k));
       }
     }
     // The outline is the band between the shape and its inset copy, so no pixel is drawn twice
     // (big grains in the aperture view are mostly fill).
-    list.fill_ring(outer, inner, style.outline);
+    list.fill_ring(outer, inner, sight ? style.line_of_sight : style.outline);
     list.fill_convex(inner, fill);
   }
 }
@@ -179,14 +188,55 @@ void draw_legend(const Frame& frame, const Camera& cam, const Style& style, Draw
                      1, {0.6f, 0.6f, 0.6f, 1});
 }
 
-void draw_label(const Camera& cam, const Style& style, DrawList& list) {
+// One line of text on a white box at the top-left, below the lines already drawn there (`top`
+// moves down past it). With `swatch`, a small square of that colour first (a legend entry).
+void draw_note(const Camera& cam, const Style& style, DrawList& list, float& top,
+               const std::string& text, const Color* swatch = nullptr) {
   const Viewport& vp = cam.viewport;
   const float f = style.font_px;
-  const float w = text_width(style.label, f);
-  const Point tl{vp.x + kPadPx, vp.y + kPadPx};
+  const float sw = swatch ? f * 1.2f : 0;
+  const float w = text_width(text, f) + sw;
+  const Point tl{vp.x + kPadPx, top};
   list.fill_rect(tl, {tl.x + w + f * 0.8f, tl.y + f * 1.5f}, {1, 1, 1, 0.9f});
+  if (swatch) {
+    const Point s0{tl.x + f * 0.4f, tl.y + f * 0.3f};
+    list.fill_rect(s0, {s0.x + f * 0.9f, s0.y + f * 0.9f}, *swatch);
+  }
   list.text(
-      {{tl.x + f * 0.4f, tl.y + f * 1.1f}, style.label, f, style.text, TextAnchor::kLeft, false});
+      {{tl.x + f * 0.4f + sw, tl.y + f * 1.1f}, text, f, style.text, TextAnchor::kLeft, false});
+  top += f * 1.5f + f * 0.3f;
+}
+
+std::string tap_text(const Frame& frame, const Style& style) {
+  // During a tap, the tap under way is one more than those done; between taps the pile settles.
+  const bool tapping = frame.phase == Phase::kTapping;
+  const int k = tapping ? frame.taps_done + 1 : frame.taps_done;
+  std::string text = (tapping ? "tap " : "settling after tap ") + std::to_string(k);
+  if (style.taps_planned > 0) text += " of " + std::to_string(style.taps_planned);
+  return text;
+}
+
+// The label, then what the protocol is doing: "tap k of K", the line-of-sight legend.
+void draw_notes(const Frame& frame, const Camera& cam, const Style& style, DrawList& list) {
+  float top = cam.viewport.y + kPadPx;
+  if (!style.label.empty()) draw_note(cam, style, list, top, style.label);
+  if (frame.phase == Phase::kTapping || (frame.phase == Phase::kSettling && frame.taps_done > 0))
+    draw_note(cam, style, list, top, tap_text(frame, style));
+  if (!style.highlight_line_of_sight) return;
+  const long sight = std::count_if(frame.grains.begin(), frame.grains.end(),
+                                   [](const GrainState& g) { return g.line_of_sight; });
+  if (sight > 0)
+    draw_note(cam, style, list, top,
+              "line of sight: " + std::to_string(sight) + (sight == 1 ? " grain" : " grains") +
+                  ", removed by the next perturbation",
+              &style.line_of_sight);
+}
+
+// During a tap the box moves: a thin line where the base rests shows the displacement.
+void draw_rest_base(const Frame& frame, const Camera& cam, const Style& style, DrawList& list) {
+  const double t = style.wall_thickness;
+  const Point a = cam.to_pixels(-t, 0), b = cam.to_pixels(frame.width + t, 0);
+  list.line(a, b, std::max(1.0f, style.outline_px), {0.45f, 0.45f, 0.50f, 0.8f});
 }
 
 }  // namespace
@@ -223,6 +273,7 @@ double scene_speed_max(const Frame& frame, const Style& style) {
 
 Color grain_color(const GrainState& g, bool in_arch, const Style& style, double speed_max) {
   if (in_arch && style.highlight_arch) return style.arch;
+  if (g.line_of_sight && style.highlight_line_of_sight) return style.line_of_sight_fill;
   switch (style.color) {
     case ColorMode::kPlain:
       return style.grain;
@@ -238,12 +289,15 @@ void build_scene(const Frame& frame, const Camera& cam, const Style& style, Draw
   const Viewport& vp = cam.viewport;
   list.push_clip({vp.x, vp.y}, {vp.x + vp.width, vp.y + vp.height});
   list.fill_rect({vp.x, vp.y}, {vp.x + vp.width, vp.y + vp.height}, style.background);
+  // Frame.walls already carry the box's displacement (base_offset); the annotations are placed
+  // in pixels, so they stay put while the box moves.
+  if (frame.base_offset != 0) draw_rest_base(frame, cam, style, list);
   draw_walls(frame, cam, style, list);
   draw_grains(frame, cam, style, list);
   if (style.scale_bar) draw_scale_bar(cam, style, list);
   if (style.aperture_label) draw_aperture_label(frame, cam, style, list);
   if (style.legend && style.color != ColorMode::kPlain) draw_legend(frame, cam, style, list);
-  if (!style.label.empty()) draw_label(cam, style, list);
+  draw_notes(frame, cam, style, list);
   list.pop_clip();
 }
 

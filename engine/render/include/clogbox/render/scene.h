@@ -1,5 +1,6 @@
 // Frame + Camera + Style -> DrawList: the picture of a silo (walls, base with the aperture's gap,
-// grains, the arch, colour scale, scale bar, labels). Pure C++, no GL: tests inspect the list.
+// grains, the arch, the unclog protocol's line-of-sight grains, the tap protocol's moving box,
+// colour scale, scale bar, labels). Pure C++, no GL: tests inspect the list.
 #pragma once
 
 #include "clogbox/frame.h"
@@ -13,8 +14,9 @@ namespace clogbox::render {
 // included (the viewport is filled with style.background first).
 void build_scene(const Frame& frame, const Camera& camera, const Style& style, DrawList& list);
 
-// The fill colour of one grain under `style` (arch highlight, colour mode); `speed_max` is the
-// top of the speed scale actually used (see scene_speed_max()).
+// The fill colour of one grain under `style` (arch highlight, then the line-of-sight highlight,
+// then the colour mode); `speed_max` is the top of the speed scale actually used (see
+// scene_speed_max()).
 Color grain_color(const GrainState& grain, bool in_arch, const Style& style, double speed_max);
 double scene_speed_max(const Frame& frame, const Style& style);
 

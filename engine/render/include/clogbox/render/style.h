@@ -24,6 +24,12 @@ struct Style {
   Color background{1, 1, 1, 1};
   Color grain{0.72f, 0.80f, 0.90f, 1};  // light steel blue
   Color arch{0.86f, 0.18f, 0.14f, 1};   // red, distinct from every colour-mode palette's ends
+  // Unclog protocol, after a clog: the grains the next perturbation removes (line of sight to the
+  // aperture). A thick ring, so an arch grain that is also in line of sight keeps its red fill;
+  // grains outside the arch are filled pale yellow too, to read at a glance in a whole-silo view.
+  Color line_of_sight{1.00f, 0.62f, 0.00f, 1};       // strong orange ring
+  Color line_of_sight_fill{1.00f, 0.93f, 0.35f, 1};  // yellow fill (not arch)
+  bool highlight_line_of_sight = true;
   Color outline{0.10f, 0.10f, 0.12f, 1};
   Color wall{0.25f, 0.25f, 0.28f, 1};
   Color text{0, 0, 0, 1};
@@ -39,6 +45,9 @@ struct Style {
   float font_px = 20;           // annotation text height
   float annotation_px = 48;     // strip kept below the base for the scale bar and labels
   std::string label;            // drawn at the viewport's top-left when not empty
+  // Tap protocol: Config.taps, for the "tap k of K" annotation (a Frame only counts the taps
+  // done); 0 leaves out "of K".
+  int taps_planned = 0;
 };
 
 // The default look for a picture of width x height pixels: annotation text grows with big

@@ -1,0 +1,173 @@
+// The protocols' drawing: the unclog protocol's line-of-sight grains in their own colour with a
+// legend line, the tap protocol's moving box and its "tap k of K" note. Hand-built frames, no GL.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <string>
+#include <vector>
+
+#include "clogbox/render/scene.h"
+#include "frames.h"
+
+namespace clogbox::render {
+namespace {
+
+bool same(Color a, Color b) { return a.r == b.r && a.g == b.g && a.b == b.b && a.a == b.a; }
+
+long vertices_of(const DrawList& list, Color c) {
+  long n = 0;
+  for (const auto& b : list.batches())
+    n += std::count_if(b.triangles.begin(), b.triangles.end(),
+                       [&](const DrawList::Vertex& v) { return same(v.c, c); });
+  return n;
+}
+
+std::vector<std::string> texts_of(const DrawList& list) {
+  std::vector<std::string> out;
+  for (const auto& t : list.texts()) out.push_back(t.text);
+  return out;
+}
+
+bool has_text_starting(const DrawList& list, const std::string& prefix) {
+  for (const auto& t : list.texts())
+    if (t.text.rfind(prefix, 0) == 0) return true;
+  return false;
+}
+
+DrawList draw(const Frame& f, const Style& style, View view = View::kAperture) {
+  DrawList list;
+  build_scene(f, make_camera(view, f, {0, 0, 400, 300}, style), style, list);
+  return list;
+}
+
+// The clogged pile with the arch and the grain row above it flagged as the line of sight.
+Frame with_line_of_sight(int& flagged, int& flagged_in_arch) {
+  Frame f = test::clogged_silo();
+  flagged = flagged_in_arch = 0;
+  for (auto& g : f.grains) {
+    if (std::abs(g.x - 6) < 1.6 && (g.y == 1.5 || g.y == 2.5)) {
+      g.line_of_sight = true;
+      ++flagged;
+      if (g.in_arch) ++flagged_in_arch;
+    }
+  }
+  return f;
+}
+
+TEST(ProtocolDrawing, NoLineOfSightColourUnlessFlagged) {
+  const Frame f = test::clogged_silo();
+  const Style style;
+  const DrawList list = draw(f, style);
+  EXPECT_EQ(vertices_of(list, style.line_of_sight), 0);
+  EXPECT_EQ(vertices_of(list, style.line_of_sight_fill), 0);
+  EXPECT_FALSE(has_text_starting(list, "line of sight"));
+}
+
+TEST(ProtocolDrawing, LineOfSightGrainsGetTheirRingAndFillWithALegend) {
+  int flagged = 0, in_arch = 0;
+  const Frame f = with_line_of_sight(flagged, in_arch);
+  ASSERT_GT(flagged, in_arch);
+  ASSERT_GT(in_arch, 0);
+  const Style style;
+  const DrawList list = draw(f, style);
+  // Every flagged square: a 4-quad ring (24 vertices) in the highlight colour, and the legend's
+  // swatch (6 vertices).
+  EXPECT_EQ(vertices_of(list, style.line_of_sight), flagged * 24 + 6);
+  // Flagged grains outside the arch are filled yellow; arch grains keep the arch red.
+  EXPECT_EQ(vertices_of(list, style.line_of_sight_fill), (flagged - in_arch) * 6);
+  EXPECT_EQ(vertices_of(list, style.arch), static_cast<long>(f.arch.size()) * 6);
+  const auto texts = texts_of(list);
+  const std::string legend =
+      "line of sight: " + std::to_string(flagged) + " grains, removed by the next perturbation";
+  EXPECT_NE(std::find(texts.begin(), texts.end(), legend), texts.end());
+}
+
+TEST(ProtocolDrawing, LineOfSightHighlightCanBeTurnedOff) {
+  int flagged = 0, in_arch = 0;
+  const Frame f = with_line_of_sight(flagged, in_arch);
+  Style style;
+  style.highlight_line_of_sight = false;
+  const DrawList list = draw(f, style);
+  EXPECT_EQ(vertices_of(list, style.line_of_sight), 0);
+  EXPECT_EQ(vertices_of(list, style.line_of_sight_fill), 0);
+  EXPECT_FALSE(has_text_starting(list, "line of sight"));
+}
+
+TEST(ProtocolDrawing, TheHighlightIsNotTheArchRed) {
+  const Style style;
+  EXPECT_FALSE(same(style.line_of_sight, style.arch));
+  EXPECT_FALSE(same(style.line_of_sight_fill, style.arch));
+  GrainState g;
+  g.line_of_sight = true;
+  EXPECT_TRUE(same(grain_color(g, false, style, 1), style.line_of_sight_fill));
+  EXPECT_TRUE(same(grain_color(g, true, style, 1), style.arch));
+}
+
+// A settled pile with the box lifted by `offset`, as Simulation::frame() gives it during a tap:
+// the walls (from SiloWorld::wall_segments) and the grains carry the displacement.
+Frame tapped_silo(double offset, int taps_done) {
+  Frame f = test::clogged_silo();
+  f.arch.clear();
+  for (auto& g : f.grains) {
+    g.in_arch = false;
+    g.y += offset;
+  }
+  for (auto& w : f.walls) w.a.y += offset, w.b.y += offset;
+  f.base_offset = offset;
+  f.aperture_open = false;
+  f.taps_done = taps_done;
+  f.phase = Phase::kTapping;
+  return f;
+}
+
+TEST(ProtocolDrawing, TapNoteCountsTheTapUnderWay) {
+  Style style;
+  EXPECT_TRUE(has_text_starting(draw(tapped_silo(0.3, 1), style), "tap 2"));
+  style.taps_planned = 5;
+  const auto texts = texts_of(draw(tapped_silo(0.3, 1), style));
+  EXPECT_NE(std::find(texts.begin(), texts.end(), "tap 2 of 5"), texts.end());
+  // Between taps the pile settles again; after the last one, nothing about taps.
+  Frame between = tapped_silo(0, 2);
+  between.phase = Phase::kSettling;
+  const auto t2 = texts_of(draw(between, style));
+  EXPECT_NE(std::find(t2.begin(), t2.end(), "settling after tap 2 of 5"), t2.end());
+  Frame refill = test::clogged_silo();
+  EXPECT_FALSE(has_text_starting(draw(refill, style), "tap"));
+}
+
+TEST(ProtocolDrawing, TheBoxMovesWithTheOffsetAndTheAnnotationsStay) {
+  const Style style;
+  const Frame rest = tapped_silo(0, 0);
+  const Frame lifted = tapped_silo(0.5, 0);
+  // One camera for both (the viewer holds the view at the rest position during a tap).
+  const Camera cam = make_camera(View::kAperture, rest, {0, 0, 400, 300}, style);
+  DrawList a, b;
+  build_scene(rest, cam, style, a);
+  build_scene(lifted, cam, style, b);
+  auto lowest_wall_pixel = [&](const DrawList& list) {
+    float y = -1e9f;
+    for (const auto& batch : list.batches())
+      for (const auto& v : batch.triangles)
+        if (same(v.c, style.wall)) y = std::max(y, v.p.y);
+    return y;
+  };
+  // Up by 0.5 d: the base slab's bottom edge is 0.5 d higher on screen (smaller pixel y).
+  EXPECT_NEAR(lowest_wall_pixel(a) - lowest_wall_pixel(b), 0.5 * cam.scale, 1e-3);
+  EXPECT_EQ(vertices_of(a, style.wall), vertices_of(b, style.wall));
+  // The scale bar and the aperture label are placed in pixels: identical in both pictures.
+  for (const std::string label : {"D = 3 d", "2 d"}) {
+    auto find = [&](const DrawList& list) {
+      for (const auto& t : list.texts())
+        if (t.text == label) return t.pos;
+      return Point{-1, -1};
+    };
+    EXPECT_FLOAT_EQ(find(a).x, find(b).x) << label;
+    EXPECT_FLOAT_EQ(find(a).y, find(b).y) << label;
+    EXPECT_GE(find(a).x, 0) << label;
+  }
+  // Only the displaced box gets the line marking where the base rests.
+  EXPECT_GT(b.batches().front().triangles.size(), a.batches().front().triangles.size());
+}
+
+}  // namespace
+}  // namespace clogbox::render
