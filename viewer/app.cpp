@@ -27,6 +27,13 @@ void App::open_aperture() {
   runner.set_running(true);
 }
 
+void App::perturb() {
+  ui_message.clear();
+  runner.post([](Session& s) { return s.perturb(); });
+  running = true;
+  runner.set_running(true);
+}
+
 void App::toggle_run() {
   running = !running;
   runner.set_running(running);

@@ -40,6 +40,7 @@ struct App {
   // Commands, shared by buttons and keys.
   void new_fill();
   void open_aperture();
+  void perturb();  // unclog protocol, after a clog
   void toggle_run();
   void step();
   void reset();

@@ -14,12 +14,16 @@ std::string group_key(const Config& c) {
      << '|' << c.density << '|' << c.grain_size << '|' << c.gravity << '|' << c.dt_factor << '|'
      << c.velocity_iterations << '|' << c.position_iterations << '|' << c.clog_timeout << '|'
      << protocol_name(c.protocol);
+  // Tapping changes the packing; the refill and unclog keys stay as they were.
+  if (c.protocol == Protocol::kTap)
+    os << '|' << c.taps << '|' << c.tap_intensity << '|' << c.tap_duration;
   return os.str();
 }
 
 std::string group_label(const Config& c) {
   std::ostringstream os;
   os << shape_name(c.shape) << ", D = " << c.aperture;
+  if (c.protocol != Protocol::kRefill) os << ", " << protocol_name(c.protocol);
   return os.str();
 }
 
@@ -48,6 +52,12 @@ void AvalancheLog::record(const Config& config, const RunResult& r) {
   ++g.runs;
   if (r.outcome == Outcome::kUnsettled) {
     ++g.unsettled;
+    return;
+  }
+  if (config.protocol == Protocol::kUnclog && r.first_of_fill) {
+    ++g.dropped_first_of_fill;
+    g.last_size = r.size;
+    g.last_censored = r.censored;
     return;
   }
   g.samples.push_back({r.size, r.censored});

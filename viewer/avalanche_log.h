@@ -27,6 +27,10 @@ struct JPoint {
 struct GroupStats {
   std::string label;
   int64_t runs = 0, clogs = 0, censored = 0, unsettled = 0;
+  // Unclog protocol: the first avalanche of each fill starts from a fresh packing, not from a
+  // perturbed clog, so (as the batch statistics do) it is counted as a run but left out of the
+  // samples, n_s and J_N.
+  int64_t dropped_first_of_fill = 0;
   std::vector<AvalancheSample> samples;  // in recording order
   std::vector<int> arch_sizes;
   int last_size = -1;  // s of the most recent avalanche (-1 before any)
@@ -39,7 +43,8 @@ struct GroupStats {
 
 class AvalancheLog {
  public:
-  // Records one finished run of `config` (unsettled runs count as runs, not avalanches).
+  // Records one finished run of `config` (unsettled runs count as runs, not avalanches; under
+  // the unclog protocol the first avalanche of a fill is counted and dropped).
   void record(const Config& config, const RunResult& result);
   const GroupStats* group(const Config& config) const;
   size_t group_count() const { return groups_.size(); }

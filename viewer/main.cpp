@@ -52,6 +52,7 @@ void handle_keys(App& app, const Snapshot& snap) {
   if (ImGui::GetIO().WantTextInput) return;  // typing a value is not a command
   if (ImGui::IsKeyPressed(GLFW_KEY_SPACE, false)) app.toggle_run();
   if (ImGui::IsKeyPressed(GLFW_KEY_O, false)) app.open_aperture();
+  if (ImGui::IsKeyPressed(GLFW_KEY_P, false) && snap.status.can_perturb) app.perturb();
   if (ImGui::IsKeyPressed(GLFW_KEY_N, false)) app.new_fill();
   if (ImGui::IsKeyPressed(GLFW_KEY_S, false) && snap.has_frame) app.save_view_requested = true;
   if (ImGui::IsKeyPressed(GLFW_KEY_A, false)) app.toggle_auto(snap.status.auto_mode);
@@ -80,6 +81,13 @@ bool shot_due(const ViewerOptions& o, const Snapshot& snap) {
       return s.phase == Phase::kSettling && s.time >= 0.25;
     case ShotWhen::kSettled:
       return s.phase == Phase::kSettled;
+    case ShotWhen::kTapping: {
+      // Near the top of the half-sine, where the box is displaced the most.
+      const Config& c = snap.running;
+      const double k = c.tap_duration / 3.14159265358979;
+      const double amplitude = c.tap_intensity * c.gravity_units() * k * k;
+      return s.phase == Phase::kTapping && snap.frame.base_offset >= 0.5 * amplitude;
+    }
     case ShotWhen::kDischarging:
       return s.phase == Phase::kDischarging && s.passed >= 3;
     case ShotWhen::kEnd:
@@ -174,6 +182,7 @@ int run(const ViewerOptions& options) {
 
     // The silo, through the same scene builder and GL backend as the headless snapshots.
     render::Style style = app.style;
+    style.taps_planned = snap->running.protocol == Protocol::kTap ? snap->running.taps : 0;
     const float px = std::max(window.content_scale(), fbs);  // HiDPI: annotations stay readable
     style.font_px *= px;
     style.annotation_px *= px;

@@ -12,6 +12,7 @@ namespace {
 
 const std::map<std::string, ShotWhen> kShotWhen = {{"settling", ShotWhen::kSettling},
                                                    {"settled", ShotWhen::kSettled},
+                                                   {"tapping", ShotWhen::kTapping},
                                                    {"discharging", ShotWhen::kDischarging},
                                                    {"end", ShotWhen::kEnd}};
 
@@ -59,8 +60,9 @@ ParseResult parse_options(int argc, const char* const* argv, ViewerOptions& opti
   app.add_option("--save-view", options.save_view,
                  "with --screenshot: also save the silo view alone, as the S key does")
       ->type_name("FILE");
-  app.add_option("--screenshot-when", shot_when, "settling, settled, discharging or end")
-      ->check(CLI::IsMember({"settling", "settled", "discharging", "end"}));
+  app.add_option("--screenshot-when", shot_when,
+                 "settling, settled, tapping (tap protocol), discharging or end")
+      ->check(CLI::IsMember({"settling", "settled", "tapping", "discharging", "end"}));
   app.add_option(
          "--screenshot-runs", options.screenshot_runs,
          "--screenshot-when end and --exit-after-clog wait for this many recorded runs (Auto)")

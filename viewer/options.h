@@ -14,6 +14,7 @@ namespace clogbox::viewer {
 enum class ShotWhen {
   kSettling,     // the grains are falling (a little after the fill)
   kSettled,      // the packing has come to rest
+  kTapping,      // tap protocol: the box is half-way through a tap (displaced the most)
   kDischarging,  // some grains have passed
   kEnd           // the run's verdict (clog, discharge, ...)
 };

@@ -39,6 +39,14 @@ void draw_controls_panel(App& app, const Snapshot& snap) {
   if (button(run_label, "space")) app.toggle_run();
   same_line_if_fits("Step");
   if (button("Step", nullptr)) app.step();
+  if (snap.running.protocol == Protocol::kUnclog) {
+    same_line_if_fits("Perturb");
+    if (button("Perturb", "P", snap.status.can_perturb)) app.perturb();
+    if (ImGui::IsItemHovered())
+      ImGui::SetTooltip(
+          "remove the grains in line of sight of the aperture (highlighted), "
+          "reinject them at the top and start the next avalanche");
+  }
   same_line_if_fits("Reset");
   if (button("Reset", nullptr)) app.reset();
   if (ImGui::IsItemHovered()) ImGui::SetTooltip("drop the silo and the recorded avalanches");
@@ -46,7 +54,12 @@ void draw_controls_panel(App& app, const Snapshot& snap) {
   bool auto_on = snap.status.auto_mode;
   if (ImGui::Checkbox("Auto (A)", &auto_on)) app.toggle_auto(!auto_on);
   if (ImGui::IsItemHovered())
-    ImGui::SetTooltip("avalanche after avalanche: refill, settle, open, clog, record, repeat");
+    ImGui::SetTooltip(snap.running.protocol == Protocol::kUnclog
+                          ? "avalanche after avalanche: after each clog, hold it (line of sight "
+                            "highlighted), perturb and go on; refill once the fill's sequence "
+                            "is done"
+                          : "avalanche after avalanche: refill, settle, open, clog, record, "
+                            "repeat");
   same_line_if_fits("open once settled  ");
   bool open_settled = app.open_when_settled;
   if (ImGui::Checkbox("open once settled", &open_settled)) app.set_open_when_settled(open_settled);

@@ -73,6 +73,43 @@ bool combo_criterion(SizeCriterion& c) {
   return changed;
 }
 
+bool combo_protocol(Protocol& p) {
+  bool changed = false;
+  if (ImGui::BeginCombo("protocol", protocol_name(p).c_str())) {
+    for (auto v : {Protocol::kRefill, Protocol::kUnclog, Protocol::kTap}) {
+      if (ImGui::Selectable(protocol_name(v).c_str(), v == p)) {
+        p = v;
+        changed = true;
+      }
+    }
+    ImGui::EndCombo();
+  }
+  if (ImGui::IsItemHovered())
+    ImGui::SetTooltip(
+        "refill: every avalanche a new silo (the paper); unclog: after a clog remove the grains "
+        "in line of sight of the aperture, reinject them at the top and go on; tap: tap the "
+        "settled packing before opening");
+  return changed;
+}
+
+// The protocol and, under it, only the parameters that protocol uses.
+void protocol_fields(App& app, Config& c, const std::set<std::string>& changed) {
+  field(app, "protocol", changed, [&] { combo_protocol(c.protocol); });
+  ImGui::Indent();
+  if (c.protocol == Protocol::kUnclog) {
+    field(app, "avalanches", changed,
+          [&] { ImGui::InputInt("avalanches per fill", &c.avalanches, 1, 10); });
+  } else if (c.protocol == Protocol::kTap) {
+    field(app, "taps", changed, [&] { ImGui::InputInt("taps", &c.taps, 1, 10); });
+    field(app, "tap-intensity", changed,
+          [&] { ImGui::InputDouble("tap intensity (g)", &c.tap_intensity, 0.5, 2, "%.3g"); });
+    field(app, "tap-duration", changed,
+          [&] { ImGui::InputDouble("tap duration (s)", &c.tap_duration, 0.01, 0.05, "%.3g"); });
+    if (c.taps == 0) ImGui::TextDisabled("0 taps: the packing is opened as settled");
+  }
+  ImGui::Unindent();
+}
+
 }  // namespace
 
 void draw_params_panel(App& app, const Snapshot& snap) {
@@ -100,6 +137,7 @@ void draw_params_panel(App& app, const Snapshot& snap) {
   });
   field(app, "clog-timeout", changed,
         [&] { ImGui::InputDouble("clog timeout (s)", &c.clog_timeout, 0.5, 1, "%.3g"); });
+  protocol_fields(app, c, changed);
 
   if (ImGui::TreeNode("advanced")) {
     field(app, "grain-size", changed,

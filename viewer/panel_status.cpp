@@ -31,6 +31,35 @@ void plot_here(GlCallbacks& gl, const render::Plot& plot, float w, float h, floa
   gl.add(ImGui::GetWindowDrawList(), std::move(list), ui);
 }
 
+// What the unclog and tap protocols add to the status.
+void protocol_lines(const App& app, const Status& s) {
+  if (!s.has_silo) return;
+  if (s.protocol == Protocol::kUnclog) {
+    ImGui::Text("unclog: avalanche %d of at most %d of this fill", s.avalanche, s.avalanches);
+    if (s.can_perturb) {
+      const auto& c = app.style.line_of_sight;
+      ImGui::PushTextWrapPos(0);
+      ImGui::TextColored(ImVec4(c.r, c.g, c.b, c.a),
+                         "%d grains in line of sight (ringed): P perturbs%s", s.line_of_sight,
+                         s.auto_mode ? " (Auto does after the hold)" : "");
+      ImGui::PopTextWrapPos();
+    }
+  } else if (s.protocol == Protocol::kTap) {
+    ImGui::Text("tap: %d of %d taps done", s.taps_done, s.taps);
+    if (s.packing_fraction_before_tap > 0 || s.packing_fraction > 0) {
+      ImGui::PushTextWrapPos(0);
+      if (s.packing_fraction > 0 && s.packing_fraction_before_tap > 0)
+        ImGui::Text("packing fraction: %.4f before tapping, %.4f after",
+                    s.packing_fraction_before_tap, s.packing_fraction);
+      else if (s.packing_fraction_before_tap > 0)
+        ImGui::Text("packing fraction before tapping: %.4f", s.packing_fraction_before_tap);
+      else
+        ImGui::Text("packing fraction: %.4f (no taps)", s.packing_fraction);
+      ImGui::PopTextWrapPos();
+    }
+  }
+}
+
 void status_section(App& app, const Snapshot& snap) {
   const Status& s = snap.status;
   const char* label = snap.filling ? "filling" : s.phase_text.c_str();
@@ -58,6 +87,7 @@ void status_section(App& app, const Snapshot& snap) {
                          Session::kFlowWindow, s.recent_flow_rate);
     }
   }
+  protocol_lines(app, s);
   if (!s.verdict.empty()) {
     ImGui::PushTextWrapPos(0);
     ImGui::TextColored(arch_colour(app), "%s", s.verdict.c_str());
@@ -91,6 +121,11 @@ void stats_section(const Snapshot& snap, GlCallbacks& gl, float ui) {
   if (!g->arch_sizes.empty()) mean_arch /= g->arch_sizes.size();
   ImGui::TextWrapped("mean s = %.1f, mean arch = %.2f grains, latest s = %d", g->mean_s, mean_arch,
                      g->last_size);
+  if (c.protocol == Protocol::kUnclog)
+    ImGui::TextWrapped(
+        "unclog: the first avalanche of each fill (%lld so far) starts from a fresh packing, "
+        "not a perturbed clog; left out of n_s and J_N, as the batch statistics do",
+        static_cast<long long>(g->dropped_first_of_fill));
   if (g->samples.empty()) return;
   const float w = ImGui::GetContentRegionAvail().x;
   const float h = std::max(120.0f, std::min(w * 0.72f, (ImGui::GetContentRegionAvail().y - 8) / 2));

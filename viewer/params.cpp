@@ -18,6 +18,13 @@ const std::vector<FieldInfo>& panel_fields() {
       {"dt-factor", Takes::kNewFill},
       {"velocity-iterations", Takes::kNewFill},
       {"position-iterations", Takes::kNewFill},
+      // The protocol and its parameters shape the whole sequence of a fill (taps change the
+      // packing; avalanches per fill end the unclog sequence): a new silo.
+      {"protocol", Takes::kNewFill},
+      {"avalanches", Takes::kNewFill},
+      {"taps", Takes::kNewFill},
+      {"tap-intensity", Takes::kNewFill},
+      {"tap-duration", Takes::kNewFill},
   };
   return fields;
 }
@@ -47,6 +54,11 @@ std::vector<std::string> changed_fields(const Config& a, const Config& b) {
   check(a.dt_factor != b.dt_factor, "dt-factor");
   check(a.velocity_iterations != b.velocity_iterations, "velocity-iterations");
   check(a.position_iterations != b.position_iterations, "position-iterations");
+  check(a.protocol != b.protocol, "protocol");
+  check(a.avalanches != b.avalanches, "avalanches");
+  check(a.taps != b.taps, "taps");
+  check(a.tap_intensity != b.tap_intensity, "tap-intensity");
+  check(a.tap_duration != b.tap_duration, "tap-duration");
   return out;
 }
 

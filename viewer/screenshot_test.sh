@@ -2,7 +2,8 @@
 # The viewer's windowed checks, under a virtual X server (xvfb-run, Mesa llvmpipe):
 #  1. a bad command-line value: a clear error naming the flag, exit status 2, no window;
 #  2. a small silo of squares run to its clog: the whole window saved as PNG, exit 0;
-#  3. the PNG decoded: not blank, the panels are there, grains and the arch colour in the view.
+#  3. the PNG decoded: not blank, the panels are there, grains and the arch colour in the view;
+#  4. the unclog protocol's clog: the line-of-sight grains ringed in their own colour.
 # usage: screenshot_test.sh PATH/TO/clogbox-viewer PATH/TO/clogbox_viewer_png_check [OUT_DIR]
 set -euo pipefail
 viewer=${1:?usage: $0 clogbox-viewer png_check [out_dir]}
@@ -37,4 +38,15 @@ xvfb-run -a -s "-screen 0 1280x800x24" \
 
 # 3. What the picture shows.
 "$check" "$png" --arch
+echo "ok: $png"
+
+# 4. The unclog protocol: after the clog the grains the next perturbation removes are ringed.
+png="$out/unclog.png"
+rm -f "$png"
+xvfb-run -a -s "-screen 0 1280x800x24" \
+  "$viewer" --protocol unclog --shape square --aperture 1.6 --seed 2 --grains 150 --width 10 \
+  --height 25 --clog-timeout 1 --auto-open --screenshot "$png" --exit-after-clog --zoom-aperture \
+  --window-width 1280 --window-height 800 --timeout 240
+[[ -s "$png" ]] || { echo "FAIL: no screenshot at $png" >&2; exit 1; }
+"$check" "$png" --arch --line-of-sight
 echo "ok: $png"

@@ -61,6 +61,28 @@ std::string Session::open_aperture(const Config& draft) {
   return "";
 }
 
+bool Session::can_perturb() const {
+  return sim_ && config_.protocol == Protocol::kUnclog && sim_->phase() == Phase::kClogged &&
+         !sim_->sequence_done();
+}
+
+std::string Session::perturb() {
+  if (!sim_) return "no silo yet: press New fill first";
+  if (config_.protocol != Protocol::kUnclog) return "perturb: only in the unclog protocol";
+  if (sim_->phase() != Phase::kClogged)
+    return std::string("perturb: only after a clog (now ") + phase_name(sim_->phase()) + ")";
+  if (sim_->sequence_done())
+    return "perturb: this fill's sequence of " + std::to_string(config_.avalanches) +
+           " avalanches is done: press New fill";
+  // Record the clog first (a no-op when advance() already did), so no avalanche is lost.
+  record_if_final();
+  sim_->perturb();
+  recorded_ = false;  // the next avalanche gets its own verdict
+  passes_.clear();
+  passes_.emplace_back(sim_->time(), sim_->passed());
+  return "";
+}
+
 void Session::reset() {
   sim_.reset();
   auto_ = false;
@@ -136,7 +158,13 @@ int64_t Session::advance(int64_t max_steps) {
         record_if_final();
         break;
       }
-      if (!auto_ || !new_fill(auto_config_).empty()) break;
+      if (!auto_) break;
+      // Unclog: the same silo goes on (perturbed) until its sequence is done.
+      if (can_perturb()) {
+        if (!perturb().empty()) break;
+        continue;
+      }
+      if (!new_fill(auto_config_).empty()) break;
       continue;
     }
     if (phase == Phase::kSettled) {

@@ -30,9 +30,17 @@ class Session {
   // the silo has settled and they differ, the settled packing is discharged with them (SPEC: the
   // packing does not depend on D).
   std::string open_aperture(const Config& draft);
+  // Unclog protocol, after a clog: removes the grains in line of sight of the aperture, reinjects
+  // them at the top and starts the next avalanche of the same fill (Simulation::perturb()).
+  // Refused unless the silo is clogged under the unclog protocol with its sequence not done.
+  std::string perturb();
+  // Whether perturb() would be accepted now (the P key and the button).
+  bool can_perturb() const;
   // Drops the silo and the recorded avalanches; the run index starts again at 0.
   void reset();
   // Auto: avalanche after avalanche with `config`. Starts a fill when there is nothing to run.
+  // Under the unclog protocol a clog is perturbed (after the runner's hold, which shows the
+  // line-of-sight grains) until the fill's sequence is done; then a new fill.
   std::string set_auto(bool on, const Config& config);
   bool auto_mode() const { return auto_; }
   // Opens the aperture by itself as soon as the silo has settled (--auto-open), Auto or not.

@@ -31,6 +31,12 @@ std::string phase_label(Phase phase, double since_last_pass, double clog_timeout
   return "unknown";
 }
 
+std::string tapping_label(Phase phase, int taps_done, int taps) {
+  const std::string of = "/" + std::to_string(taps) + ")";
+  if (phase == Phase::kTapping) return "tapping (" + std::to_string(taps_done + 1) + of;
+  return "settling (after tap " + std::to_string(taps_done) + of;
+}
+
 namespace {
 std::string grains(int n) { return std::to_string(n) + (n == 1 ? " grain" : " grains"); }
 }  // namespace
@@ -74,6 +80,26 @@ Status make_status(const Session& session) {
                       s.phase == Phase::kDischarged || s.phase == Phase::kTimedOut;
   s.since_last_pass = opened ? sim->time_since_last_pass() : 0;
   s.phase_text = phase_label(s.phase, s.since_last_pass, s.clog_timeout);
+  const Config& c = sim->config();
+  s.protocol = c.protocol;
+  if (c.protocol == Protocol::kUnclog) {
+    s.avalanche = sim->result().avalanche_index + 1;
+    s.avalanches = c.avalanches;
+    s.can_perturb = session.can_perturb();
+    // The same grains the frame flags: only while a perturbation is still to come.
+    if (s.can_perturb) s.line_of_sight = static_cast<int>(sim->line_of_sight().size());
+  } else if (c.protocol == Protocol::kTap) {
+    s.taps_done = sim->taps_done();
+    s.taps = c.taps;
+    if (s.phase == Phase::kTapping || (s.phase == Phase::kSettling && s.taps_done > 0))
+      s.phase_text = tapping_label(s.phase, s.taps_done, s.taps);
+    if (s.phase != Phase::kEmpty && s.phase != Phase::kSettling) {
+      // Packing facts: the stored packing's, kept through the discharge.
+      const Packing& p = phase_is_final(s.phase) ? sim->result().packing_info : sim->packing();
+      s.packing_fraction_before_tap = p.packing_fraction_before_tap;
+      s.packing_fraction = p.packing_fraction;
+    }
+  }
   if (opened && s.time > 0) s.flow_rate = s.passed / s.time;
   if (s.phase == Phase::kDischarging) s.recent_flow_rate = session.recent_flow_rate();
   if (const RunResult* r = session.finished()) {

@@ -20,6 +20,8 @@ inline constexpr double kWaitingFraction = 0.1;
 // "filling", "settling", "settled: ready to open", "discharging", "waiting for the clog rule",
 // "clogged", "discharged", "unsettled", "timed out", "no silo".
 std::string phase_label(Phase phase, double since_last_pass, double clog_timeout);
+// Tap protocol: "tapping (k/K)" during tap k of K, "settling (after tap k/K)" between taps.
+std::string tapping_label(Phase phase, int taps_done, int taps);
 // "clogged after 37 grains, arch of 5 grains", "discharged: at least 120 grains passed, ..." etc.
 std::string verdict_line(const RunResult& result);
 
@@ -37,6 +39,15 @@ struct Status {
   int64_t run_index = -1;
   uint64_t seed = 0;
   bool auto_mode = false;
+  Protocol protocol = Protocol::kRefill;
+  // unclog: the avalanche of this fill (1-based) out of Config.avalanches; whether P applies.
+  int avalanche = 0, avalanches = 0;
+  bool can_perturb = false;
+  int line_of_sight = 0;  // grains the next perturbation removes (shown after a clog)
+  // tap: taps done of Config.taps, and the packing fraction before the first tap and once
+  // settled after the last (0 until measured).
+  int taps_done = 0, taps = 0;
+  double packing_fraction_before_tap = 0, packing_fraction = 0;
   std::string verdict;       // this silo's verdict, once final
   std::string last_verdict;  // the most recent verdict of any silo (Auto keeps showing it)
 };

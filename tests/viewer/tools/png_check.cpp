@@ -1,6 +1,7 @@
 // Checks a clogbox-viewer window screenshot: not blank, the panels are there (dark ImGui windows
 // with text at the sides), the silo view shows grains, and (with --arch) the arch colour of the
-// snapshots appears in the silo view, not just in the status text. Used by screenshot_test.sh.
+// snapshots appears in the silo view, not just in the status text; with --line-of-sight, the unclog
+// protocol's line-of-sight ring colour too. Used by screenshot_test.sh.
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -23,7 +24,7 @@ bool near(const uint8_t* p, Color c, int tolerance) {
 }
 
 struct Counts {
-  long total = 0, dark = 0, bright = 0, grain = 0, arch = 0;
+  long total = 0, dark = 0, bright = 0, grain = 0, arch = 0, sight = 0;
 };
 
 Counts count(const Image& img, const clogbox::viewer::Rect& r) {
@@ -38,6 +39,7 @@ Counts count(const Image& img, const clogbox::viewer::Rect& r) {
       c.bright += lum > 200;
       c.grain += near(p, style.grain, 24);
       c.arch += near(p, style.arch, 30);
+      c.sight += near(p, style.line_of_sight, 30);
     }
   return c;
 }
@@ -51,10 +53,14 @@ int fail(const std::string& why) {
 
 int main(int argc, char** argv) {
   if (argc < 2) {
-    std::fprintf(stderr, "usage: png_check FILE.png [--arch]\n");
+    std::fprintf(stderr, "usage: png_check FILE.png [--arch] [--line-of-sight]\n");
     return 2;
   }
-  const bool want_arch = argc > 2 && std::string(argv[2]) == "--arch";
+  bool want_arch = false, want_sight = false;
+  for (int i = 2; i < argc; ++i) {
+    want_arch = want_arch || std::string(argv[i]) == "--arch";
+    want_sight = want_sight || std::string(argv[i]) == "--line-of-sight";
+  }
   Image img;
   try {
     img = clogbox::render::read_png(argv[1]);
@@ -76,9 +82,9 @@ int main(int argc, char** argv) {
   const Counts scene = count(img, layout.scene);
   std::printf(
       "png_check: %dx%d, %zu colours; left panel dark %.0f%% text %.1f%%; scene grains %ld "
-      "px, arch %ld px\n",
+      "px, arch %ld px, line of sight %ld px\n",
       img.width, img.height, colours.size(), 100.0 * left.dark / left.total,
-      100.0 * left.bright / left.total, scene.grain, scene.arch);
+      100.0 * left.bright / left.total, scene.grain, scene.arch, scene.sight);
   if (colours.size() < 20) return fail("the picture is (nearly) blank");
   for (const auto* panel : {&left, &right}) {
     if (panel->dark < panel->total / 2) return fail("no ImGui panel at the side of the window");
@@ -86,6 +92,8 @@ int main(int argc, char** argv) {
   }
   if (scene.grain < 500) return fail("no grains in the silo view");
   if (want_arch && scene.arch < 100) return fail("no arch highlighted in the silo view");
+  if (want_sight && scene.sight < 100)
+    return fail("no line-of-sight grains highlighted in the silo view");
   std::printf("png_check: OK\n");
   return 0;
 }
