@@ -70,7 +70,9 @@ void status_section(App& app, const Snapshot& snap) {
     const bool opened = s.phase == Phase::kDischarging || s.phase == Phase::kClogged ||
                         s.phase == Phase::kDischarged || s.phase == Phase::kTimedOut;
     ImGui::TextWrapped("simulated time: %.3f s %s (step %lld)", s.time,
-                       opened ? "since opening" : "since the fill",
+                       !opened           ? "since the fill"
+                       : s.avalanche > 1 ? "since the perturbation"
+                                         : "since opening",
                        static_cast<long long>(s.step_count));
     ImGui::Text("grains passed: %d of %d (%d in the silo)", s.passed, s.total, s.in_silo);
     if (opened) {

@@ -65,10 +65,10 @@ void draw_grains(const Frame& frame, const Camera& cam, const Style& style, Draw
       geo.inradius > 0 ? std::max(0.0, 1.0 - outline / (geo.inradius * cam.scale)) : 1.0;
   const int segments = std::clamp(static_cast<int>(2 * 3.14159265 * r_px / 2.5), 12, 96);
   const double speed_max = scene_speed_max(frame, style);
-  // Line-of-sight grains get a ring a third of the inradius wide (at least 2.5 px): it has to
-  // stand out around an arch grain's red fill even in a whole-silo view.
-  const float sight_ring =
-      std::max({outline, 2.5f, static_cast<float>(0.35 * geo.inradius * cam.scale)});
+  // Line-of-sight grains get a ring a third of the inradius wide, 2.5 to 8 px: it has to stand
+  // out around an arch grain's red fill in a whole-silo view without swallowing it close up.
+  const float sight_ring = std::max(
+      outline, std::clamp(static_cast<float>(0.35 * geo.inradius * cam.scale), 2.5f, 8.0f));
   const double sight_inset =
       geo.inradius > 0 ? std::max(0.0, 1.0 - sight_ring / (geo.inradius * cam.scale)) : 1.0;
   std::unordered_set<int> arch(frame.arch.begin(), frame.arch.end());
