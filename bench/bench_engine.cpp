@@ -71,12 +71,14 @@ struct BareWorld {
       fd.shape = &e;
       fd.friction = float(c.friction);
       fd.restitution = float(c.restitution);
-      box->CreateFixture(&fd);
+      return box->CreateFixture(&fd);
     };
     edge({0, 0}, {0, top});
     edge({w, 0}, {w, top});
-    edge({0, 0}, {xc - half, 0});
-    edge({xc + half, 0}, {w, 0});
+    // The closed base, then the opening, in the engine's order: Box2D reuses the freed
+    // broad-phase proxy, so any other history orders the contacts differently and the two
+    // (chaotic) trajectories would part after a few steps.
+    b2Fixture* base = edge({0, 0}, {w, 0});
     const GrainGeometry g = make_grain_geometry(c.shape, c.criterion);
     b2PolygonShape poly;
     b2CircleShape circle;
@@ -101,6 +103,9 @@ struct BareWorld {
       b->CreateFixture(&fd);
       bodies.push_back(b);
     }
+    box->DestroyFixture(base);
+    edge({0, 0}, {xc - half, 0});
+    edge({xc + half, 0}, {w, 0});
   }
   void step(const Config& c) {
     world.Step(float(c.dt()), c.velocity_iterations, c.position_iterations);
@@ -162,6 +167,9 @@ void BM_AvalancheBare(benchmark::State& state, Shape shape) {
   int64_t steps = 0;
   for (auto _ : state) steps = bare_discharge(c, p);
   state.counters["steps"] = double(steps);
+  // Same scene, same rules: the bare loop must take exactly the engine's steps.
+  if (steps != discharge_packing(c, p, 1).discharge_steps)
+    state.SkipWithError("bare Box2D and the engine took different numbers of steps");
 }
 
 void BM_BatchThroughput(benchmark::State& state) {
@@ -178,7 +186,12 @@ void BM_BatchThroughput(benchmark::State& state) {
 
 struct Collector : benchmark::ConsoleReporter {
   void ReportRuns(const std::vector<Run>& runs) override {
-    for (const Run& r : runs) record(r.benchmark_name(), r.GetAdjustedRealTime());
+    // Single-threaded cases compare CPU time (robust on a shared machine); the thread-scaling
+    // case is registered with UseRealTime, where wall time is the point.
+    for (const Run& r : runs) {
+      const bool real = r.benchmark_name().find("real_time") != std::string::npos;
+      record(r.benchmark_name(), real ? r.GetAdjustedRealTime() : r.GetAdjustedCPUTime());
+    }
     ConsoleReporter::ReportRuns(runs);
   }
 };
@@ -219,7 +232,7 @@ int main(int argc, char** argv) {
   benchmark::Initialize(&argc, argv);
   Collector reporter;
   benchmark::RunSpecifiedBenchmarks(&reporter);
-  std::printf("\nRatios (engine / bare Box2D; lower is better, 1.00 = no overhead)\n");
+  std::printf("\nRatios of CPU time (engine / bare Box2D; 1.00 = no overhead)\n");
   for (Shape s : shapes) {
     const std::string n = shape_name(s);
     print_ratio(("step " + n).c_str(), "step/engine/" + n, "step/bare/" + n);
