@@ -34,6 +34,7 @@ int main(int argc, char** argv) {
   add_stats_command(app);
   add_reproduce_command(app);
   add_plot_command(app);
+  add_compare_command(app);
 #ifdef CLOGBOX_HAS_SNAPSHOT
   add_snapshot_command(app);
 #endif
