@@ -91,9 +91,11 @@ std::set<Shape> shapes_of(const Side& side) {
 render::Figure compare_figure(const Side& refill, const Side& unclog, int n) {
   render::Plot a = render::jamming_plot(refill.sweeps, n, "(a) refill");
   render::Plot b = render::jamming_plot(unclog.sweeps, n, "(b) unclog");
-  // The unclog counts are of the avalanches after a perturbation only.
+  // The unclog counts are of the avalanches after a perturbation only. One note line in each
+  // panel, so both axes get the same height.
   int64_t dropped = 0;
   for (const auto& g : unclog.groups) dropped += g.dropped_first_of_fill;
+  a.annotations.push_back("every avalanche from a fresh fill");
   b.annotations.push_back("first avalanche of each fill left out (" + std::to_string(dropped) +
                           " in all)");
   // One x range for both panels (y is [0, 1] in every jamming_plot), so positions compare.
@@ -108,7 +110,9 @@ render::Figure compare_figure(const Side& refill, const Side& unclog, int n) {
     p->x.min = lo - 0.06 * span;  // room for the sideways spread of the markers (1.5%)
     p->x.max = hi + 0.06 * span;
   }
-  // One legend serves both panels unless the panels hold different shapes.
+  // J_N falls with D: the bottom left corner is the emptiest. One legend serves both panels
+  // unless they hold different shapes.
+  a.legend = b.legend = render::LegendPosition::kBottomLeft;
   if (shapes_of(refill) == shapes_of(unclog)) b.legend = render::LegendPosition::kNone;
   render::Figure fig;
   fig.panels = {std::move(a), std::move(b)};
