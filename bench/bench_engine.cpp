@@ -235,7 +235,8 @@ int main(int argc, char** argv) {
   std::printf("\nRatios of CPU time (engine / bare Box2D; 1.00 = no overhead)\n");
   for (Shape s : shapes) {
     const std::string n = shape_name(s);
-    print_ratio(("step " + n).c_str(), "step/engine/" + n, "step/bare/" + n);
+    print_ratio(("step " + n).c_str(), "step/engine/" + n + "/min_time:2.000",
+                "step/bare/" + n + "/min_time:2.000");
     print_ratio(("avalanche " + n).c_str(), "avalanche/engine/" + n + "/iterations:2",
                 "avalanche/bare/" + n + "/iterations:2");
   }
