@@ -22,7 +22,8 @@ void ReproduceProgress::start(const BatchStartInfo& info) {
     if (std::filesystem::exists(paths.journal, ec))
       for (const auto& r : read_journal(paths.journal).records) {
         Point& p = points_[{r.shape, r.aperture}];
-        ++p.done;
+        p.done += r.sequence_end;
+        ++p.avalanches;
         if (r.outcome == Outcome::kClogged) ++p.clogs;
         if (r.outcome == Outcome::kClogged && r.s < 15) ++p.small15;
       }
@@ -66,7 +67,8 @@ void ReproduceProgress::point_line(const std::pair<Shape, double>& key, const Po
                tty ? "\r\033[K" : "", static_cast<long long>(points_done_), points_.size(),
                shape_name(key.first).c_str(), format_double(key.second).c_str(),
                static_cast<long long>(p.done), static_cast<long long>(p.clogs),
-               p.done > 0 ? static_cast<double>(p.small15) / static_cast<double>(p.done) : 0.0,
+               p.avalanches > 0 ? static_cast<double>(p.small15) / static_cast<double>(p.avalanches)
+                                : 0.0,
                Progress::format_duration(elapsed).c_str());
   std::fflush(out_);
 }
@@ -76,11 +78,13 @@ void ReproduceProgress::on_run(const FinishedRun& run) {
     std::lock_guard<std::mutex> lock(mutex_);
     const std::pair<Shape, double> key{run.key.shape, run.key.aperture};
     Point& p = points_[key];
-    ++p.done;
+    ++p.avalanches;
     if (run.result.outcome == Outcome::kClogged) {
       ++p.clogs;
       if (run.result.size < 15) ++p.small15;
     }
+    if (!run.result.last_of_sequence) return;  // an unclog run is done with its last avalanche
+    ++p.done;
     ++done_;
     if (p.done == p.expected) {
       ++points_done_;

@@ -25,7 +25,8 @@ class ReproduceProgress : public BatchPlugin {
 
  private:
   struct Point {
-    int64_t expected = 0, done = 0, clogs = 0, small15 = 0;
+    // done counts runs (an unclog run is a sequence of avalanches); the rest count avalanches.
+    int64_t expected = 0, done = 0, avalanches = 0, clogs = 0, small15 = 0;
   };
   void point_line(const std::pair<Shape, double>& key, const Point& p);
   // Runs go by run index across every point, so the points advance together: a line each time
