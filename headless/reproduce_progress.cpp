@@ -63,13 +63,13 @@ void ReproduceProgress::point_line(const std::pair<Shape, double>& key, const Po
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
   // On a terminal the bar is on the current line: clear it, print, and let the bar redraw.
   const bool tty = ::isatty(::fileno(out_)) == 1;
-  std::fprintf(out_, "%spoint %lld/%zu done: %s D=%s, %lld runs, %lld clogs, J_15 = %.2f (%s)\n",
-               tty ? "\r\033[K" : "", static_cast<long long>(points_done_), points_.size(),
-               shape_name(key.first).c_str(), format_double(key.second).c_str(),
-               static_cast<long long>(p.done), static_cast<long long>(p.clogs),
-               p.avalanches > 0 ? static_cast<double>(p.small15) / static_cast<double>(p.avalanches)
-                                : 0.0,
-               Progress::format_duration(elapsed).c_str());
+  std::fprintf(
+      out_, "%spoint %lld/%zu done: %s D=%s, %lld runs, %lld clogs, J_15 = %.2f (%s)\n",
+      tty ? "\r\033[K" : "", static_cast<long long>(points_done_), points_.size(),
+      shape_name(key.first).c_str(), format_double(key.second).c_str(),
+      static_cast<long long>(p.done), static_cast<long long>(p.clogs),
+      p.avalanches > 0 ? static_cast<double>(p.small15) / static_cast<double>(p.avalanches) : 0.0,
+      Progress::format_duration(elapsed).c_str());
   std::fflush(out_);
 }
 
