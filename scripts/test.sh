@@ -7,6 +7,10 @@ root=$(cd "$(dirname "$0")/.." && pwd)
 cd "$root"
 scripts/install-deps.sh
 
+echo "== Formatting (clang-format, .clang-format at the top)"
+git ls-files 'engine/*.cpp' 'engine/*.h' 'headless/*.cpp' 'headless/*.h' 'viewer/*.cpp' 'viewer/*.h' \
+  'tests/*.cpp' 'tests/*.h' 'bench/*.cpp' | xargs clang-format --dry-run --Werror
+
 echo "== Release build and tests"
 scripts/build.sh build
 (cd build && ctest --output-on-failure -j"$(nproc)")
