@@ -84,3 +84,17 @@ TEST(Tap, TappingALoosePileCompactsIt) {
   EXPECT_GT(p.packing_fraction, p.packing_fraction_before_tap)
       << "before " << p.packing_fraction_before_tap << " after " << p.packing_fraction;
 }
+
+TEST(Tap, SameSeedSameTappedPackingBitForBit) {
+  Config c = small_silo(Shape::kSquare, 2.0);
+  c.protocol = Protocol::kTap;
+  c.taps = 2;
+  const Packing a = settle_packing(c, 4), b = settle_packing(c, 4);
+  ASSERT_EQ(a.bodies.size(), b.bodies.size());
+  for (size_t i = 0; i < a.bodies.size(); ++i) {
+    EXPECT_EQ(a.bodies[i].x, b.bodies[i].x);
+    EXPECT_EQ(a.bodies[i].y, b.bodies[i].y);
+    EXPECT_EQ(a.bodies[i].angle, b.bodies[i].angle);
+  }
+  EXPECT_EQ(run_avalanche(c, 4).state_hash, run_avalanche(c, 4).state_hash);
+}
