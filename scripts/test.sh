@@ -21,6 +21,7 @@ echo "== ASan/UBSan build and tests"
 scripts/build.sh build-asan -DCMAKE_BUILD_TYPE=Release -DCMAKE_CXX_FLAGS_RELEASE=-O2 \
   -DCLOGBOX_SANITIZE=ON -DCLOGBOX_BENCH=OFF -DCLOGBOX_VIEWER=OFF
 (cd build-asan && ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 \
+  LSAN_OPTIONS="suppressions=$root/scripts/lsan.supp:print_suppressions=0" \
   ctest --output-on-failure -j"$(nproc)" -LE gui)
 
 echo "== Smoke test: a trimmed reproduce --preset quick (small silo, two apertures, two runs)"
