@@ -2,8 +2,12 @@
 // apertures when each packing is settled once and discharged through every aperture (what the
 // batch engine does), against settling a new packing for every run. Both sides run the same
 // avalanches (the seed of a run does not depend on D), so the only difference is the settling.
-//   sweep/settle_once/k   one settle_packing, then k discharge_packing
-//   sweep/settle_each/k   k run_avalanche (settle + discharge each)
+//   sweep/settle_once/k             one settle_packing, then k discharge_packing
+//   sweep/settle_each/k             k run_avalanche (settle + discharge each): the baseline
+//   sweep/settle_once_quiescence/k  settle once, and the approximate quiescence end of the clog
+//                                   window on (an option, off by default): what it buys on top
+// The counter window_asleep is the share of clog windows that ended early and exactly because
+// every grain fell asleep.
 // Medium silo: 600 squares in 20 x 60 d, the paper's 5 s clog window. The ratio per k is printed
 // after the table. Times are the benchmark thread's CPU time (the machine may be shared).
 #include <benchmark/benchmark.h>
@@ -21,7 +25,8 @@ using namespace clogbox;
 
 namespace {
 
-std::map<std::pair<bool, int>, double> g_per_avalanche;  // (settle once?, k) -> seconds
+enum class Variant { kSettleEach, kSettleOnce, kSettleOnceQuiescence };
+std::map<std::pair<Variant, int>, double> g_per_avalanche;  // (variant, k) -> CPU s per avalanche
 std::mutex g_mutex;
 
 Config medium_silo() {
@@ -47,34 +52,41 @@ double thread_cpu_seconds() {
   return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
 }
 
-void sweep(benchmark::State& state, bool settle_once) {
+void sweep(benchmark::State& state, Variant variant) {
   const int k = static_cast<int>(state.range(0));
-  const Config base = medium_silo();
+  Config base = medium_silo();
+  base.quiescence_shortcut = variant == Variant::kSettleOnceQuiescence;
   const auto ds = apertures(k);
   int64_t packing = 0;
   double seconds = 0;
-  int64_t avalanches = 0;
+  int64_t avalanches = 0, asleep = 0;
+  const auto count = [&](const RunResult& r) {
+    asleep += r.window_ended_asleep;
+    benchmark::DoNotOptimize(r.size);
+  };
   for (auto _ : state) {
     const double t0 = thread_cpu_seconds();
     const uint64_t seed = derive_run_seed(base.seed, base.shape, packing++);
-    if (settle_once) {
-      const Packing p = settle_packing(base, seed);
-      for (double d : ds)
-        benchmark::DoNotOptimize(discharge_packing(run_config(base, base.shape, d), p, seed));
+    if (variant == Variant::kSettleEach) {
+      for (double d : ds) count(run_avalanche(run_config(base, base.shape, d), seed));
     } else {
-      for (double d : ds)
-        benchmark::DoNotOptimize(run_avalanche(run_config(base, base.shape, d), seed));
+      const Packing p = settle_packing(base, seed);
+      for (double d : ds) count(discharge_packing(run_config(base, base.shape, d), p, seed));
     }
     seconds += thread_cpu_seconds() - t0;
     avalanches += k;
   }
   state.counters["cpu_s_per_avalanche"] = seconds / static_cast<double>(avalanches);
+  state.counters["window_asleep"] = static_cast<double>(asleep) / static_cast<double>(avalanches);
   std::lock_guard<std::mutex> lock(g_mutex);
-  g_per_avalanche[{settle_once, k}] = seconds / static_cast<double>(avalanches);
+  g_per_avalanche[{variant, k}] = seconds / static_cast<double>(avalanches);
 }
 
-void BM_SettleOnce(benchmark::State& state) { sweep(state, true); }
-void BM_SettleEach(benchmark::State& state) { sweep(state, false); }
+void BM_SettleOnce(benchmark::State& state) { sweep(state, Variant::kSettleOnce); }
+void BM_SettleEach(benchmark::State& state) { sweep(state, Variant::kSettleEach); }
+void BM_SettleOnceQuiescence(benchmark::State& state) {
+  sweep(state, Variant::kSettleOnceQuiescence);
+}
 
 // Each iteration is whole avalanches (seconds each): a few iterations are enough.
 BENCHMARK(BM_SettleOnce)
@@ -93,6 +105,14 @@ BENCHMARK(BM_SettleEach)
     ->Iterations(2)
     ->Unit(benchmark::kSecond)
     ->UseRealTime();
+BENCHMARK(BM_SettleOnceQuiescence)
+    ->Name("sweep/settle_once_quiescence")
+    ->Arg(1)
+    ->Arg(4)
+    ->Arg(12)
+    ->Iterations(2)
+    ->Unit(benchmark::kSecond)
+    ->UseRealTime();
 
 }  // namespace
 
@@ -101,13 +121,16 @@ int main(int argc, char** argv) {
   if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
   benchmark::RunSpecifiedBenchmarks();
   benchmark::Shutdown();
-  std::printf("\nsettle once vs settle each, CPU per avalanche (600 squares, 20 x 60 d):\n");
-  for (const auto& [key, once] : g_per_avalanche) {
-    if (!key.first) continue;
-    const auto each = g_per_avalanche.find({false, key.second});
+  std::printf(
+      "\nCPU per avalanche against settling anew for every run (600 squares, 20 x 60 d):\n");
+  for (const auto& [key, seconds] : g_per_avalanche) {
+    if (key.first == Variant::kSettleEach) continue;
+    const auto each = g_per_avalanche.find({Variant::kSettleEach, key.second});
     if (each == g_per_avalanche.end()) continue;
-    std::printf("  k = %2d apertures: %.2f s vs %.2f s per avalanche, settle-once speed-up x%.2f\n",
-                key.second, once, each->second, each->second / once);
+    std::printf("  k = %2d apertures, %-32s %.2f s vs %.2f s, ratio %.2f\n", key.second,
+                key.first == Variant::kSettleOnce ? "settle once (exact):"
+                                                  : "settle once + quiescence (approx.):",
+                seconds, each->second, seconds / each->second);
   }
   return 0;
 }

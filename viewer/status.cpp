@@ -6,35 +6,33 @@
 
 namespace clogbox::viewer {
 
+// The engine's phase name, with what someone watching the silo wants to know next.
 std::string phase_label(Phase phase, double since_last_pass, double clog_timeout) {
   switch (phase) {
     case Phase::kEmpty:
       return "filling";
-    case Phase::kSettling:
-      return "settling";
     case Phase::kSettled:
       return "settled: ready to open";
     case Phase::kUnsettled:
       return "unsettled (settling hit its time cap)";
-    case Phase::kTapping:
-      return "tapping";
     case Phase::kDischarging:
-      return since_last_pass >= kWaitingFraction * clog_timeout ? "waiting for the clog rule"
-                                                                : "discharging";
-    case Phase::kClogged:
-      return "clogged";
-    case Phase::kDischarged:
-      return "discharged";
-    case Phase::kTimedOut:
-      return "timed out";
+      if (since_last_pass >= kWaitingFraction * clog_timeout) return "waiting for the clog rule";
+      break;
+    default:
+      break;
   }
-  return "unknown";
+  return phase_name(phase);
 }
 
 std::string tapping_label(Phase phase, int taps_done, int taps) {
-  const std::string of = "/" + std::to_string(taps) + ")";
-  if (phase == Phase::kTapping) return "tapping (" + std::to_string(taps_done + 1) + of;
-  return "settling (after tap " + std::to_string(taps_done) + of;
+  // A stream, not operator+ on strings: GCC 12 warns falsely (-Wrestrict, GCC bug 105651) there.
+  std::ostringstream out;
+  if (phase == Phase::kTapping)
+    out << "tapping (" << taps_done + 1;
+  else
+    out << "settling (after tap " << taps_done;
+  out << '/' << taps << ')';
+  return out.str();
 }
 
 namespace {

@@ -49,6 +49,10 @@ TEST(PlotFigures, TextHelpers) {
   EXPECT_EQ(count_range_text({1500, 1500}), "1500");
   EXPECT_EQ(count_range_text({1500, 1480, 1490}), "1480–1500");
   EXPECT_EQ(count_range_text({}), "0");
+  EXPECT_EQ(avalanche_count_text({1, 1}), "1 avalanche");
+  EXPECT_EQ(avalanche_count_text({8}), "8 avalanches");
+  EXPECT_EQ(avalanche_count_text({1, 8}), "1–8 avalanches");
+  EXPECT_EQ(avalanche_count_text({}), "0 avalanches");
   EXPECT_EQ(subscript_number(15), "₁₅");
   EXPECT_EQ(subscript_number(50), "₅₀");
 }

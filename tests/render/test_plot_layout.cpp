@@ -151,6 +151,28 @@ TEST(PlotLayout, LogAxisWithNothingDrawableFallsBackToOneDecade) {
   EXPECT_TRUE(all_vertices_finite(out));
 }
 
+// Figure 2 with 8 avalanches per shape: n_s between 1/8 and 3/8, less than a decade. The axis
+// must still be readable: its ends go out to 1, 2, 5 x 10^k and carry labels.
+TEST(PlotLayout, ShortLogAxisGetsLabelledEnds) {
+  Plot p;
+  p.y.scale = AxisScale::kLog;
+  p.series.push_back(series("a", {1, 2, 3}, {0.125, 0.25, 0.375}));
+  DrawList out;
+  const auto info = lay_out(p, out);
+  EXPECT_DOUBLE_EQ(info.y.lo, 0.1);
+  EXPECT_DOUBLE_EQ(info.y.hi, 0.5);
+  std::vector<std::string> labels;
+  for (const auto& t : info.y_ticks)
+    if (!t.label.empty()) labels.push_back(t.label);
+  EXPECT_EQ(labels, (std::vector<std::string>{"0.1", "0.2", "0.5"}));
+  for (const auto& pt : info.points[0]) EXPECT_TRUE(info.axes.contains(pt));
+  // A fixed end is the user's and stays where it was put.
+  p.y.max = 0.4;
+  const auto fixed = lay_out(p, out);
+  EXPECT_DOUBLE_EQ(fixed.y.lo, 0.1);
+  EXPECT_DOUBLE_EQ(fixed.y.hi, 0.4);
+}
+
 TEST(PlotLayout, LegendHasOneEntryPerLabelledSeries) {
   Plot p;
   for (int i = 0; i < 4; ++i)

@@ -29,6 +29,21 @@ namespace {
 
 constexpr double kPad = 0.04;  // auto ends: 4% of the data span beyond the data
 
+// The 1, 2, 5 x 10^k at or below v (down) or at or above it (up), for v > 0.
+double snap_125(double v, bool down) {
+  const double decade = std::pow(10.0, std::floor(std::log10(v)));
+  const double steps[] = {1, 2, 5, 10};
+  if (down) {
+    double out = decade;
+    for (double m : steps)
+      if (m * decade <= v * (1 + 1e-12)) out = m * decade;
+    return out;
+  }
+  for (double m : steps)
+    if (m * decade >= v * (1 - 1e-12)) return m * decade;
+  return 10 * decade;
+}
+
 }  // namespace
 
 Range resolve_range(const Axis& axis, const std::vector<double>& values,
@@ -67,6 +82,12 @@ Range resolve_range(const Axis& axis, const std::vector<double>& values,
     }
   }
   Range r{fmin ? *fmin : inv(lo), fmax ? *fmax : inv(hi)};
+  // A log axis shorter than a decade would show one or two labels: its automatic ends go out to
+  // the nearest 1, 2, 5 x 10^k, so at least two of those (usually three) are labelled.
+  if (log && !values.empty() && r.hi < 10 * r.lo) {
+    if (!fmin) r.lo = snap_125(r.lo, true);
+    if (!fmax) r.hi = snap_125(r.hi, false);
+  }
   if (!(r.hi > r.lo)) {
     warnings.push_back(std::string(axis_name) + " axis: empty range; widened");
     if (fmin && !fmax)

@@ -73,8 +73,8 @@ Plot figure2_plot(const std::vector<ShapeDistribution>& shapes, double aperture)
     }
   }
   char head[96];
-  std::snprintf(head, sizeof head, "D = %.4g d, %s avalanches per shape", aperture,
-                count_range_text(counts).c_str());
+  std::snprintf(head, sizeof head, "D = %.4g d, %s per shape", aperture,
+                avalanche_count_text(counts).c_str());
   p.annotations = {head, "lines: exponential tails nₛ ~ exp(−s/s₀), maximum likelihood fits"};
   return p;
 }

@@ -12,6 +12,12 @@ std::string count_range_text(const std::vector<int64_t>& counts) {
   return std::to_string(*lo) + "–" + std::to_string(*hi);
 }
 
+std::string avalanche_count_text(const std::vector<int64_t>& counts) {
+  const bool one = counts.size() >= 1 && *std::max_element(counts.begin(), counts.end()) == 1 &&
+                   *std::min_element(counts.begin(), counts.end()) == 1;
+  return count_range_text(counts) + (one ? " avalanche" : " avalanches");
+}
+
 std::string subscript_number(int n) {
   static const char* const kDigits[] = {"₀", "₁", "₂", "₃", "₄", "₅", "₆", "₇", "₈", "₉"};
   std::string out = n < 0 ? "₋" : "";

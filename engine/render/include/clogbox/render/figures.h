@@ -59,6 +59,9 @@ Figure figure3(const std::vector<ShapeSweep>& shapes, const std::vector<int>& ns
 
 // "1500" when all counts are equal, "1480–1500" otherwise ("0" for none).
 std::string count_range_text(const std::vector<int64_t>& counts);
+// The same followed by "avalanche" or "avalanches": "1 avalanche", "8 avalanches", "1–8
+// avalanches".
+std::string avalanche_count_text(const std::vector<int64_t>& counts);
 // N as subscript digits: 15 -> "₁₅".
 std::string subscript_number(int n);
 
