@@ -1,21 +1,29 @@
 // Settle once, discharge many (issue 5, item 3): the cost per avalanche of a sweep over k
 // apertures when each packing is settled once and discharged through every aperture (what the
-// batch engine does), against settling a new packing for every run. Both sides run the same
-// avalanches (the seed of a run does not depend on D), so the only difference is the settling.
-//   sweep/settle_once/k             one settle_packing, then k discharge_packing
-//   sweep/settle_each/k             k run_avalanche (settle + discharge each): the baseline
-//   sweep/settle_once_quiescence/k  settle once, and the approximate quiescence end of the clog
-//                                   window on (an option, off by default): what it buys on top
-// The counter window_asleep is the share of clog windows that ended early and exactly because
-// every grain fell asleep.
-// Medium silo: 600 squares in 20 x 60 d, the paper's 5 s clog window. The ratio per k is printed
-// after the table. Times are the benchmark thread's CPU time (the machine may be shared).
+// batch engine does), against settling a new packing for every run.
+//
+// Each iteration takes a new packing seed and runs, one after the other on this thread:
+//   each:  k x run_avalanche            (settle + discharge every run: the baseline)
+//   once:  settle_packing, k x discharge_packing  (the sweep)
+//   quiescence (second argument 1 only): once again, with the approximate quiescence end of the
+//          clog window on (an option, off by default), to show what it adds.
+// The legs are interleaved per packing so that a neighbour's load on a shared machine falls on
+// both, and they run the same avalanches (a run's seed does not depend on D): the benchmark fails
+// if any avalanche differs between them (state_hash). k = 1 does the same work twice and so
+// shows the noise of the measurement (its ratio should be 1).
+//
+// Counters: ratio = once / each per avalanche; settle_share = settling's share of an avalanche
+// in `each`, which bounds what reuse can save: ratio >= 1 - settle_share * (k - 1) / k.
+// window_asleep = share of clog windows that ended early and exactly, every grain asleep.
+// Medium silo: 600 squares in 20 x 60 d, the paper's 5 s clog window. Times are this thread's CPU
+// time.
 #include <benchmark/benchmark.h>
 #include <time.h>
 
 #include <cstdio>
 #include <map>
 #include <mutex>
+#include <string>
 #include <vector>
 
 #include "clogbox/batch.h"
@@ -25,8 +33,10 @@ using namespace clogbox;
 
 namespace {
 
-enum class Variant { kSettleEach, kSettleOnce, kSettleOnceQuiescence };
-std::map<std::pair<Variant, int>, double> g_per_avalanche;  // (variant, k) -> CPU s per avalanche
+struct Summary {
+  double each = 0, once = 0, quiescence = 0, settle_share = 0;  // CPU s per avalanche
+};
+std::map<int, Summary> g_summary;  // k -> measured
 std::mutex g_mutex;
 
 Config medium_silo() {
@@ -52,64 +62,71 @@ double thread_cpu_seconds() {
   return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
 }
 
-void sweep(benchmark::State& state, Variant variant) {
+void BM_Sweep(benchmark::State& state) {
   const int k = static_cast<int>(state.range(0));
-  Config base = medium_silo();
-  base.quiescence_shortcut = variant == Variant::kSettleOnceQuiescence;
+  const bool with_quiescence = state.range(1) != 0;
+  const Config base = medium_silo();
+  Config approx = base;
+  approx.quiescence_shortcut = true;
   const auto ds = apertures(k);
-  int64_t packing = 0;
-  double seconds = 0;
-  int64_t avalanches = 0, asleep = 0;
-  const auto count = [&](const RunResult& r) {
-    asleep += r.window_ended_asleep;
-    benchmark::DoNotOptimize(r.size);
-  };
+  int64_t packing = 0, avalanches = 0, asleep = 0;
+  double each = 0, once = 0, quiescence = 0, settle = 0;
   for (auto _ : state) {
-    const double t0 = thread_cpu_seconds();
     const uint64_t seed = derive_run_seed(base.seed, base.shape, packing++);
-    if (variant == Variant::kSettleEach) {
-      for (double d : ds) count(run_avalanche(run_config(base, base.shape, d), seed));
-    } else {
-      const Packing p = settle_packing(base, seed);
-      for (double d : ds) count(discharge_packing(run_config(base, base.shape, d), p, seed));
+    std::vector<uint64_t> hashes;
+    double t0 = thread_cpu_seconds();
+    for (double d : ds)
+      hashes.push_back(run_avalanche(run_config(base, base.shape, d), seed).state_hash);
+    double t1 = thread_cpu_seconds();
+    each += t1 - t0;
+
+    t0 = thread_cpu_seconds();
+    const Packing p = settle_packing(base, seed);
+    settle += thread_cpu_seconds() - t0;
+    for (size_t i = 0; i < ds.size(); ++i) {
+      const RunResult r = discharge_packing(run_config(base, base.shape, ds[i]), p, seed);
+      asleep += r.window_ended_asleep;
+      if (r.state_hash != hashes[i]) {
+        state.SkipWithError("a reused packing gave a different avalanche from a fresh one");
+        return;
+      }
     }
-    seconds += thread_cpu_seconds() - t0;
+    t1 = thread_cpu_seconds();
+    once += t1 - t0;
+
+    if (with_quiescence) {
+      t0 = thread_cpu_seconds();
+      const Packing q = settle_packing(approx, seed);
+      for (double d : ds)
+        benchmark::DoNotOptimize(discharge_packing(run_config(approx, approx.shape, d), q, seed));
+      quiescence += thread_cpu_seconds() - t0;
+    }
     avalanches += k;
   }
-  state.counters["cpu_s_per_avalanche"] = seconds / static_cast<double>(avalanches);
-  state.counters["window_asleep"] = static_cast<double>(asleep) / static_cast<double>(avalanches);
+  const double n = static_cast<double>(avalanches);
+  // In `each` every avalanche settles its own packing: settling's share of one avalanche.
+  Summary s{each / n, once / n, quiescence / n, settle * k / each};
+  state.counters["each_s"] = s.each;
+  state.counters["once_s"] = s.once;
+  state.counters["ratio"] = s.once / s.each;
+  state.counters["settle_share"] = s.settle_share;
+  state.counters["window_asleep"] = static_cast<double>(asleep) / n;
+  if (with_quiescence) state.counters["quiescence_ratio"] = s.quiescence / s.each;
   std::lock_guard<std::mutex> lock(g_mutex);
-  g_per_avalanche[{variant, k}] = seconds / static_cast<double>(avalanches);
-}
-
-void BM_SettleOnce(benchmark::State& state) { sweep(state, Variant::kSettleOnce); }
-void BM_SettleEach(benchmark::State& state) { sweep(state, Variant::kSettleEach); }
-void BM_SettleOnceQuiescence(benchmark::State& state) {
-  sweep(state, Variant::kSettleOnceQuiescence);
+  Summary& out = g_summary[k];
+  out.each = s.each;
+  out.once = s.once;
+  out.settle_share = s.settle_share;
+  if (with_quiescence) out.quiescence = s.quiescence;
 }
 
 // Each iteration is whole avalanches (seconds each): a few iterations are enough.
-BENCHMARK(BM_SettleOnce)
-    ->Name("sweep/settle_once")
-    ->Arg(1)
-    ->Arg(4)
-    ->Arg(12)
-    ->Iterations(2)
-    ->Unit(benchmark::kSecond)
-    ->UseRealTime();
-BENCHMARK(BM_SettleEach)
-    ->Name("sweep/settle_each")
-    ->Arg(1)
-    ->Arg(4)
-    ->Arg(12)
-    ->Iterations(2)
-    ->Unit(benchmark::kSecond)
-    ->UseRealTime();
-BENCHMARK(BM_SettleOnceQuiescence)
-    ->Name("sweep/settle_once_quiescence")
-    ->Arg(1)
-    ->Arg(4)
-    ->Arg(12)
+BENCHMARK(BM_Sweep)
+    ->Name("sweep")
+    ->ArgNames({"k", "quiescence"})
+    ->Args({1, 0})
+    ->Args({4, 0})
+    ->Args({12, 1})
     ->Iterations(2)
     ->Unit(benchmark::kSecond)
     ->UseRealTime();
@@ -122,15 +139,16 @@ int main(int argc, char** argv) {
   benchmark::RunSpecifiedBenchmarks();
   benchmark::Shutdown();
   std::printf(
-      "\nCPU per avalanche against settling anew for every run (600 squares, 20 x 60 d):\n");
-  for (const auto& [key, seconds] : g_per_avalanche) {
-    if (key.first == Variant::kSettleEach) continue;
-    const auto each = g_per_avalanche.find({Variant::kSettleEach, key.second});
-    if (each == g_per_avalanche.end()) continue;
-    std::printf("  k = %2d apertures, %-32s %.2f s vs %.2f s, ratio %.2f\n", key.second,
-                key.first == Variant::kSettleOnce ? "settle once (exact):"
-                                                  : "settle once + quiescence (approx.):",
-                seconds, each->second, seconds / each->second);
+      "\nCPU s per avalanche, settle once against settling anew for every run "
+      "(600 squares, 20 x 60 d, 5 s window):\n");
+  for (const auto& [k, s] : g_summary) {
+    std::printf(
+        "  k = %2d apertures: %.2f vs %.2f, ratio %.3f (settling is %.1f%% of an "
+        "avalanche: the ratio cannot go below %.3f)",
+        k, s.once, s.each, s.once / s.each, 100 * s.settle_share, 1 - s.settle_share * (k - 1) / k);
+    if (s.quiescence > 0)
+      std::printf("; with the approximate quiescence end: ratio %.3f", s.quiescence / s.each);
+    std::printf("\n");
   }
   return 0;
 }

@@ -7,6 +7,8 @@
 #   sbatch --dependency=afterok:<jobid> assets/slurm/merge.sbatch
 #
 # Every shard must be started with the same flags; change the sweep here, not per task.
+# This is the plain batch (journals and summaries); assets/cluster/reproduce_paper.slurm runs
+# `clogbox reproduce --preset paper` instead, which also draws the figures.
 #SBATCH --job-name=clogbox
 #SBATCH --cpus-per-task=8
 #SBATCH --time=24:00:00
@@ -20,7 +22,7 @@ CLOGBOX=${CLOGBOX:-clogbox}
 OUT=${OUT:-$PWD/paper-sweep}
 PRESET=${PRESET:-$(dirname "$0")/../presets/paper.json}
 SHAPES=${SHAPES:-disk,triangle,square,pentagon,hexagon,heptagon}
-APERTURES=${APERTURES:-2.5:6:0.5}
+APERTURES=${APERTURES:-1.5:7:0.5}
 RUNS=${RUNS:-1500}
 SEED=${SEED:-1}
 
