@@ -16,3 +16,7 @@ endif()
 # Settle once, discharge many (issue 5): cost per avalanche of a sweep reusing each packing.
 add_executable(clogbox_bench_settle_once bench_settle_once.cpp)
 target_link_libraries(clogbox_bench_settle_once PRIVATE clogbox_engine benchmark::benchmark)
+
+# The allocator policy (clogbox/memory.h): glibc's default thresholds against the engine's.
+add_executable(clogbox_bench_memory bench_memory.cpp)
+target_link_libraries(clogbox_bench_memory PRIVATE clogbox_engine benchmark::benchmark)

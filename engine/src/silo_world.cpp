@@ -1,5 +1,7 @@
 #include "silo_world.h"
 
+#include "memory_policy.h"
+
 namespace clogbox {
 
 SiloWorld::SiloWorld(const Config& config, double wall_top)
@@ -7,6 +9,7 @@ SiloWorld::SiloWorld(const Config& config, double wall_top)
       geometry_(make_grain_geometry(config.shape, config.criterion)),
       wall_top_(wall_top),
       dt_(static_cast<float>(config.dt())) {
+  apply_default_memory_policy();  // Box2D's per-step arrays stay with the process (memory.h)
   // One Box2D length unit is one grain diameter (SPEC.md, "Units"), so gravity is g/d.
   world_ = std::make_unique<b2World>(b2Vec2(0.0f, -static_cast<float>(config.gravity_units())));
   world_->SetContinuousPhysics(true);  // keeps fast grains from tunnelling through the walls

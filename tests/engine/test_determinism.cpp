@@ -4,6 +4,7 @@
 
 #include <thread>
 
+#include "clogbox/memory.h"
 #include "clogbox/simulation.h"
 #include "small_silo.h"
 
@@ -17,6 +18,21 @@ TEST(Determinism, SameSeedSameAvalancheBitForBit) {
   EXPECT_EQ(a.discharge_steps, b.discharge_steps);
   const RunResult other = run_avalanche(c, 78);
   EXPECT_NE(a.state_hash, other.state_hash);
+}
+
+// The allocator policy (clogbox/memory.h) only decides when freed memory goes back to the kernel:
+// with glibc's default thresholds and with the engine's, the same avalanche, bit for bit.
+TEST(Determinism, AllocatorPolicyChangesNoAvalanche) {
+  Config c = small_silo(Shape::kSquare, 2.5);
+  c.grains = 300;  // enough contacts for Box2D's solver arrays to outgrow its 100 KB stack
+  c.height = 40;
+  use_retaining_allocator(false);
+  const RunResult with_default = run_avalanche(c, 21);
+  use_retaining_allocator(true);
+  const RunResult retaining = run_avalanche(c, 21);
+  EXPECT_EQ(with_default.state_hash, retaining.state_hash);
+  EXPECT_EQ(with_default.size, retaining.size);
+  EXPECT_EQ(with_default.discharge_steps, retaining.discharge_steps);
 }
 
 TEST(Determinism, ReusedPackingGivesTheFreshAvalanche) {
