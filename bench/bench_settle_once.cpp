@@ -13,7 +13,8 @@
 // shows the noise of the measurement (its ratio should be 1).
 //
 // Counters: ratio = once / each per avalanche; settle_share = settling's share of an avalanche
-// in `each`, which bounds what reuse can save: ratio >= 1 - settle_share * (k - 1) / k.
+// in `each`, which bounds what reuse can save: perfect reuse gives 1 - settle_share * (k - 1) / k
+// (k = 1 shows how far the measurement itself scatters around that).
 // window_asleep = share of clog windows that ended early and exactly, every grain asleep.
 // Medium silo: 600 squares in 20 x 60 d, the paper's 5 s clog window. Times are this thread's CPU
 // time.
@@ -144,7 +145,7 @@ int main(int argc, char** argv) {
   for (const auto& [k, s] : g_summary) {
     std::printf(
         "  k = %2d apertures: %.2f vs %.2f, ratio %.3f (settling is %.1f%% of an "
-        "avalanche: the ratio cannot go below %.3f)",
+        "avalanche: perfect reuse would give %.3f)",
         k, s.once, s.each, s.once / s.each, 100 * s.settle_share, 1 - s.settle_share * (k - 1) / k);
     if (s.quiescence > 0)
       std::printf("; with the approximate quiescence end: ratio %.3f", s.quiescence / s.each);
