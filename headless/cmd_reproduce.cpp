@@ -2,10 +2,7 @@
 // batch over the preset's sweep (run by the batch subcommand itself: same journal, resume, shards,
 // summaries), then Figures 2 and 3 and a Figure 1 montage from the sweep's own clogs, each PNG
 // next to the CSV it is drawn from. Any grid, sample size or config flag overrides the preset.
-#include <unistd.h>
-
 #include <cstdio>
-#include <filesystem>
 #include <memory>
 
 #include "batch_files.h"
@@ -41,20 +38,17 @@ Config resolve_over_preset(const ReproduceOptions& o, const Preset& preset) {
   return c;
 }
 
-// The resolved configuration goes to the batch as a config file; removed when done.
-struct TempConfigFile {
-  explicit TempConfigFile(const Config& c)
-      : path((std::filesystem::temp_directory_path() /
-              ("clogbox-reproduce-" + std::to_string(::getpid()) + ".json"))
-                 .string()) {
-    write_file_atomically(path, config_to_json(c));
+// The resolved configuration as batch flags: every field that differs from the defaults, written
+// so that it parses back to the same value (shortest round-trip form), so the batch (and its
+// batch.json, which --resume compares) sees exactly this configuration.
+std::vector<std::string> config_as_flags(const Config& c) {
+  std::vector<std::string> args;
+  for (const auto& field : config_differences(Config{}, c)) {
+    args.push_back("--" + field);
+    args.push_back(get_config_field(c, field));
   }
-  ~TempConfigFile() {
-    std::error_code ec;
-    std::filesystem::remove(path, ec);
-  }
-  std::string path;
-};
+  return args;
+}
 
 std::string ns_text(const std::vector<int>& ns) {
   std::string s;
@@ -82,10 +76,8 @@ void reproduce_command(const ReproduceOptions& o) {
                  list.empty() ? "nothing" : list.c_str());
   }
 
-  const TempConfigFile file(config);
   std::vector<std::string> args = {
       "--out",       o.out,
-      "--config",    file.path,
       "--shapes",    o.shapes.empty() ? preset.shapes : o.shapes,
       "--apertures", o.apertures.empty() ? preset.apertures : o.apertures,
       "--runs",      std::to_string(o.runs > 0 ? o.runs : preset.runs),
@@ -94,6 +86,7 @@ void reproduce_command(const ReproduceOptions& o) {
       "--N",         ns_text(settings.ns),
       "--quiet"};  // the batch's bar is replaced by ReproduceProgress
   if (o.resume) args.push_back("--resume");
+  for (auto& flag : config_as_flags(config)) args.push_back(std::move(flag));
   run_batch_subcommand(args, {std::make_shared<ReproduceProgress>(o.quiet)});
 
   // The figures and window counts come from the files alone, as `clogbox plot DIR` makes them.
