@@ -102,10 +102,15 @@ void write_montage(const FigureJob& job, FiguresWritten& out) {
   }
   const double aperture = nearest_aperture(job.records, job.settings.montage_aperture);
   const auto chosen = choose_montage_runs(job.records, shapes, job.settings.montage_aperture);
-  if (chosen.size() < shapes.size())
-    out.warnings.push_back("figure 1 montage: " + std::to_string(shapes.size() - chosen.size()) +
-                           " of the montage shapes have no clog at D = " + format_double(aperture) +
-                           "; left out");
+  std::string missing;  // the montage shapes with no clog to show, by name
+  for (Shape shape : shapes) {
+    bool found = false;
+    for (const auto& c : chosen) found |= c.shape == shape;
+    if (!found) missing += (missing.empty() ? "" : ", ") + shape_name(shape);
+  }
+  if (!missing.empty())
+    out.warnings.push_back("figure 1 montage: no clog at D = " + format_double(aperture) + " for " +
+                           missing + "; left out");
   if (chosen.empty()) return;
   const auto montage = build_montage(job.manifest->config, chosen);
   std::vector<render::Panel> panels;
