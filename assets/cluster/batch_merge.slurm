@@ -1,5 +1,5 @@
 #!/bin/bash
-# Merges the shards written by paper_sweep.sbatch into one batch directory ($OUT/merged):
+# Merges the shards written by batch_sweep.slurm into one batch directory ($OUT/merged):
 # runs.csv sorted by (shape, D, run), summary.csv, distribution.csv, metadata.json, batch.json.
 # `clogbox stats` refuses shards of different configurations and reports missing runs.
 #SBATCH --job-name=clogbox-merge

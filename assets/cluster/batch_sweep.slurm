@@ -1,10 +1,10 @@
 #!/bin/bash
 # The paper's sweep as a Slurm job array: each array task is one shard of the same batch, with its
 # own output directory, resumable (a requeued or re-submitted task finishes its shard without
-# losing or repeating a run). Merge the shards afterwards with merge.sbatch.
+# losing or repeating a run). Merge the shards afterwards with batch_merge.slurm.
 #
-#   sbatch --array=0-15 assets/slurm/paper_sweep.sbatch
-#   sbatch --dependency=afterok:<jobid> assets/slurm/merge.sbatch
+#   sbatch --array=0-15 assets/cluster/batch_sweep.slurm
+#   sbatch --dependency=afterok:<jobid> assets/cluster/batch_merge.slurm
 #
 # Every shard must be started with the same flags; change the sweep here, not per task.
 # This is the plain batch (journals and summaries); assets/cluster/reproduce_paper.slurm runs
@@ -20,7 +20,9 @@ set -euo pipefail
 
 CLOGBOX=${CLOGBOX:-clogbox}
 OUT=${OUT:-$PWD/paper-sweep}
-PRESET=${PRESET:-$(dirname "$0")/../presets/paper.json}
+# Slurm runs a copy of this script from its spool directory, so paths are taken from where the job
+# was submitted (the repository's top, as in the usage lines above), not from "$0".
+PRESET=${PRESET:-${SLURM_SUBMIT_DIR:-$PWD}/assets/presets/paper.json}
 SHAPES=${SHAPES:-disk,triangle,square,pentagon,hexagon,heptagon}
 APERTURES=${APERTURES:-1.5:7:0.5}
 RUNS=${RUNS:-1500}
