@@ -5,24 +5,18 @@
 // different avalanches (state_hash).
 #include <benchmark/benchmark.h>
 #include <sys/resource.h>
-#include <time.h>
 
 #include <cstdio>
 
 #include "clogbox/memory.h"
 #include "clogbox/simulation.h"
+#include "thread_cpu_time.h"
 
 using namespace clogbox;
 
 namespace {
 
 double g_default = 0, g_retaining = 0;  // CPU s per avalanche
-
-double thread_cpu_seconds() {  // user + system time of this thread
-  timespec ts{};
-  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
-  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
-}
 
 long minor_faults() {
   rusage u{};

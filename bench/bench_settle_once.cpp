@@ -19,7 +19,6 @@
 // Medium silo: 600 squares in 20 x 60 d, the paper's 5 s clog window. Times are this thread's CPU
 // time.
 #include <benchmark/benchmark.h>
-#include <time.h>
 
 #include <cstdio>
 #include <map>
@@ -29,6 +28,7 @@
 
 #include "clogbox/batch.h"
 #include "clogbox/simulation.h"
+#include "thread_cpu_time.h"
 
 using namespace clogbox;
 
@@ -54,13 +54,6 @@ std::vector<double> apertures(int k) {
   std::vector<double> out;
   for (int i = 0; i < k; ++i) out.push_back(k == 1 ? 3.5 : 1.5 + 5.5 * i / (k - 1));
   return out;
-}
-
-// CPU time of this thread: on a machine shared with other jobs, wall time measures the neighbours.
-double thread_cpu_seconds() {
-  timespec ts{};
-  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
-  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
 }
 
 void BM_Sweep(benchmark::State& state) {
@@ -114,11 +107,7 @@ void BM_Sweep(benchmark::State& state) {
   state.counters["window_asleep"] = static_cast<double>(asleep) / n;
   if (with_quiescence) state.counters["quiescence_ratio"] = s.quiescence / s.each;
   std::lock_guard<std::mutex> lock(g_mutex);
-  Summary& out = g_summary[k];
-  out.each = s.each;
-  out.once = s.once;
-  out.settle_share = s.settle_share;
-  if (with_quiescence) out.quiescence = s.quiescence;
+  g_summary[k] = s;  // quiescence stays 0 when that leg did not run
 }
 
 // Each iteration is whole avalanches (seconds each): a few iterations are enough.

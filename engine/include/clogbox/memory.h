@@ -3,7 +3,7 @@
 // Box2D 2.4 allocates its contact solver's arrays with malloc on every step once they outgrow its
 // 100 KB stack allocator (from a few hundred grains up). With glibc's default trim threshold the
 // freed arrays were given back to the kernel after every step and faulted in again on the next:
-// for 600 squares about 40% of an avalanche's CPU time went to the kernel (README.md, "Speed").
+// for 600 squares 20-40% of an avalanche's CPU time went to the kernel (README.md, "Speed").
 // Keeping freed memory for reuse removes that cost and changes no result (Box2D's arithmetic does
 // not depend on where its arrays live; the determinism tests compare state hashes).
 #pragma once

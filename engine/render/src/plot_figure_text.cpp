@@ -13,9 +13,8 @@ std::string count_range_text(const std::vector<int64_t>& counts) {
 }
 
 std::string avalanche_count_text(const std::vector<int64_t>& counts) {
-  const bool one = counts.size() >= 1 && *std::max_element(counts.begin(), counts.end()) == 1 &&
-                   *std::min_element(counts.begin(), counts.end()) == 1;
-  return count_range_text(counts) + (one ? " avalanche" : " avalanches");
+  const std::string n = count_range_text(counts);
+  return n + (n == "1" ? " avalanche" : " avalanches");
 }
 
 std::string subscript_number(int n) {
