@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <string>
 
+#include "clogbox/render/figures.h"
 #include "clogbox/render/style.h"
 
 namespace clogbox::viewer {
@@ -12,7 +13,7 @@ namespace {
 render::Color latest_color() { return render::Style{}.arch; }
 
 std::string runs_note(const GroupStats& g) {
-  std::string note = std::to_string(g.samples.size()) + " avalanches";
+  std::string note = render::avalanche_count_text({static_cast<int64_t>(g.samples.size())});
   if (g.censored > 0) note += " (" + std::to_string(g.censored) + " censored)";
   if (g.unsettled > 0) note += ", " + std::to_string(g.unsettled) + " unsettled";
   return note;
