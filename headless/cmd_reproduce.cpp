@@ -56,6 +56,19 @@ std::string ns_text(const std::vector<int>& ns) {
   return s;
 }
 
+// The sweep actually run, with the preset's value beside each override, so a log of a trimmed
+// run (one aperture, fewer runs) never reads as the preset's whole study.
+std::string sweep_text(const ReproduceOptions& o, const Preset& preset) {
+  auto item = [](const std::string& name, const std::string& value,
+                 const std::string& preset_value) {
+    return name + " " + value + (value == preset_value ? "" : " (preset: " + preset_value + ")");
+  };
+  const std::string runs = std::to_string(o.runs > 0 ? o.runs : preset.runs);
+  return item("shapes", o.shapes.empty() ? preset.shapes : o.shapes, preset.shapes) + "; " +
+         item("apertures", o.apertures.empty() ? preset.apertures : o.apertures, preset.apertures) +
+         "; " + item("runs per point", runs, std::to_string(preset.runs));
+}
+
 void reproduce_command(const ReproduceOptions& o) {
   const Preset preset = load_preset(o.preset);
   const Config config = resolve_over_preset(o, preset);
@@ -74,6 +87,7 @@ void reproduce_command(const ReproduceOptions& o) {
     }
     std::fprintf(stderr, "changed from the paper's defaults: %s\n",
                  list.empty() ? "nothing" : list.c_str());
+    std::fprintf(stderr, "sweep: %s\n", sweep_text(o, preset).c_str());
   }
 
   std::vector<std::string> args = {

@@ -3,6 +3,7 @@
 #include <unistd.h>
 
 #include <cmath>
+#include <utility>
 
 namespace clogbox::cli {
 
@@ -12,8 +13,9 @@ constexpr double kPlainInterval = 60.0;  // s
 constexpr double kBarInterval = 0.2;     // s between redraws of the bar
 }  // namespace
 
-Progress::Progress(int64_t already, int64_t total, bool quiet, std::FILE* out)
+Progress::Progress(int64_t already, int64_t total, bool quiet, std::FILE* out, std::string label)
     : out_(out),
+      label_(std::move(label)),
       quiet_(quiet),
       tty_(::isatty(::fileno(out)) == 1),
       already_(already),
@@ -22,7 +24,7 @@ Progress::Progress(int64_t already, int64_t total, bool quiet, std::FILE* out)
       start_(std::chrono::steady_clock::now()),
       last_draw_(start_) {
   if (!quiet_ && !tty_)
-    std::fprintf(out_, "clogbox batch: %lld of %lld runs to do (%lld already done)\n",
+    std::fprintf(out_, "%s: %lld of %lld runs to do (%lld already done)\n", label_.c_str(),
                  static_cast<long long>(total_ - already_), static_cast<long long>(total_),
                  static_cast<long long>(already_));
 }
@@ -77,7 +79,7 @@ void Progress::draw(bool force) {
     const int64_t decile = todo > 0 ? (done_ - already_) * 10 / todo : 10;
     if (!force && decile == last_plain_decile_ && since_draw < kPlainInterval) return;
     last_plain_decile_ = decile;
-    std::fprintf(out_, "clogbox batch: %s\n", line(done_, total_, rate, elapsed, 0).c_str());
+    std::fprintf(out_, "%s: %s\n", label_.c_str(), line(done_, total_, rate, elapsed, 0).c_str());
   }
   std::fflush(out_);
   last_draw_ = now;

@@ -12,8 +12,10 @@ namespace clogbox::cli {
 
 class Progress {
  public:
-  // `already` runs were done before this session (--resume); `total` counts them too.
-  Progress(int64_t already, int64_t total, bool quiet, std::FILE* out = stderr);
+  // `already` runs were done before this session (--resume); `total` counts them too. `label`
+  // starts every plain line, so a log says which command is speaking.
+  Progress(int64_t already, int64_t total, bool quiet, std::FILE* out = stderr,
+           std::string label = "clogbox batch");
   // One more run finished. Thread-safe.
   void tick();
   // Final line (the bar is finished with a newline).
@@ -28,6 +30,7 @@ class Progress {
   void draw(bool force);
   std::mutex mutex_;
   std::FILE* out_;
+  std::string label_;
   bool quiet_;
   bool tty_;
   int64_t already_, total_, done_;

@@ -36,11 +36,12 @@ void ReproduceProgress::start(const BatchStartInfo& info) {
     if (p.expected > 0 && p.done >= p.expected) ++points_done_;
   }
   if (!quiet_)
-    std::fprintf(out_, "clogbox reproduce: %zu points (shape, D), %lld runs, %lld already done\n",
-                 points_.size(), static_cast<long long>(total), static_cast<long long>(already));
+    std::fprintf(out_, "clogbox reproduce: %zu point%s (shape, D), %lld run%s, %lld already done\n",
+                 points_.size(), points_.size() == 1 ? "" : "s", static_cast<long long>(total),
+                 total == 1 ? "" : "s", static_cast<long long>(already));
   already_ = done_ = already;
   total_ = total;
-  overall_ = std::make_unique<Progress>(already, total, quiet_, out_);
+  overall_ = std::make_unique<Progress>(already, total, quiet_, out_, "clogbox reproduce");
 }
 
 void ReproduceProgress::level_line(int64_t level) {
@@ -64,10 +65,11 @@ void ReproduceProgress::point_line(const std::pair<Shape, double>& key, const Po
   // On a terminal the bar is on the current line: clear it, print, and let the bar redraw.
   const bool tty = ::isatty(::fileno(out_)) == 1;
   std::fprintf(
-      out_, "%spoint %lld/%zu done: %s D=%s, %lld runs, %lld clogs, J_15 = %.2f (%s)\n",
+      out_, "%spoint %lld/%zu done: %s D=%s, %lld run%s, %lld clog%s, J_15 = %.2f (%s)\n",
       tty ? "\r\033[K" : "", static_cast<long long>(points_done_), points_.size(),
       shape_name(key.first).c_str(), format_double(key.second).c_str(),
-      static_cast<long long>(p.done), static_cast<long long>(p.clogs),
+      static_cast<long long>(p.done), p.done == 1 ? "" : "s", static_cast<long long>(p.clogs),
+      p.clogs == 1 ? "" : "s",
       p.avalanches > 0 ? static_cast<double>(p.small15) / static_cast<double>(p.avalanches) : 0.0,
       Progress::format_duration(elapsed).c_str());
   std::fflush(out_);

@@ -31,9 +31,6 @@ const render::Camera& ViewControl::update(const Frame& frame, render::Viewport v
       camera_.viewport = viewport;
       break;
   }
-  // The framings follow the box (render's cameras add base_offset); during a tap that would
-  // hold the box still on screen and hide the tap, so the view stays where the box rests.
-  if (framing_ != Framing::kFree) camera_.centre_y -= frame.base_offset;
   has_camera_ = true;
   return camera_;
 }

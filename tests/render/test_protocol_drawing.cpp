@@ -139,7 +139,7 @@ TEST(ProtocolDrawing, TheBoxMovesWithTheOffsetAndTheAnnotationsStay) {
   const Style style;
   const Frame rest = tapped_silo(0, 0);
   const Frame lifted = tapped_silo(0.5, 0);
-  // One camera for both (the viewer holds the view at the rest position during a tap).
+  // One camera for both (the cameras hold the rest position during a tap: next test).
   const Camera cam = make_camera(View::kAperture, rest, {0, 0, 400, 300}, style);
   DrawList a, b;
   build_scene(rest, cam, style, a);
@@ -167,6 +167,22 @@ TEST(ProtocolDrawing, TheBoxMovesWithTheOffsetAndTheAnnotationsStay) {
   }
   // Only the displaced box gets the line marking where the base rests.
   EXPECT_GT(b.batches().front().triangles.size(), a.batches().front().triangles.size());
+}
+
+// A snapshot or a viewer frame taken mid-tap must show the box lifted, so neither framing may
+// follow the box: the camera of the lifted silo is the camera of the silo at rest.
+TEST(ProtocolDrawing, CamerasHoldTheRestPositionDuringATap) {
+  const Style style;
+  const Viewport viewport{0, 0, 400, 300};
+  for (View view : {View::kAperture, View::kSilo}) {
+    const Camera rest = make_camera(view, tapped_silo(0, 0), viewport, style);
+    const Camera lifted = make_camera(view, tapped_silo(0.5, 0), viewport, style);
+    EXPECT_DOUBLE_EQ(lifted.centre_y, rest.centre_y) << view_name(view);
+    EXPECT_DOUBLE_EQ(lifted.centre_x, rest.centre_x) << view_name(view);
+    EXPECT_DOUBLE_EQ(lifted.scale, rest.scale) << view_name(view);
+    // And the lifted base really is drawn higher: its rest line at y = 0 and the slab above it.
+    EXPECT_LT(lifted.to_pixels(0, 0.5).y, rest.to_pixels(0, 0).y) << view_name(view);
+  }
 }
 
 }  // namespace

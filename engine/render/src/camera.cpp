@@ -44,10 +44,14 @@ std::optional<View> parse_view(std::string_view name) {
 
 const char* view_name(View view) { return view == View::kSilo ? "silo" : "aperture"; }
 
+// Both framings hold the box's rest position (base at y = 0): a camera that followed the box
+// during a tap would hold it still on screen and hide the tap, in the viewer and in a headless
+// snapshot alike. The scale does not follow the lift either (a tap lifts the box by a fraction of
+// d, inside the margins), so the picture does not breathe with each tap.
 Camera silo_camera(const Frame& frame, Viewport viewport, const Style& style) {
   const double t = style.wall_thickness;
-  const double base = frame.base_offset;
-  double top = base + std::max(frame.wall_top, frame.height);
+  const double base = std::min(0.0, frame.base_offset);
+  double top = std::max(frame.wall_top, frame.height);
   const double r = frame.geometry.circumradius;
   for (const GrainState& g : frame.grains) top = std::max(top, g.y + r);
   const double world_w = frame.width + 2 * t;
@@ -67,7 +71,7 @@ Camera silo_camera(const Frame& frame, Viewport viewport, const Style& style) {
 Camera aperture_camera(const Frame& frame, Viewport viewport, const Style& style,
                        double window_width) {
   const double t = style.wall_thickness;
-  const double base = frame.base_offset;
+  const double base = std::min(0.0, frame.base_offset);
   const double r = frame.geometry.circumradius;
   double width = window_width > 0 ? window_width : frame.aperture + 10;
   width = std::min(width, frame.width + 2 * t);
