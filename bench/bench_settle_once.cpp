@@ -16,8 +16,9 @@
 // in `each`, which bounds what reuse can save: perfect reuse gives 1 - settle_share * (k - 1) / k
 // (k = 1 shows how far the measurement itself scatters around that).
 // window_asleep = share of clog windows that ended early and exactly, every grain asleep.
-// Medium silo: 600 squares in 20 x 60 d, the paper's 5 s clog window. Times are this thread's CPU
-// time.
+// Medium silo: 600 squares in 20 x 60 d, the paper's 5 s clog window; with --paper-size the
+// paper's silo instead (2000 squares in 20 x 180 d, k = 12 only, one packing: about 20
+// CPU-minutes). Times are this thread's CPU time.
 #include <benchmark/benchmark.h>
 
 #include <cstdio>
@@ -40,13 +41,24 @@ struct Summary {
 std::map<int, Summary> g_summary;  // k -> measured
 std::mutex g_mutex;
 
-Config medium_silo() {
-  Config c;
+bool g_paper_size = false;  // --paper-size: the paper's silo instead of the medium one
+
+Config bench_silo() {
+  Config c;  // the paper's defaults: 2000 grains, 20 x 180 d, 5 s window
   c.shape = Shape::kSquare;
-  c.grains = 600;
-  c.width = 20;
-  c.height = 60;
+  if (!g_paper_size) {
+    c.grains = 600;
+    c.height = 60;
+  }
   return c;
+}
+
+std::string silo_text() {
+  const Config c = bench_silo();
+  char buf[96];
+  std::snprintf(buf, sizeof buf, "%d squares, %g x %g d, %g s window", c.grains, c.width, c.height,
+                c.clog_timeout);
+  return buf;
 }
 
 // k apertures spread over the paper's range, 1.5 .. 7 d.
@@ -59,7 +71,7 @@ std::vector<double> apertures(int k) {
 void BM_Sweep(benchmark::State& state) {
   const int k = static_cast<int>(state.range(0));
   const bool with_quiescence = state.range(1) != 0;
-  const Config base = medium_silo();
+  const Config base = bench_silo();
   Config approx = base;
   approx.quiescence_shortcut = true;
   const auto ds = apertures(k);
@@ -111,26 +123,38 @@ void BM_Sweep(benchmark::State& state) {
 }
 
 // Each iteration is whole avalanches (seconds each): a few iterations are enough.
-BENCHMARK(BM_Sweep)
-    ->Name("sweep")
-    ->ArgNames({"k", "quiescence"})
-    ->Args({1, 0})
-    ->Args({4, 0})
-    ->Args({12, 1})
-    ->Iterations(2)
-    ->Unit(benchmark::kSecond)
-    ->UseRealTime();
+void register_benchmarks() {
+  auto* b = benchmark::RegisterBenchmark("sweep", BM_Sweep)
+                ->ArgNames({"k", "quiescence"})
+                ->Unit(benchmark::kSecond)
+                ->UseRealTime();
+  if (g_paper_size) {
+    b->Args({12, 0})->Iterations(1);
+  } else {
+    b->Args({1, 0})->Args({4, 0})->Args({12, 1})->Iterations(2);
+  }
+}
 
 }  // namespace
 
 int main(int argc, char** argv) {
+  // Our one flag, taken out before Google Benchmark reads the rest.
+  int kept = 1;
+  for (int i = 1; i < argc; ++i) {
+    if (std::string(argv[i]) == "--paper-size")
+      g_paper_size = true;
+    else
+      argv[kept++] = argv[i];
+  }
+  argc = kept;
+  register_benchmarks();
   benchmark::Initialize(&argc, argv);
   if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
   benchmark::RunSpecifiedBenchmarks();
   benchmark::Shutdown();
-  std::printf(
-      "\nCPU s per avalanche, settle once against settling anew for every run "
-      "(600 squares, 20 x 60 d, 5 s window):\n");
+  if (g_summary.empty()) return 0;  // --benchmark_list_tests, or a filter that ran nothing
+  std::printf("\nCPU s per avalanche, settle once against settling anew for every run (%s):\n",
+              silo_text().c_str());
   for (const auto& [k, s] : g_summary) {
     std::printf(
         "  k = %2d apertures: %.2f vs %.2f, ratio %.3f (settling is %.1f%% of an "

@@ -110,9 +110,9 @@ render::Figure compare_figure(const Side& refill, const Side& unclog, int n) {
     p->x.min = lo - 0.06 * span;  // room for the sideways spread of the markers (1.5%)
     p->x.max = hi + 0.06 * span;
   }
-  // J_N falls with D: the bottom left corner is the emptiest. One legend serves both panels
-  // unless they hold different shapes.
-  a.legend = b.legend = render::LegendPosition::kBottomLeft;
+  // One legend serves both panels unless they hold different shapes; it goes where it hides the
+  // least data.
+  a.legend = b.legend = render::LegendPosition::kBest;
   if (shapes_of(refill) == shapes_of(unclog)) b.legend = render::LegendPosition::kNone;
   render::Figure fig;
   fig.panels = {std::move(a), std::move(b)};

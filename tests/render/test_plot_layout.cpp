@@ -207,6 +207,53 @@ TEST(PlotLayout, LegendHasOneEntryPerLabelledSeries) {
   EXPECT_TRUE(lay_out(p, out3).legend.empty());
 }
 
+// Which quarter of the axes a legend box sits in.
+std::pair<bool, bool> right_and_top(const PlotLayout& info) {
+  const PixelRect& b = info.legend.front().box;
+  return {b.x0 > 0.5f * (info.axes.x0 + info.axes.x1), b.y0 < 0.5f * (info.axes.y0 + info.axes.y1)};
+}
+
+TEST(PlotLayout, BestLegendGoesWhereItHidesNoData) {
+  // J_N-like curves: 1 at small D, falling at large D, with wide error bars there (0.1 to 0.95):
+  // the only empty corner is the bottom left.
+  Plot p;
+  p.legend = LegendPosition::kBest;
+  for (int k = 0; k < 3; ++k) {
+    Series s = series("shape " + std::to_string(k), {1, 2, 3, 4}, {1, 1, 1, 0.5 - 0.1 * k});
+    s.line = true;
+    s.y_low = {0.7, 0.7, 0.6, 0.1};
+    s.y_high = {1, 1, 1, 0.95};
+    p.series.push_back(s);
+  }
+  p.y.min = 0;
+  p.y.max = 1.05;
+  DrawList out;
+  const auto info = lay_out(p, out);
+  ASSERT_EQ(info.legend.size(), 3u);
+  EXPECT_EQ(right_and_top(info), std::make_pair(false, false)) << "bottom left";
+  // Nothing it could hide in the legend's rows: no data point inside its box.
+  PixelRect box = info.legend.front().box;
+  box.y1 = info.legend.back().box.y1;
+  for (const auto& pts : info.points)
+    for (const Point& q : pts) EXPECT_FALSE(box.contains(q, 0)) << q.x << ", " << q.y;
+
+  // Rising curves fill the top right and the bottom left: the top left is free.
+  Plot rising;
+  rising.legend = LegendPosition::kBest;
+  rising.series.push_back(series("up", {0, 1, 2, 3, 4}, {0, 0.05, 0.1, 0.6, 1}));
+  rising.series.back().line = true;
+  DrawList out2;
+  EXPECT_EQ(right_and_top(lay_out(rising, out2)), std::make_pair(false, true)) << "top left";
+
+  // Data nowhere near any corner: a tie, and the top right wins, as the fixed default.
+  Plot middle;
+  middle.legend = LegendPosition::kBest;
+  middle.series.push_back(series("mid", {0, 0.5, 1}, {0.5, 0.5, 0.5}));
+  middle.x.min = -5, middle.x.max = 6, middle.y.min = -5, middle.y.max = 6;
+  DrawList out3;
+  EXPECT_EQ(right_and_top(lay_out(middle, out3)), std::make_pair(true, true)) << "top right";
+}
+
 TEST(PlotLayout, TalkSizeTextIsReadableAndInsideTheCanvas) {
   Plot p;
   p.title = "Jamming probability";

@@ -75,6 +75,7 @@ Plot figure2_plot(const std::vector<ShapeDistribution>& shapes, double aperture)
   char head[96];
   std::snprintf(head, sizeof head, "D = %.4g d, %s per shape", aperture,
                 avalanche_count_text(counts).c_str());
+  p.legend = LegendPosition::kBest;
   p.annotations = {head, "lines: exponential tails nₛ ~ exp(−s/s₀), maximum likelihood fits"};
   return p;
 }

@@ -49,6 +49,7 @@ Plot jamming_plot(const std::vector<ShapeSweep>& shapes, int n, const std::strin
     }
     p.series.push_back(std::move(s));
   }
+  p.legend = LegendPosition::kBest;
   p.annotations = {avalanche_count_text(counts) + " per point, bars: 95% Wilson intervals"};
   return p;
 }

@@ -28,8 +28,9 @@ std::vector<Tick> ticks_for(const Axis& axis, Range range);
 // A marker centred at `p`, as the legend and the series draw it.
 void draw_marker(DrawList& out, Point p, const Marker& marker, Color fill, const PlotStyle& style);
 
-// The legend box in the corner `where` of `axes`; returns its entries.
-std::vector<LegendEntry> draw_legend(DrawList& out, const Plot& plot, PixelRect axes,
+// The legend box in the corner plot.legend of the axes (for kBest, the corner chosen from the
+// data as `layout` maps them); returns its entries.
+std::vector<LegendEntry> draw_legend(DrawList& out, const Plot& plot, const PlotLayout& layout,
                                      const PlotStyle& style);
 
 }  // namespace clogbox::render::plot_detail

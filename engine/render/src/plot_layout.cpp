@@ -209,7 +209,7 @@ PlotLayout layout_plot_into(const Plot& plot, PixelRect area, const PlotStyle& s
                       TextAnchor::kCenter,
                       true});
 
-  info.legend = draw_legend(out, plot, info.axes, st);
+  info.legend = draw_legend(out, plot, info, st);
   return info;
 }
 

@@ -1,13 +1,69 @@
 // The legend: one row per labelled series (a line sample and / or its marker, then the label), in
 // a box with the plot's background inside a corner of the axes.
 #include <algorithm>
+#include <array>
+#include <cmath>
 
 #include "plot_internal.h"
 
 namespace clogbox::render::plot_detail {
+namespace {
 
-std::vector<LegendEntry> draw_legend(DrawList& out, const Plot& plot, PixelRect axes,
+constexpr float kInkStepPx = 3;  // spacing of the samples along lines and error bars
+
+// The data as pixel samples, each with a weight: a marker counts as much as a few pixels of line,
+// since a hidden point is a hidden measurement.
+struct Ink {
+  std::vector<Point> at;
+  std::vector<float> weight;
+  void add(Point p, float w) {
+    at.push_back(p);
+    weight.push_back(w);
+  }
+  void add_segment(Point a, Point b) {
+    const float len = std::hypot(b.x - a.x, b.y - a.y);
+    const int n = std::max(1, static_cast<int>(len / kInkStepPx));
+    for (int i = 0; i <= n; ++i) {
+      const float t = static_cast<float>(i) / static_cast<float>(n);
+      add({a.x + t * (b.x - a.x), a.y + t * (b.y - a.y)}, 1);
+    }
+  }
+};
+
+Ink data_ink(const Plot& plot, const PlotLayout& layout) {
+  Ink ink;
+  const AxisMap &xm = layout.x, &ym = layout.y;
+  for (size_t si = 0; si < plot.series.size(); ++si) {
+    const Series& s = plot.series[si];
+    const auto& pts = si < layout.points.size() ? layout.points[si] : std::vector<Point>{};
+    for (const Point& p : pts)
+      if (s.marker.visible) ink.add(p, 8);
+    if (s.line)
+      for (size_t i = 1; i < pts.size(); ++i) ink.add_segment(pts[i - 1], pts[i]);
+    const size_t n = std::min({s.x.size(), s.y.size(), s.y_low.size(), s.y_high.size()});
+    for (size_t i = 0; i < n; ++i) {
+      if (!xm.valid(s.x[i]) || !ym.valid(s.y[i])) continue;
+      const float x = xm.map(s.x[i]);
+      const float y0 = ym.valid(s.y_low[i]) ? ym.map(s.y_low[i]) : layout.axes.y1;
+      const float y1 = ym.valid(s.y_high[i]) ? ym.map(s.y_high[i]) : layout.axes.y1;
+      ink.add_segment({x, y0}, {x, y1});
+    }
+  }
+  return ink;
+}
+
+float hidden(const Ink& ink, PixelRect box) {
+  float sum = 0;
+  for (size_t i = 0; i < ink.at.size(); ++i)
+    if (box.contains(ink.at[i], 2)) sum += ink.weight[i];
+  return sum;
+}
+
+}  // namespace
+
+std::vector<LegendEntry> draw_legend(DrawList& out, const Plot& plot, const PlotLayout& layout,
                                      const PlotStyle& style) {
+  const PixelRect axes = layout.axes;
   std::vector<const Series*> rows;
   for (const auto& s : plot.series)
     if (!s.label.empty()) rows.push_back(&s);
@@ -21,12 +77,28 @@ std::vector<LegendEntry> draw_legend(DrawList& out, const Plot& plot, PixelRect 
   const float box_h = pad + row_h * static_cast<float>(rows.size()) + pad;
   const float margin = 0.6f * fs;
 
-  const bool right =
-      plot.legend == LegendPosition::kTopRight || plot.legend == LegendPosition::kBottomRight;
-  const bool top =
-      plot.legend == LegendPosition::kTopRight || plot.legend == LegendPosition::kTopLeft;
-  const float bx0 = right ? axes.x1 - margin - box_w : axes.x0 + margin;
-  const float by0 = top ? axes.y0 + margin : axes.y1 - margin - box_h;
+  const auto box_at = [&](LegendPosition where) {
+    const bool right = where == LegendPosition::kTopRight || where == LegendPosition::kBottomRight;
+    const bool top = where == LegendPosition::kTopRight || where == LegendPosition::kTopLeft;
+    const float x0 = right ? axes.x1 - margin - box_w : axes.x0 + margin;
+    const float y0 = top ? axes.y0 + margin : axes.y1 - margin - box_h;
+    return PixelRect{x0, y0, x0 + box_w, y0 + box_h};
+  };
+  LegendPosition where = plot.legend;
+  if (where == LegendPosition::kBest) {
+    const Ink ink = data_ink(plot, layout);
+    const std::array<LegendPosition, 4> corners = {
+        LegendPosition::kTopRight, LegendPosition::kTopLeft, LegendPosition::kBottomRight,
+        LegendPosition::kBottomLeft};
+    float least = hidden(ink, box_at(corners[0]));
+    where = corners[0];
+    for (size_t i = 1; i < corners.size(); ++i) {
+      const float h = hidden(ink, box_at(corners[i]));
+      if (h < least) least = h, where = corners[i];  // strictly less: ties keep the earlier corner
+    }
+  }
+  const PixelRect box = box_at(where);
+  const float bx0 = box.x0, by0 = box.y0;
   const Point tl{bx0, by0}, br{bx0 + box_w, by0 + box_h};
   out.fill_rect(tl, br, style.background);
   out.stroke_closed({tl, {br.x, tl.y}, br, {tl.x, br.y}}, 1.0f, style.grid);

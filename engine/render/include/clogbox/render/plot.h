@@ -41,7 +41,10 @@ struct Series {
   std::vector<double> y_low, y_high;
 };
 
-enum class LegendPosition { kNone, kTopRight, kTopLeft, kBottomRight, kBottomLeft };
+// kBest: the corner of the axes where the legend hides the least of the data (markers, lines and
+// error bars), top right on a tie, as matplotlib's loc="best". For figures; a live plot keeps a
+// fixed corner so its legend does not jump as data arrive.
+enum class LegendPosition { kNone, kTopRight, kTopLeft, kBottomRight, kBottomLeft, kBest };
 
 struct Plot {
   std::string title;
