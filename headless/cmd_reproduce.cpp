@@ -76,19 +76,15 @@ void reproduce_command(const ReproduceOptions& o) {
   o.figures.apply(settings);
   FigureSizes sizes;
   o.figures.apply(sizes);
-  if (!o.quiet) {
-    std::fprintf(stderr, "clogbox reproduce: preset %s (%s)\n%s\n", preset.name.c_str(),
-                 preset.path.c_str(), preset.description.c_str());
-    const auto changed = config_differences(Config{}, config);
-    std::string list;
-    for (const auto& f : changed) {
-      if (f == "shape" || f == "aperture") continue;
-      list += (list.empty() ? "" : ", ") + f + " = " + get_config_field(config, f);
-    }
-    std::fprintf(stderr, "changed from the paper's defaults: %s\n",
-                 list.empty() ? "nothing" : list.c_str());
-    std::fprintf(stderr, "sweep: %s\n", sweep_text(o, preset).c_str());
+  std::string header = "clogbox reproduce: preset " + preset.name + " (" + preset.path + ")\n" +
+                       preset.description + "\n";
+  std::string changed;
+  for (const auto& f : config_differences(Config{}, config)) {
+    if (f == "shape" || f == "aperture") continue;
+    changed += (changed.empty() ? "" : ", ") + f + " = " + get_config_field(config, f);
   }
+  header += "changed from the paper's defaults: " + (changed.empty() ? "nothing" : changed) +
+            "\nsweep: " + sweep_text(o, preset) + "\n";
 
   std::vector<std::string> args = {
       "--out",       o.out,
@@ -101,7 +97,7 @@ void reproduce_command(const ReproduceOptions& o) {
       "--quiet"};  // the batch's bar is replaced by ReproduceProgress
   if (o.resume) args.push_back("--resume");
   for (auto& flag : config_as_flags(config)) args.push_back(std::move(flag));
-  run_batch_subcommand(args, {std::make_shared<ReproduceProgress>(o.quiet)});
+  run_batch_subcommand(args, {std::make_shared<ReproduceProgress>(o.quiet, header)});
 
   // The figures and window counts come from the files alone, as `clogbox plot DIR` makes them.
   write_file_atomically(o.out + "/reproduce.json", reproduce_info_json(preset, settings));

@@ -13,6 +13,7 @@ namespace clogbox::cli {
 
 void ReproduceProgress::start(const BatchStartInfo& info) {
   start_ = std::chrono::steady_clock::now();
+  if (!quiet_ && !header_.empty()) std::fputs(header_.c_str(), out_);
   for (const auto& unit : plan_work(info.sweep, info.shard))
     for (double d : unit.apertures) ++points_[{unit.shape, d}].expected;
   int64_t already = 0, total = 0;

@@ -9,6 +9,8 @@
 #include <map>
 #include <memory>
 #include <mutex>
+#include <string>
+#include <utility>
 
 #include "batch_plugin.h"
 #include "progress.h"
@@ -17,7 +19,10 @@ namespace clogbox::cli {
 
 class ReproduceProgress : public BatchPlugin {
  public:
-  explicit ReproduceProgress(bool quiet, std::FILE* out = stderr) : quiet_(quiet), out_(out) {}
+  // `header` (the preset and what was changed) is printed at start(), once the batch has checked
+  // every flag, so a rejected command prints its error alone.
+  explicit ReproduceProgress(bool quiet, std::string header = {}, std::FILE* out = stderr)
+      : quiet_(quiet), header_(std::move(header)), out_(out) {}
   void add_flags(CLI::App& /*batch*/) override {}
   void start(const BatchStartInfo& info) override;
   void on_run(const FinishedRun& run) override;
@@ -33,6 +38,7 @@ class ReproduceProgress : public BatchPlugin {
   // the least advanced point gains a run says where every point is.
   void level_line(int64_t level);
   bool quiet_;
+  std::string header_;
   std::FILE* out_;
   std::mutex mutex_;
   std::map<std::pair<Shape, double>, Point> points_;

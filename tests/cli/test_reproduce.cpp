@@ -311,6 +311,33 @@ TEST(ReproduceErrors, UnknownPresetListsThePresets) {
   const Output bad = run({"reproduce", "--preset", "quick", "--out", dir / "y", "--grains", "-4"});
   EXPECT_EQ(bad.code, 2) << bad.err;
   EXPECT_FALSE(exists(dir / "y/runs.csv"));
+  // The error alone, one line naming the flag and what is allowed: no preset banner before it.
+  const Output range =
+      run({"reproduce", "--preset", "quick", "--out", dir / "z", "--apertures", "3:2:0.5"});
+  EXPECT_EQ(range.code, 2);
+  EXPECT_EQ(range.err,
+            "clogbox: error: --apertures: aperture range '3:2:0.5': needs step > 0 and stop >= "
+            "start\n");
+  EXPECT_FALSE(exists(dir / "z"));
+}
+
+TEST(ReproduceLog, NamesTheSweepAndItsOverrides) {
+  TempDir dir("sweep_log");
+  const Output o = run({"reproduce", "--preset", "quick", "--out", dir / "r", "--shapes", "disk",
+                        "--apertures", "3", "--runs", "1", "--threads", "1"});
+  ASSERT_EQ(o.code, 0) << o.err;
+  EXPECT_NE(o.err.find("changed from the paper's defaults: grains = 600, height = 60, "
+                       "clog-timeout = 1\n"),
+            std::string::npos)
+      << o.err;
+  EXPECT_NE(o.err.find("sweep: shapes disk (preset: disk,triangle,square,pentagon,hexagon,"
+                       "heptagon); apertures 3 (preset: 2,3,3.5,4.5); runs per point 1 "
+                       "(preset: 8)\n"),
+            std::string::npos)
+      << o.err;
+  EXPECT_NE(o.err.find("clogbox reproduce: 1 point (shape, D), 1 run, 0 already done"),
+            std::string::npos)
+      << o.err;
 }
 
 TEST(ReproducePresets, ThePaperPresetIsTheSeedsStudy) {
