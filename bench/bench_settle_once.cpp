@@ -2,15 +2,16 @@
 // apertures when each packing is settled once and discharged through every aperture (what the
 // batch engine does), against settling a new packing for every run.
 //
-// Each iteration takes a new packing seed and runs, one after the other on this thread:
+// Each iteration takes a new packing seed and runs, on this thread:
 //   each:  k x run_avalanche            (settle + discharge every run: the baseline)
 //   once:  settle_packing, k x discharge_packing  (the sweep)
 //   quiescence (second argument 1 only): once again, with the approximate quiescence end of the
 //          clog window on (an option, off by default), to show what it adds.
-// The legs are interleaved per packing so that a neighbour's load on a shared machine falls on
-// both, and they run the same avalanches (a run's seed does not depend on D): the benchmark fails
-// if any avalanche differs between them (state_hash). k = 1 does the same work twice and so
-// shows the noise of the measurement (its ratio should be 1).
+// The legs are interleaved aperture by aperture (fresh avalanche, then the same one from the
+// stored packing) so that a neighbour's load on a shared machine, or a busy sibling hyperthread,
+// falls on both alike, and they run the same avalanches (a run's seed does not depend on D): the
+// benchmark fails if any avalanche differs between them (state_hash). k = 1 does the same work
+// twice and so shows the noise of the measurement (its ratio should be 1).
 //
 // Counters: ratio = once / each per avalanche; settle_share = settling's share of an avalanche
 // in `each`, which bounds what reuse can save: perfect reuse gives 1 - settle_share * (k - 1) / k
@@ -24,6 +25,7 @@
 #include <cstdio>
 #include <map>
 #include <mutex>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -77,36 +79,45 @@ void BM_Sweep(benchmark::State& state) {
   const auto ds = apertures(k);
   int64_t packing = 0, avalanches = 0, asleep = 0;
   double each = 0, once = 0, quiescence = 0, settle = 0;
+  // Untimed warm-up: the process's first settle grows the allocator's arena (page faults) and
+  // would be charged to the sweep's one settle, overstating settling's share.
+  benchmark::DoNotOptimize(settle_packing(base, derive_run_seed(base.seed, base.shape, 0)));
   for (auto _ : state) {
     const uint64_t seed = derive_run_seed(base.seed, base.shape, packing++);
-    std::vector<uint64_t> hashes;
+    // The sweep settles its packing once (and the quiescence leg its own, the same pile)...
     double t0 = thread_cpu_seconds();
-    for (double d : ds)
-      hashes.push_back(run_avalanche(run_config(base, base.shape, d), seed).state_hash);
-    double t1 = thread_cpu_seconds();
-    each += t1 - t0;
-
-    t0 = thread_cpu_seconds();
     const Packing p = settle_packing(base, seed);
-    settle += thread_cpu_seconds() - t0;
-    for (size_t i = 0; i < ds.size(); ++i) {
-      const RunResult r = discharge_packing(run_config(base, base.shape, ds[i]), p, seed);
-      asleep += r.window_ended_asleep;
-      if (r.state_hash != hashes[i]) {
+    const double settled = thread_cpu_seconds() - t0;
+    settle += settled;
+    once += settled;
+    std::optional<Packing> q;
+    if (with_quiescence) {
+      t0 = thread_cpu_seconds();
+      q = settle_packing(approx, seed);
+      quiescence += thread_cpu_seconds() - t0;
+    }
+    // ...and then, aperture by aperture, the baseline settles anew and the sweep reuses: a change
+    // of load on a shared machine (or a busy sibling hyperthread) falls on every leg alike.
+    for (double d : ds) {
+      const Config c = run_config(base, base.shape, d);
+      t0 = thread_cpu_seconds();
+      const RunResult fresh = run_avalanche(c, seed);
+      const double t1 = thread_cpu_seconds();
+      const RunResult reused = discharge_packing(c, p, seed);
+      const double t2 = thread_cpu_seconds();
+      each += t1 - t0;
+      once += t2 - t1;
+      asleep += reused.window_ended_asleep;
+      if (reused.state_hash != fresh.state_hash) {
         state.SkipWithError("a reused packing gave a different avalanche from a fresh one");
         return;
       }
+      if (q) {
+        benchmark::DoNotOptimize(discharge_packing(run_config(approx, approx.shape, d), *q, seed));
+        quiescence += thread_cpu_seconds() - t2;
+      }
     }
-    t1 = thread_cpu_seconds();
-    once += t1 - t0;
 
-    if (with_quiescence) {
-      t0 = thread_cpu_seconds();
-      const Packing q = settle_packing(approx, seed);
-      for (double d : ds)
-        benchmark::DoNotOptimize(discharge_packing(run_config(approx, approx.shape, d), q, seed));
-      quiescence += thread_cpu_seconds() - t0;
-    }
     avalanches += k;
   }
   const double n = static_cast<double>(avalanches);
