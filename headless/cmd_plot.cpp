@@ -61,7 +61,7 @@ void plot_command(const PlotOptions& o) {
     if (!info_text.empty()) write_file_atomically(o.out + "/reproduce.json", info_text);
     dir = o.out;
   }
-  report_outputs(make_directory_outputs(dir, settings, sizes), "plot");
+  report_outputs(make_directory_outputs(dir, settings, sizes, stderr), "plot");
 }
 
 }  // namespace

@@ -101,7 +101,8 @@ void reproduce_command(const ReproduceOptions& o) {
 
   // The figures and window counts come from the files alone, as `clogbox plot DIR` makes them.
   write_file_atomically(o.out + "/reproduce.json", reproduce_info_json(preset, settings));
-  report_outputs(make_directory_outputs(o.out, settings, sizes), "reproduce");
+  report_outputs(make_directory_outputs(o.out, settings, sizes, o.quiet ? nullptr : stderr),
+                 "reproduce");
 }
 
 }  // namespace

@@ -112,6 +112,12 @@ void write_montage(const FigureJob& job, FiguresWritten& out) {
     out.warnings.push_back("figure 1 montage: no clog at D = " + format_double(aperture) + " for " +
                            missing + "; left out");
   if (chosen.empty()) return;
+  if (job.log) {
+    std::fprintf(job.log, "figure 1 montage: replaying %zu clog%s from %s seed%s\n", chosen.size(),
+                 chosen.size() == 1 ? "" : "s", chosen.size() == 1 ? "its" : "their",
+                 chosen.size() == 1 ? "" : "s");
+    std::fflush(job.log);
+  }
   const auto montage = build_montage(job.manifest->config, chosen);
   std::vector<render::Panel> panels;
   for (const auto& m : montage) {

@@ -7,6 +7,7 @@
 // Shared by `clogbox reproduce` (after the sweep) and `clogbox plot` (journals only).
 #pragma once
 
+#include <cstdio>
 #include <optional>
 #include <string>
 #include <vector>
@@ -31,6 +32,9 @@ struct FigureJob {
   FigureSettings settings;
   std::vector<std::string> notes;  // extra lines on every figure (e.g. "shard 0/3 only")
   FigureSizes sizes;
+  // Where to say what takes time (the montage replays whole avalanches: a minute at the paper's
+  // size); nullptr for silence.
+  std::FILE* log = nullptr;
 };
 
 struct FiguresWritten {

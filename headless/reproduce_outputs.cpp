@@ -10,7 +10,7 @@
 namespace clogbox::cli {
 
 DirectoryOutputs make_directory_outputs(const std::string& dir, const FigureSettings& settings,
-                                        const FigureSizes& sizes) {
+                                        const FigureSizes& sizes, std::FILE* log) {
   const BatchPaths paths(dir);
   JournalContents contents;
   try {
@@ -21,6 +21,7 @@ DirectoryOutputs make_directory_outputs(const std::string& dir, const FigureSett
   DirectoryOutputs out;
   FigureJob job;
   job.dir = dir;
+  job.log = log;
   job.records = std::move(contents.records);
   job.manifest = read_manifest(paths.manifest);
   job.settings = settings;

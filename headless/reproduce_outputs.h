@@ -16,8 +16,9 @@ struct DirectoryOutputs {
 };
 
 // Throws UsageError when DIR has no journal or it is malformed.
+// `log`: where the figure code says what takes time (nullptr: nowhere).
 DirectoryOutputs make_directory_outputs(const std::string& dir, const FigureSettings& settings,
-                                        const FigureSizes& sizes = {});
+                                        const FigureSizes& sizes = {}, std::FILE* log = nullptr);
 
 // Prints the files written, the warnings and the window line (stdout / stderr).
 void report_outputs(const DirectoryOutputs& outputs, const std::string& command);
