@@ -245,6 +245,19 @@ TEST(PlotLayout, BestLegendGoesWhereItHidesNoData) {
   DrawList out2;
   EXPECT_EQ(right_and_top(lay_out(rising, out2)), std::make_pair(false, true)) << "top left";
 
+  // A fit line running 10^300 decades off a log axis is clipped before it is sampled.
+  Plot steep;
+  steep.legend = LegendPosition::kBest;
+  steep.y.scale = AxisScale::kLog;
+  steep.y.min = 1e-3, steep.y.max = 1;
+  steep.series.push_back(series("fit", {0, 100}, {0.5, 1e-300}));
+  steep.series.back().line = true;
+  steep.series.back().marker.visible = false;
+  DrawList out4;
+  const auto info4 = lay_out(steep, out4);
+  EXPECT_EQ(info4.legend.size(), 1u);
+  EXPECT_TRUE(all_vertices_finite(out4));
+
   // Data nowhere near any corner: a tie, and the top right wins, as the fixed default.
   Plot middle;
   middle.legend = LegendPosition::kBest;

@@ -14,14 +14,37 @@ constexpr float kInkStepPx = 3;  // spacing of the samples along lines and error
 // The data as pixel samples, each with a weight: a marker counts as much as a few pixels of line,
 // since a hidden point is a hidden measurement.
 struct Ink {
+  PixelRect axes;  // only what lies inside can be hidden by a legend
   std::vector<Point> at;
   std::vector<float> weight;
   void add(Point p, float w) {
     at.push_back(p);
     weight.push_back(w);
   }
+  // Samples of the part of a-b inside the axes (Liang-Barsky clipping), so a fit line that runs
+  // far off the axes costs no more than its visible part.
   void add_segment(Point a, Point b) {
+    float t0 = 0, t1 = 1;
+    const float dx = b.x - a.x, dy = b.y - a.y;
+    const float p[4] = {-dx, dx, -dy, dy};
+    const float q[4] = {a.x - axes.x0, axes.x1 - a.x, a.y - axes.y0, axes.y1 - a.y};
+    for (int i = 0; i < 4; ++i) {
+      if (p[i] == 0) {
+        if (q[i] < 0) return;  // parallel to this edge and outside it
+        continue;
+      }
+      const float r = q[i] / p[i];
+      if (p[i] < 0)
+        t0 = std::max(t0, r);
+      else
+        t1 = std::min(t1, r);
+    }
+    if (!(t0 <= t1)) return;
+    const Point c{a.x + t0 * dx, a.y + t0 * dy};
+    b = {a.x + t1 * dx, a.y + t1 * dy};
+    a = c;
     const float len = std::hypot(b.x - a.x, b.y - a.y);
+    if (!std::isfinite(len)) return;  // clipped to the axes, so only from non-finite ends
     const int n = std::max(1, static_cast<int>(len / kInkStepPx));
     for (int i = 0; i <= n; ++i) {
       const float t = static_cast<float>(i) / static_cast<float>(n);
@@ -32,6 +55,7 @@ struct Ink {
 
 Ink data_ink(const Plot& plot, const PlotLayout& layout) {
   Ink ink;
+  ink.axes = layout.axes;
   const AxisMap &xm = layout.x, &ym = layout.y;
   for (size_t si = 0; si < plot.series.size(); ++si) {
     const Series& s = plot.series[si];
