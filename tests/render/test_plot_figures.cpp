@@ -115,6 +115,31 @@ TEST(PlotFigures, Figure2HasAMarkerSeriesAndATailLinePerShape) {
   for (const auto& t : out.texts()) EXPECT_GE(t.size_px, 14.0f) << t.text;
 }
 
+// With ~20 avalanches (the paper's size, a first look) a fit can start under the lowest bin or
+// over the highest; the axis must reach it, or the fit is clipped away whole.
+TEST(PlotFigures, Figure2ShowsTheStartOfEveryFit) {
+  int lowered = 0;
+  for (uint64_t seed = 1; seed <= 30; ++seed) {
+    const std::vector<ShapeDistribution> shapes = {
+        make_shape_distribution(Shape::kDisk, avalanches(26, 23, seed)),
+        make_shape_distribution(Shape::kSquare, avalanches(3, 22, seed + 100))};
+    const Plot p = figure2_plot(shapes, 3.5);
+    lowered += p.y.min.has_value() || p.y.max.has_value();
+    DrawList out;
+    const auto info =
+        layout_plot_into(p, PixelRect{0, 0, 1200, 900}, default_plot_style(1200, 900), out);
+    for (size_t i = 0; i < p.series.size(); ++i) {
+      if (!p.series[i].line || info.points[i].empty()) continue;
+      EXPECT_TRUE(info.axes.contains(info.points[i].front(), 0.5f))
+          << "seed " << seed << " series " << i << " at " << info.points[i].front().x << ", "
+          << info.points[i].front().y << " axes " << info.axes.x0 << ".." << info.axes.x1 << ", "
+          << info.axes.y0 << ".." << info.axes.y1 << " y " << p.series[i].y.front() << " x "
+          << p.series[i].x.front();
+    }
+  }
+  EXPECT_GT(lowered, 0) << "no sample needed a wider axis: the test shows nothing";
+}
+
 TEST(PlotFigures, Figure3HasTwoPanelsWithWilsonBars) {
   std::vector<ShapeSweep> sweeps;
   for (Shape s : {Shape::kDisk, Shape::kSquare, Shape::kHeptagon}) {

@@ -47,6 +47,8 @@ Plot figure2_plot(const std::vector<ShapeDistribution>& shapes, double aperture)
   p.y.title = "normalised nₛ";
   p.y.scale = AxisScale::kLog;
   std::vector<int64_t> counts;
+  double lowest_data = INFINITY, lowest_fit_start = INFINITY;
+  double highest_data = 0, highest_fit_start = 0;
   for (const auto& d : shapes) {
     counts.push_back(d.avalanches);
     Series s;
@@ -57,6 +59,8 @@ Plot figure2_plot(const std::vector<ShapeDistribution>& shapes, double aperture)
       if (b.count == 0) continue;  // no point on a log axis
       s.x.push_back(b.centre);
       s.y.push_back(b.density);
+      lowest_data = std::min(lowest_data, b.density);
+      highest_data = std::max(highest_data, b.density);
     }
     const double last = d.bins.empty() ? 0 : d.bins.back().high - 1;
     p.series.push_back(std::move(s));
@@ -69,9 +73,18 @@ Plot figure2_plot(const std::vector<ShapeDistribution>& shapes, double aperture)
       fit.affects_range = false;  // the axes follow the data; the clip trims the line
       fit.x = {static_cast<double>(d.tail.s_min), last};
       fit.y = {d.tail.density(d.tail.s_min), d.tail.density(last)};
+      if (fit.y[0] > 0) {
+        lowest_fit_start = std::min(lowest_fit_start, fit.y[0]);
+        highest_fit_start = std::max(highest_fit_start, fit.y[0]);
+      }
       p.series.push_back(std::move(fit));
     }
   }
+  // With few avalanches a fit can start under the lowest bin (a long tail: one avalanche in a
+  // wide bin) or over the highest, and would be clipped away whole: the axis reaches every fit's
+  // start. Otherwise the range is the data's alone, as before.
+  if (lowest_fit_start < lowest_data) p.y.min = lowest_fit_start / 2;
+  if (highest_fit_start > highest_data) p.y.max = highest_fit_start * 2;
   char head[96];
   std::snprintf(head, sizeof head, "D = %.4g d, %s per shape", aperture,
                 avalanche_count_text(counts).c_str());

@@ -11,16 +11,16 @@ namespace {
 
 constexpr float kInkStepPx = 3;  // spacing of the samples along lines and error bars
 
-// The data as pixel samples, each with a weight: a marker counts as much as a few pixels of line,
-// since a hidden point is a hidden measurement.
+// The data in pixels: markers, and samples along lines and error bars.
 struct Ink {
-  PixelRect axes;  // only what lies inside can be hidden by a legend
-  std::vector<Point> at;
-  std::vector<float> weight;
-  void add(Point p, float w) {
-    at.push_back(p);
-    weight.push_back(w);
-  }
+  PixelRect axes;         // only what lies inside can be hidden by a legend
+  std::vector<Point> at;  // samples of lines and error bars
+  struct Mark {
+    Point centre;
+    float radius;
+  };
+  std::vector<Mark> markers;  // whole markers: one that the box only grazes is hidden too
+  void add(Point p) { at.push_back(p); }
   // Samples of the part of a-b inside the axes (Liang-Barsky clipping), so a fit line that runs
   // far off the axes costs no more than its visible part.
   void add_segment(Point a, Point b) {
@@ -48,20 +48,21 @@ struct Ink {
     const int n = std::max(1, static_cast<int>(len / kInkStepPx));
     for (int i = 0; i <= n; ++i) {
       const float t = static_cast<float>(i) / static_cast<float>(n);
-      add({a.x + t * (b.x - a.x), a.y + t * (b.y - a.y)}, 1);
+      add({a.x + t * (b.x - a.x), a.y + t * (b.y - a.y)});
     }
   }
 };
 
-Ink data_ink(const Plot& plot, const PlotLayout& layout) {
+Ink data_ink(const Plot& plot, const PlotLayout& layout, const PlotStyle& style) {
   Ink ink;
   ink.axes = layout.axes;
   const AxisMap &xm = layout.x, &ym = layout.y;
   for (size_t si = 0; si < plot.series.size(); ++si) {
     const Series& s = plot.series[si];
     const auto& pts = si < layout.points.size() ? layout.points[si] : std::vector<Point>{};
+    const float radius = s.marker.radius_px > 0 ? s.marker.radius_px : style.marker_radius_px;
     for (const Point& p : pts)
-      if (s.marker.visible) ink.add(p, 8);
+      if (s.marker.visible) ink.markers.push_back({p, radius});
     if (s.line)
       for (size_t i = 1; i < pts.size(); ++i) ink.add_segment(pts[i - 1], pts[i]);
     const size_t n = std::min({s.x.size(), s.y.size(), s.y_low.size(), s.y_high.size()});
@@ -76,10 +77,15 @@ Ink data_ink(const Plot& plot, const PlotLayout& layout) {
   return ink;
 }
 
+// What the box would hide: a line sample counts 1, a marker (a measurement) as much as a few
+// pixels of line.
 float hidden(const Ink& ink, PixelRect box) {
+  constexpr float kMarkerWeight = 8;
   float sum = 0;
-  for (size_t i = 0; i < ink.at.size(); ++i)
-    if (box.contains(ink.at[i], 2)) sum += ink.weight[i];
+  for (const Point& p : ink.at)
+    if (box.contains(p, 2)) sum += 1;
+  for (const auto& m : ink.markers)
+    if (box.contains(m.centre, m.radius + 2)) sum += kMarkerWeight;
   return sum;
 }
 
@@ -110,7 +116,7 @@ std::vector<LegendEntry> draw_legend(DrawList& out, const Plot& plot, const Plot
   };
   LegendPosition where = plot.legend;
   if (where == LegendPosition::kBest) {
-    const Ink ink = data_ink(plot, layout);
+    const Ink ink = data_ink(plot, layout, style);
     const std::array<LegendPosition, 4> corners = {
         LegendPosition::kTopRight, LegendPosition::kTopLeft, LegendPosition::kBottomRight,
         LegendPosition::kBottomLeft};
