@@ -5,12 +5,12 @@
 
 #include <unistd.h>
 
+#include <charconv>
 #include <cstdio>
 #include <filesystem>
 #include <map>
 #include <memory>
 #include <mutex>
-#include <regex>
 #include <set>
 
 #include "batch_plugin.h"
@@ -25,16 +25,27 @@ namespace clogbox::cli {
 
 namespace fs = std::filesystem;
 
+namespace {
+// 1 to 5 decimal digits, nothing else: the whole of `digits`.
+bool parse_dimension(std::string_view digits, int& value) {
+  if (digits.empty() || digits.size() > 5) return false;
+  const auto [end, ec] = std::from_chars(digits.data(), digits.data() + digits.size(), value);
+  return ec == std::errc{} && end == digits.data() + digits.size() && digits.front() != '+' &&
+         digits.front() != '-';
+}
+}  // namespace
+
+// "WxH" (or "WXH"), digits only. Parsed by hand: std::regex trips GCC 12's -Wmaybe-uninitialized
+// inside libstdc++ under -O2 with the sanitizers.
 ImageSize parse_image_size(std::string_view text, const std::string& flag) {
-  static const std::regex pattern(R"(^([0-9]{1,5})[xX]([0-9]{1,5})$)");
-  std::cmatch m;
-  const std::string s(text);
-  if (std::regex_match(s.c_str(), m, pattern)) {
-    const int w = std::stoi(m[1].str()), h = std::stoi(m[2].str());
-    if (w >= 16 && h >= 16 && w <= 16384 && h <= 16384) return {w, h};
-  }
-  throw UsageError(
-      flag + ": expected WxH in pixels, each from 16 to 16384 (e.g. 1600x1200), got '" + s + "'");
+  const size_t x = text.find_first_of("xX");
+  int w = 0, h = 0;
+  if (x != std::string_view::npos && parse_dimension(text.substr(0, x), w) &&
+      parse_dimension(text.substr(x + 1), h) && w >= 16 && h >= 16 && w <= 16384 && h <= 16384)
+    return {w, h};
+  throw UsageError(flag +
+                   ": expected WxH in pixels, each from 16 to 16384 (e.g. 1600x1200), got '" +
+                   std::string(text) + "'");
 }
 
 void check_output_path(const std::string& path, const std::string& flag) {

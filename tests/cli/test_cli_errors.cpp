@@ -39,6 +39,11 @@ TEST(CliErrors, BadValuesExit2WithOneLineNamingThem) {
       {{"run", "--no-such-flag"}, "--no-such-flag"},
       {{"run", "--config", "/nonexistent/c.json"}, "/nonexistent/c.json"},
       {{"stats", "/nonexistent/dir"}, "/nonexistent/dir"},
+      {{"snapshot", "--size", "10x10", "--png", "/tmp/never.png"}, "got '10x10'"},
+      {{"snapshot", "--size", "1600x-12", "--png", "/tmp/never.png"}, "each from 16 to 16384"},
+      {{"snapshot", "--size", "+100x100", "--png", "/tmp/never.png"}, "got '+100x100'"},
+      {{"snapshot", "--size", "100x100x", "--png", "/tmp/never.png"}, "got '100x100x'"},
+      {{"snapshot", "--size", "123456x20", "--png", "/tmp/never.png"}, "got '123456x20'"},
   };
   for (const auto& c : cases) {
     const Output o = run(c.args);
