@@ -4,13 +4,9 @@ find_package(benchmark REQUIRED)
 add_executable(clogbox_bench_engine bench_engine.cpp)
 target_link_libraries(clogbox_bench_engine PRIVATE clogbox_engine box2d::box2d benchmark::benchmark)
 
-if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/bench_render.cpp AND TARGET clogbox_render)
-  find_package(PkgConfig REQUIRED)
-  pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
-  file(GLOB CLOGBOX_OFFSCREEN_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/headless/offscreen/*.cpp)
-  add_executable(clogbox_bench_render bench_render.cpp ${CLOGBOX_OFFSCREEN_SOURCES})
-  target_include_directories(clogbox_bench_render PRIVATE ${PROJECT_SOURCE_DIR}/headless)
-  target_link_libraries(clogbox_bench_render PRIVATE clogbox_render clogbox_engine benchmark::benchmark PkgConfig::OSMESA)
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/bench_render.cpp AND TARGET clogbox_offscreen)
+  add_executable(clogbox_bench_render bench_render.cpp)
+  target_link_libraries(clogbox_bench_render PRIVATE clogbox_render clogbox_offscreen clogbox_engine benchmark::benchmark)
 endif()
 
 # Settle once, discharge many (issue 5): cost per avalanche of a sweep reusing each packing.

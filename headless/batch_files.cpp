@@ -8,6 +8,7 @@
 
 #include "clogbox/config_io.h"
 #include "commands.h"
+#include "offscreen/offscreen_context.h"
 
 namespace clogbox::cli {
 
@@ -68,6 +69,11 @@ std::string metadata_json(const std::vector<JournalRecord>& records, const std::
   j["expected_runs"] = info.expected_runs;
   j["complete"] = info.complete;
   j["J_N"] = ns;
+  // The off-screen GL backend, when this command draws pictures (--gl; issue 14).
+  if (const auto gl = offscreen::resolved_backend())
+    j["gl"] = {{"backend", offscreen::backend_name(*gl)},
+               {"requested", offscreen::backend_name(offscreen::requested_backend())},
+               {"description", offscreen::resolved_backend_description()}};
   // How the clog windows closed: the exact early end (every grain asleep), the optional
   // quiescence shortcut, or the full clog timeout (issue 5 asks how often each happens).
   int64_t asleep = 0, quiescent = 0, discharged = 0;

@@ -20,6 +20,7 @@
 #include "cmd_snapshot.h"
 #include "commands.h"
 #include "figures_data.h"
+#include "gl_flag.h"
 #include "offscreen/offscreen_render.h"
 
 namespace clogbox::cli {
@@ -149,6 +150,7 @@ void compare_command(const CompareOptions& o) {
   const Side refill = read_side(o.refill_dir, Protocol::kRefill, "REFILL_DIR", o.n);
   const Side unclog = read_side(o.unclog_dir, Protocol::kUnclog, "UNCLOG_DIR", o.n);
   const std::vector<const Side*> sides = {&refill, &unclog};
+  start_gl();
 
   const render::FigureLayout layout =
       render::layout_figure_detailed(compare_figure(refill, unclog, o.n), size.width, size.height);
@@ -188,6 +190,7 @@ void add_compare_command(CLI::App& app) {
   sub->add_option("--size", o->size, "picture size in pixels (default 2000x900)")->type_name("WxH");
   sub->add_option("--supersample", o->supersample, "supersampling factor, 1 to 4 (default 3)")
       ->type_name("K");
+  add_gl_flag(*sub);
   sub->callback([o] { compare_command(*o); });
 }
 

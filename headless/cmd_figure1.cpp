@@ -12,6 +12,7 @@
 #include "clogbox/simulation.h"
 #include "cmd_snapshot.h"
 #include "commands.h"
+#include "gl_flag.h"
 #include "offscreen/offscreen_render.h"
 
 namespace clogbox::cli {
@@ -60,6 +61,7 @@ void figure1_command(const Figure1Options& o) {
     c.shape = shape;
     check_config(c, shape_name(shape));
   }
+  start_gl();
 
   // One world per shape, in parallel (independent silos).
   std::vector<std::future<FoundClog>> jobs;
@@ -116,6 +118,7 @@ void add_figure1_command(CLI::App& app) {
   sub->add_option("--supersample", o->supersample, "anti-aliasing: N x N samples per pixel")
       ->check(CLI::Range(1, 4))
       ->capture_default_str();
+  add_gl_flag(*sub);
   add_config_flags(*sub, o->config);
   sub->callback([o] { figure1_command(*o); });
 }

@@ -9,6 +9,7 @@
 
 #include "batch_files.h"
 #include "commands.h"
+#include "gl_flag.h"
 #include "reproduce_batch.h"
 #include "reproduce_flags.h"
 #include "reproduce_outputs.h"
@@ -51,6 +52,7 @@ void plot_command(const PlotOptions& o) {
   FigureSizes sizes;
   o.figures.apply(sizes);
 
+  start_gl();  // before a merge, so the merged metadata.json names the backend
   std::string dir = o.inputs.front();
   if (!o.out.empty()) {
     std::vector<std::string> args = o.inputs;
@@ -80,6 +82,7 @@ void add_plot_command(CLI::App& app) {
                   "and draw the figures there")
       ->type_name("DIR");
   o->figures.add_to(*sub);
+  add_gl_flag(*sub);
   sub->callback([o] { plot_command(*o); });
 }
 

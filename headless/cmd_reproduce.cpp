@@ -9,6 +9,7 @@
 #include "clogbox/config_io.h"
 #include "clogbox/journal.h"
 #include "commands.h"
+#include "gl_flag.h"
 #include "reproduce_batch.h"
 #include "reproduce_flags.h"
 #include "reproduce_outputs.h"
@@ -85,6 +86,7 @@ void reproduce_command(const ReproduceOptions& o) {
   }
   header += "changed from the paper's defaults: " + (changed.empty() ? "nothing" : changed) +
             "\nsweep: " + sweep_text(o, preset) + "\n";
+  start_gl();  // the figures' backend, decided before the batch (metadata.json names it)
 
   std::vector<std::string> args = {
       "--out",       o.out,
@@ -136,6 +138,7 @@ void add_reproduce_command(CLI::App& app) {
   sub->add_flag("--resume", o->resume, "finish a killed or stopped reproduce in --out");
   sub->add_flag("--quiet", o->quiet, "no progress on stderr");
   o->figures.add_to(*sub);
+  add_gl_flag(*sub);
   add_config_flags(*sub, o->config);
   sub->callback([o] { reproduce_command(*o); });
 }

@@ -19,6 +19,7 @@
 #include "clogbox/render/scene.h"
 #include "clogbox/simulation.h"
 #include "commands.h"
+#include "gl_flag.h"
 #include "offscreen/offscreen_render.h"
 
 namespace clogbox::cli {
@@ -147,6 +148,7 @@ void snapshot_command(const SnapshotOptions& o) {
   const Config config = resolve_config(o.config);
   o.look.parsed_size("--size");  // every usage error before the simulation
   check_output_path(o.png, "--png");
+  start_gl();
   const uint64_t seed =
       o.run_index >= 0 ? derive_run_seed(config.seed, config.shape, o.run_index) : config.seed;
   const Packing packing = settle_packing(config, seed);
@@ -172,9 +174,12 @@ class SnapshotBatchPlugin final : public BatchPlugin {
         ->type_name("K")
         ->check(CLI::NonNegativeNumber);
     add_look_flags(batch, look_, "snapshot-");
+    add_gl_flag(batch);
   }
   void check(const BatchStartInfo&) override {
-    if (k_ > 0) look_.parsed_size("--snapshot-size");
+    if (k_ <= 0) return;
+    look_.parsed_size("--snapshot-size");
+    start_gl();  // before the first run, so metadata.json names the backend
   }
   void start(const BatchStartInfo& info) override {
     dir_ = info.out_dir;
@@ -229,6 +234,7 @@ void add_snapshot_command(CLI::App& app) {
       ->type_name("FILE")
       ->required();
   add_look_flags(*sub, o->look, "");
+  add_gl_flag(*sub);
   sub->add_option("--label", o->look.label, "text in the picture's top-left corner");
   sub->add_option("--run-index", o->run_index,
                   "use the seed a batch gives run R: derive_run_seed(--seed, --shape, R)")

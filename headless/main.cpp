@@ -10,6 +10,7 @@
 #include "batch_plugin.h"
 #include "clogbox/config_io.h"
 #include "commands.h"
+#include "gl_flag.h"
 
 int main(int argc, char** argv) {
   using namespace clogbox::cli;
@@ -17,7 +18,8 @@ int main(int argc, char** argv) {
                ": clogging of grains in a 2D silo (Box2D). Lengths in grain diameters d, times "
                "in seconds."};
   app.name("clogbox");
-  app.set_version_flag("--version", CLOGBOX_VERSION);
+  // The version, the off-screen GL backends built and the one `--gl auto` takes on this machine.
+  app.set_version_flag("--version", [] { return version_text(); });
   app.require_subcommand(1);
   // Parse errors in the same one-line form as every other input error.
   app.failure_message([](const CLI::App*, const CLI::Error& e) {

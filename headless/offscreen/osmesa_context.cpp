@@ -44,9 +44,13 @@ class OsmesaContext final : public OffscreenContext {
   }
   int width() const override { return width_; }
   int height() const override { return height_; }
+  Backend backend() const override { return Backend::kOsmesa; }
   std::string description() const override {
-    const auto* renderer = reinterpret_cast<const char*>(glGetString(GL_RENDERER));
-    return std::string("OSMesa, ") + (renderer ? renderer : "unknown renderer");
+    const auto text = [](GLenum name) {
+      const auto* s = reinterpret_cast<const char*>(glGetString(name));
+      return std::string(s ? s : "unknown");
+    };
+    return "OSMesa; " + text(GL_RENDERER) + "; OpenGL " + text(GL_VERSION);
   }
 
  private:
@@ -57,7 +61,7 @@ class OsmesaContext final : public OffscreenContext {
 
 }  // namespace
 
-std::unique_ptr<OffscreenContext> create_offscreen_context(int width, int height) {
+std::unique_ptr<OffscreenContext> create_osmesa_context(int width, int height) {
   return std::make_unique<OsmesaContext>(width, height);
 }
 

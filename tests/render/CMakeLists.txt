@@ -1,18 +1,15 @@
 # Render tests: draw lists, scenes, cameras, images, the GL backend under OSMesa, and the PNGs the
 # clogbox program writes. Every tests/render/test_*.cpp is included (the plot tests too).
 find_package(PkgConfig REQUIRED)
-pkg_check_modules(CLOGBOX_TEST_OSMESA REQUIRED IMPORTED_TARGET osmesa)
 pkg_check_modules(CLOGBOX_TEST_STB REQUIRED IMPORTED_TARGET stb)
 
 file(GLOB CLOGBOX_RENDER_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
-# The off-screen context is part of the headless program; the tests compile it in directly.
-file(GLOB CLOGBOX_OFFSCREEN_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/headless/offscreen/*.cpp)
-add_executable(clogbox_render_tests ${CLOGBOX_RENDER_TESTS} ${CLOGBOX_OFFSCREEN_SOURCES})
+# The off-screen context is the headless program's (clogbox_offscreen, with the backends built).
+add_executable(clogbox_render_tests ${CLOGBOX_RENDER_TESTS})
 target_include_directories(clogbox_render_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}
                                                         ${PROJECT_SOURCE_DIR}/headless)
-target_link_libraries(clogbox_render_tests PRIVATE clogbox_render clogbox_engine GTest::gtest_main
-                                                   PkgConfig::CLOGBOX_TEST_OSMESA
-                                                   PkgConfig::CLOGBOX_TEST_STB)
+target_link_libraries(clogbox_render_tests PRIVATE clogbox_render clogbox_offscreen clogbox_engine
+                                                   GTest::gtest_main PkgConfig::CLOGBOX_TEST_STB)
 if(TARGET clogbox)
   # The CLI tests run the real program on small silos.
   target_compile_definitions(clogbox_render_tests PRIVATE CLOGBOX_EXE="$<TARGET_FILE:clogbox>")
