@@ -13,6 +13,7 @@
 #include "clogbox/config_io.h"
 #include "clogbox/journal.h"
 #include "commands.h"
+#include "dir_lock.h"
 #include "progress.h"
 
 namespace clogbox::cli {
@@ -95,6 +96,10 @@ void batch_command(const BatchOptions& o) {
   const BatchManifest manifest{CLOGBOX_VERSION, base, sweep, shard};
   namespace fs = std::filesystem;
   std::error_code ec;
+  // One writer per directory: an existing one is locked before anything in it is read (a new one
+  // once it is created, below), and stays locked until the batch returns.
+  std::shared_ptr<DirectoryLock> lock;
+  if (fs::is_directory(o.out, ec)) lock = lock_directory(o.out, "batch");
   const bool has_manifest = fs::exists(paths.manifest, ec);
   const bool has_journal = fs::exists(paths.journal, ec);
   std::vector<JournalRecord> done;
@@ -121,7 +126,7 @@ void batch_command(const BatchOptions& o) {
     }
     if (has_journal) {
       try {
-        JournalContents contents = read_journal(paths.journal);
+        JournalContents contents = read_journal(paths.journal, &base);
         done = std::move(contents.records);
         keep_bytes = contents.complete_bytes;
       } catch (const JournalError& e) {
@@ -149,6 +154,12 @@ void batch_command(const BatchOptions& o) {
   // From here on files are written.
   fs::create_directories(o.out, ec);
   if (ec) throw UsageError("--out: cannot create " + o.out + ": " + ec.message());
+  if (!lock) {
+    lock = lock_directory(o.out, "batch");
+    if (fs::exists(paths.manifest, ec) || fs::exists(paths.journal, ec))
+      throw UsageError("--out: another process started a batch in " + o.out +
+                       " meanwhile; add --resume to finish it, or choose another directory");
+  }
   if (!has_manifest) write_file_atomically(paths.manifest, manifest_to_json(manifest));
   JournalWriter journal(paths.journal, !has_journal, keep_bytes);
   for (const auto& p : o.plugins) p->start(info);
@@ -246,7 +257,10 @@ void add_batch_command(CLI::App& app, std::vector<std::shared_ptr<BatchPlugin>> 
   sub->add_flag("--quiet", o->quiet, "no progress on stderr");
   add_config_flags(*sub, o->config);
   for (const auto& p : o->plugins) p->add_flags(*sub);
-  sub->callback([o] { batch_command(*o); });
+  sub->callback([o] {
+    drop_duplicates(o->ns);
+    batch_command(*o);
+  });
 }
 
 }  // namespace clogbox::cli

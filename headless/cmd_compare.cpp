@@ -55,7 +55,7 @@ Side read_side(const std::string& dir, Protocol expected, const std::string& whi
                      protocol_name(expected));
   std::vector<JournalRecord> records;
   try {
-    records = read_journal(paths.journal).records;
+    records = read_journal(paths.journal, &manifest->config).records;
   } catch (const JournalError& e) {
     throw UsageError(e.what());
   }

@@ -9,6 +9,7 @@
 
 #include "batch_files.h"
 #include "commands.h"
+#include "dir_lock.h"
 #include "gl_flag.h"
 #include "reproduce_batch.h"
 #include "reproduce_flags.h"
@@ -54,12 +55,17 @@ void plot_command(const PlotOptions& o) {
 
   start_gl();  // before a merge, so the merged metadata.json names the backend
   std::string dir = o.inputs.front();
+  // The directory the figures go to has one writer at a time (a merged --out is locked by stats
+  // while it is written, then here for the figures).
+  std::shared_ptr<DirectoryLock> lock;
+  if (o.out.empty()) lock = lock_directory(dir, "plot", "");
   if (!o.out.empty()) {
     std::vector<std::string> args = o.inputs;
     std::string ns;
     for (int n : settings.ns) ns += (ns.empty() ? "" : ",") + std::to_string(n);
     args.insert(args.end(), {"--out", o.out, "--N", ns});
     run_stats_subcommand(args);  // checks the shards belong together; prints the table
+    lock = lock_directory(o.out, "plot");
     if (!info_text.empty()) write_file_atomically(o.out + "/reproduce.json", info_text);
     dir = o.out;
   }

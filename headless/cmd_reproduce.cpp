@@ -3,12 +3,14 @@
 // summaries), then Figures 2 and 3 and a Figure 1 montage from the sweep's own clogs, each PNG
 // next to the CSV it is drawn from. Any grid, sample size or config flag overrides the preset.
 #include <cstdio>
+#include <filesystem>
 #include <memory>
 
 #include "batch_files.h"
 #include "clogbox/config_io.h"
 #include "clogbox/journal.h"
 #include "commands.h"
+#include "dir_lock.h"
 #include "gl_flag.h"
 #include "reproduce_batch.h"
 #include "reproduce_flags.h"
@@ -27,6 +29,16 @@ struct ReproduceOptions {
   bool resume = false, quiet = false;
   ConfigOptions config;
   FigureFlags figures;
+};
+
+// Keeps the batch's lock on DIR (shared within the process) once the batch holds it.
+struct HoldDirectoryLock : BatchPlugin {
+  explicit HoldDirectoryLock(std::shared_ptr<DirectoryLock>& slot) : slot_(slot) {}
+  void add_flags(CLI::App&) override {}
+  void start(const BatchStartInfo& info) override {
+    if (!slot_) slot_ = lock_directory(info.out_dir, "reproduce");
+  }
+  std::shared_ptr<DirectoryLock>& slot_;
 };
 
 // defaults < preset's config < --config FILE < flags.
@@ -99,7 +111,13 @@ void reproduce_command(const ReproduceOptions& o) {
       "--quiet"};  // the batch's bar is replaced by ReproduceProgress
   if (o.resume) args.push_back("--resume");
   for (auto& flag : config_as_flags(config)) args.push_back(std::move(flag));
-  run_batch_subcommand(args, {std::make_shared<ReproduceProgress>(o.quiet, header)});
+  // DIR stays locked from the batch's start to the last figure: an existing directory from now
+  // on, a new one from the moment the batch has created and locked it.
+  std::shared_ptr<DirectoryLock> lock;
+  std::error_code ec;
+  if (std::filesystem::is_directory(o.out, ec)) lock = lock_directory(o.out, "reproduce");
+  run_batch_subcommand(args, {std::make_shared<ReproduceProgress>(o.quiet, header),
+                              std::make_shared<HoldDirectoryLock>(lock)});
 
   // The figures and window counts come from the files alone, as `clogbox plot DIR` makes them.
   write_file_atomically(o.out + "/reproduce.json", reproduce_info_json(preset, settings));

@@ -52,7 +52,7 @@ void add_run_command(CLI::App& app) {
   sub->add_option("--run-index", options->run_index,
                   "use the seed a batch gives run R: derive_run_seed(--seed, --shape, R)")
       ->type_name("R")
-      ->check(CLI::NonNegativeNumber);
+      ->check(integer_in(0, INT64_MAX));
   sub->add_flag("--compact", options->compact, "print the JSON on one line");
   sub->callback([options] { run_command(*options); });
 }

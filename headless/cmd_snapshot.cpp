@@ -239,7 +239,7 @@ void add_snapshot_command(CLI::App& app) {
   sub->add_option("--run-index", o->run_index,
                   "use the seed a batch gives run R: derive_run_seed(--seed, --shape, R)")
       ->type_name("R")
-      ->check(CLI::NonNegativeNumber);
+      ->check(integer_in(0, INT64_MAX));
   add_config_flags(*sub, o->config);
   sub->callback([o] { snapshot_command(*o); });
 }

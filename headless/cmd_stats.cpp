@@ -10,6 +10,7 @@
 #include "clogbox/config_io.h"
 #include "clogbox/journal.h"
 #include "commands.h"
+#include "dir_lock.h"
 
 namespace clogbox::cli {
 
@@ -36,6 +37,14 @@ void stats_command(const StatsOptions& o) {
   namespace fs = std::filesystem;
   for (int n : o.ns)
     if (n < 1) throw UsageError("--N: " + std::to_string(n) + "; allowed: integers >= 1");
+  // Where the outputs go: --out, or the one batch directory given; several without --out only
+  // print the table. The directory written is locked (one writer at a time) before it is read.
+  std::string out_dir = o.out;
+  if (out_dir.empty() && o.inputs.size() == 1 && fs::is_directory(o.inputs[0]))
+    out_dir = o.inputs[0];
+  std::shared_ptr<DirectoryLock> lock;
+  if (std::error_code ec; !out_dir.empty() && fs::is_directory(out_dir, ec))
+    lock = lock_directory(out_dir, "stats", o.out.empty() ? "" : "--out");
   std::map<RunKey, JournalRecord> merged;
   std::optional<BatchManifest> manifest;
   std::string manifest_source;
@@ -48,7 +57,8 @@ void stats_command(const StatsOptions& o) {
     const std::string journal = is_dir ? BatchPaths(input).journal : input;
     const std::string dir = is_dir ? input : fs::path(input).parent_path().string();
     if (!fs::exists(journal, ec)) throw UsageError(input + ": no run journal (runs.csv) there");
-    if (auto m = read_manifest(BatchPaths(dir.empty() ? "." : dir).manifest)) {
+    const auto input_manifest = read_manifest(BatchPaths(dir.empty() ? "." : dir).manifest);
+    if (const auto& m = input_manifest) {
       if (!manifest) {
         manifest = m;
         manifest_source = dir;
@@ -64,7 +74,7 @@ void stats_command(const StatsOptions& o) {
     }
     JournalContents contents;
     try {
-      contents = read_journal(journal);
+      contents = read_journal(journal, input_manifest ? &input_manifest->config : nullptr);
     } catch (const JournalError& e) {
       throw UsageError(e.what());
     }
@@ -100,16 +110,12 @@ void stats_command(const StatsOptions& o) {
     meta.expected_runs = static_cast<int64_t>(records.size());
   }
 
-  // Where the outputs go: --out, or the one batch directory given; several without --out only
-  // print the table.
-  std::string out_dir = o.out;
-  if (out_dir.empty() && o.inputs.size() == 1 && fs::is_directory(o.inputs[0]))
-    out_dir = o.inputs[0];
   std::vector<GroupStatistics> groups;
   if (!out_dir.empty()) {
     std::error_code ec;
     fs::create_directories(out_dir, ec);
     if (ec) throw UsageError("--out: cannot create " + out_dir + ": " + ec.message());
+    if (!lock) lock = lock_directory(out_dir, "stats");
     if (!o.out.empty()) {
       // A merged directory is a batch of its own: its journal sorted by key and, when the
       // inputs had manifests, a batch.json for the whole sweep (so --resume can fill the gaps).
@@ -151,7 +157,10 @@ void add_stats_command(CLI::App& app) {
                   "write the merged runs.csv (sorted by shape, D, run), batch.json and the "
                   "summaries to this new directory")
       ->type_name("DIR");
-  sub->callback([o] { stats_command(*o); });
+  sub->callback([o] {
+    drop_duplicates(o->ns);
+    stats_command(*o);
+  });
 }
 
 }  // namespace clogbox::cli

@@ -5,6 +5,8 @@
 #pragma once
 
 #include <CLI/CLI.hpp>
+#include <algorithm>
+#include <cstdint>
 #include <memory>
 #include <stdexcept>
 #include <string>
@@ -40,6 +42,19 @@ struct ConfigOptions {
 };
 
 void add_config_flags(CLI::App& app, ConfigOptions& options);
+
+// Validators of flag values through the engine's checks (check_integer_text, check_real_text in
+// clogbox/config_io.h): strict parsing (no clamping, no trailing characters) and a short range.
+CLI::Validator integer_in(int64_t lo, int64_t hi);
+CLI::Validator real_in(double lo, double hi);
+
+// --N 15,15,50 -> 15,50: each J_N once, in the order given.
+inline void drop_duplicates(std::vector<int>& ns) {
+  std::vector<int> kept;
+  for (int n : ns)
+    if (std::find(kept.begin(), kept.end(), n) == kept.end()) kept.push_back(n);
+  ns = std::move(kept);
+}
 
 // defaults < --config file < flags. Throws UsageError naming the file and key, or the flag and
 // value. With `check`, also runs validate() and throws its errors (every one, on one line).

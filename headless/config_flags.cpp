@@ -12,6 +12,16 @@ bool ConfigOptions::was_set(std::string_view field) const {
                      [&](const auto& o) { return o.first == field; });
 }
 
+CLI::Validator integer_in(int64_t lo, int64_t hi) {
+  return CLI::Validator(
+      [lo, hi](std::string& text) { return check_integer_text(text, lo, hi).value_or(""); }, "");
+}
+
+CLI::Validator real_in(double lo, double hi) {
+  return CLI::Validator(
+      [lo, hi](std::string& text) { return check_real_text(text, lo, hi).value_or(""); }, "");
+}
+
 void add_config_flags(CLI::App& app, ConfigOptions& options) {
   app.add_option("--config", options.config_file,
                  "JSON configuration file (keys as the flags below); flags override it")
@@ -26,13 +36,32 @@ void add_config_flags(CLI::App& app, ConfigOptions& options) {
     // Values are kept as text and parsed by set_config_field() after the config file is read,
     // so flags and file share one parser and one set of error messages.
     if (field.type == FieldType::kBool) {
-      app.add_flag_function(
-             flag + ",!--no-" + field.name,
-             [&options, name = field.name](std::int64_t count) {
-               options.overrides.emplace_back(name, count > 0 ? "true" : "false");
-             },
-             help)
-          ->group("Configuration");
+      // --flag[=VALUE] and --no-flag[=VALUE], VALUE read as a config file's (true, false, ...),
+      // applied in the order given. Two flags, not CLI11's "--flag,!--no-flag": that one converts
+      // --no-flag=VALUE with std::stoll and throws on a bad VALUE.
+      for (const bool negated : {false, true}) {
+        app.add_option(
+               (negated ? "--no-" : "--") + field.name,
+               [&options, name = field.name, negated](const CLI::results_t& results) {
+                 for (const auto& text : results) {
+                   Config scratch;  // the text is valid: the check below ran first
+                   set_config_field(scratch, name, text);
+                   const bool on = get_config_field(scratch, name) == "true";
+                   options.overrides.emplace_back(name, on != negated ? "true" : "false");
+                 }
+                 return true;
+               },
+               negated ? "the opposite of --" + field.name : help)
+            ->expected(0)
+            ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll)
+            ->trigger_on_parse()
+            ->check(CLI::Validator(
+                [name = field.name](std::string& text) {
+                  return check_config_text(name, text).value_or("");
+                },
+                ""))
+            ->group("Configuration");
+      }
     } else {
       app.add_option_function<std::string>(
              flag,

@@ -1,7 +1,9 @@
 // clogbox: the command-line program. Each subcommand lives in its own cmd_<name>.cpp and is added
 // here explicitly; errors in the user's input exit with code 2 and a one-line message.
 #include <CLI/CLI.hpp>
+#include <cerrno>
 #include <cstdio>
+#include <cstring>
 #include <exception>
 #include <memory>
 #include <string>
@@ -21,9 +23,11 @@ int main(int argc, char** argv) {
   // The version, the off-screen GL backends built and the one `--gl auto` takes on this machine.
   app.set_version_flag("--version", [] { return version_text(); });
   app.require_subcommand(1);
-  // Parse errors in the same one-line form as every other input error.
-  app.failure_message([](const CLI::App*, const CLI::Error& e) {
-    return "clogbox: error: " + std::string(e.what()) + " (see clogbox <command> --help)\n";
+  // Parse errors in the same one-line form as every other input error, with the command's help.
+  app.failure_message([](const CLI::App* top, const CLI::Error& e) {
+    std::string command;
+    for (const CLI::App* sub : top->get_subcommands()) command = " " + sub->get_name();
+    return "clogbox: error: " + std::string(e.what()) + " (see clogbox" + command + " --help)\n";
   });
 
   std::vector<std::shared_ptr<BatchPlugin>> batch_plugins;
@@ -44,6 +48,22 @@ int main(int argc, char** argv) {
   add_figure1_command(app);
 #endif
 
+  // CLI11 reports a mistyped subcommand as a missing one: name it, with the list.
+  if (argc > 1 && argv[1][0] != '-') {
+    std::string names;
+    bool known = false;
+    for (const CLI::App* sub : app.get_subcommands([](const CLI::App*) { return true; })) {
+      known = known || sub->get_name() == argv[1];
+      names += (names.empty() ? "" : ", ") + sub->get_name();
+    }
+    if (!known) {
+      std::fprintf(stderr, "clogbox: error: unknown subcommand '%s'; allowed: %s\n", argv[1],
+                   names.c_str());
+      return kUsageExitCode;
+    }
+  }
+
+  int code = 0;
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -51,7 +71,7 @@ int main(int argc, char** argv) {
     const int code = app.exit(e);
     return code == 0 ? 0 : kUsageExitCode;
   } catch (const ExitStatus& e) {
-    return e.code;
+    code = e.code;
   } catch (const UsageError& e) {
     std::fprintf(stderr, "clogbox: error: %s\n", e.what());
     return kUsageExitCode;
@@ -61,6 +81,20 @@ int main(int argc, char** argv) {
   } catch (const std::exception& e) {
     std::fprintf(stderr, "clogbox: failed: %s\n", e.what());
     return 1;
+  } catch (...) {  // the last guard: nothing ends the program with an uncaught exception
+    std::fprintf(stderr, "clogbox: failed: an unexpected error\n");
+    return 1;
   }
-  return 0;
+  // Output that could not be written (a full disk, `> /dev/full`) is an error, not a success.
+  if (std::fflush(stdout) != 0 || std::ferror(stdout)) {
+    // errno still says why, unless something else set it since the failed write.
+    const int err = errno == ENOSPC || errno == EIO || errno == EPIPE || errno == EFBIG ||
+                            errno == EDQUOT || errno == EBADF
+                        ? errno
+                        : 0;
+    std::fprintf(stderr, "clogbox: failed: cannot write to standard output%s%s\n",
+                 err ? ": " : "", err ? std::strerror(err) : "");
+    return 1;
+  }
+  return code;
 }

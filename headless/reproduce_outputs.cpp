@@ -12,9 +12,10 @@ namespace clogbox::cli {
 DirectoryOutputs make_directory_outputs(const std::string& dir, const FigureSettings& settings,
                                         const FigureSizes& sizes, std::FILE* log) {
   const BatchPaths paths(dir);
+  const auto manifest = read_manifest(paths.manifest);
   JournalContents contents;
   try {
-    contents = read_journal(paths.journal);
+    contents = read_journal(paths.journal, manifest ? &manifest->config : nullptr);
   } catch (const JournalError& e) {
     throw UsageError(e.what());
   }
@@ -23,7 +24,7 @@ DirectoryOutputs make_directory_outputs(const std::string& dir, const FigureSett
   job.dir = dir;
   job.log = log;
   job.records = std::move(contents.records);
-  job.manifest = read_manifest(paths.manifest);
+  job.manifest = manifest;
   job.settings = settings;
   job.sizes = sizes;
   if (contents.torn_tail)

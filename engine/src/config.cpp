@@ -127,8 +127,15 @@ std::vector<ConfigError> validate(const Config& c) {
   if (!in_range(c.width, 2.0, 1000.0)) fail("width", num(c.width) + " d; allowed: 2 to 1000 d");
   if (!in_range(c.height, 2.0, 10000.0))
     fail("height", num(c.height) + " d; allowed: 2 to 10000 d");
+  // Narrower than the grain at its narrowest, no grain can ever pass (and the clog rule finds no
+  // grain over a vanishing gap): refused rather than recorded as s = 0.
+  const double narrowest = g.vertices % 2 == 1 ? g.inradius + g.circumradius : 2 * g.inradius;
   if (!std::isfinite(c.aperture) || c.aperture <= 0)
     fail("aperture", num(c.aperture) + " d; allowed: greater than 0 and less than the width");
+  else if (c.aperture < narrowest)
+    fail("aperture", num(c.aperture) + " d is narrower than any " + shape_name(c.shape) +
+                         " (" + num(narrowest) + " d across at its narrowest); allowed: " +
+                         num(narrowest) + " d or more");
   else if (std::isfinite(c.width) && c.aperture > c.width - 2 * grain_width)
     fail("aperture", num(c.aperture) + " d is too wide for a silo " + num(c.width) +
                          " d wide; allowed: up to width - 2 grain widths = " +

@@ -231,14 +231,27 @@ std::string config_to_json(const Config& config, int indent) {
 
 Config config_from_json(std::string_view text, const std::string& source, const Config& base) {
   nlohmann::json j;
-  try {
-    j = nlohmann::json::parse(text.begin(), text.end());
-  } catch (const nlohmann::json::parse_error& e) {
-    // nlohmann's message starts with its own "[json.exception.parse_error.101] "; keep the rest.
+  // The key being read, so that a value the reader refuses (1e400 overflows a double) is named.
+  std::string last_key;
+  const auto track_key = [&last_key](int depth, nlohmann::json::parse_event_t event,
+                                     nlohmann::json& parsed) {
+    if (event == nlohmann::json::parse_event_t::key && depth == 1 && parsed.is_string())
+      last_key = parsed.get<std::string>();
+    return true;
+  };
+  // nlohmann's messages start with their own "[json.exception.parse_error.101] "; keep the rest.
+  const auto reason = [](const std::exception& e) {
     std::string what = e.what();
     auto pos = what.find("] ");
-    throw ConfigFileError(
-        source + ": not valid JSON: " + (pos == std::string::npos ? what : what.substr(pos + 2)));
+    return pos == std::string::npos ? what : what.substr(pos + 2);
+  };
+  try {
+    j = nlohmann::json::parse(text.begin(), text.end(), track_key);
+  } catch (const nlohmann::json::parse_error& e) {
+    throw ConfigFileError(source + ": not valid JSON: " + reason(e));
+  } catch (const nlohmann::json::exception& e) {
+    throw ConfigFileError(source + (last_key.empty() ? "" : ": key '" + last_key + "'") + ": " +
+                          reason(e));
   }
   if (!j.is_object()) throw ConfigFileError(source + ": must be a JSON object of settings");
   Config c = base;
@@ -246,8 +259,9 @@ Config config_from_json(std::string_view text, const std::string& source, const 
     const Field* f = find_field(key);
     if (!f) throw ConfigFileError(source + ": unknown key '" + key + "'; allowed keys: see --help");
     auto wrong = [&](const char* wanted) {
-      return ConfigFileError(source + ": key '" + key + "' must be " + wanted + ", not " +
-                             value.dump());
+      std::string shown = value.dump();
+      if (shown.size() > 40) shown = shown.substr(0, 37) + "...";  // a deep or long value
+      return ConfigFileError(source + ": key '" + key + "' must be " + wanted + ", not " + shown);
     };
     std::optional<std::string> err;
     switch (f->info.type) {
@@ -257,7 +271,7 @@ Config config_from_json(std::string_view text, const std::string& source, const 
         break;
       case FieldType::kInteger:
         if (!value.is_number_integer()) throw wrong("an integer");
-        err = set_config_field(c, key, std::to_string(value.get<int64_t>()));
+        err = set_config_field(c, key, value.dump());  // exact, even beyond 64 bits signed
         break;
       case FieldType::kUnsigned:
         if (!value.is_number_unsigned()) throw wrong("a non-negative integer");

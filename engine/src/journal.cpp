@@ -84,6 +84,11 @@ class FieldReader {
     if (!v) fail("an integer");
     return *v;
   }
+  int int32() {
+    const int64_t v = integer();
+    if (v < INT32_MIN || v > INT32_MAX) fail("an integer of 32 bits");
+    return static_cast<int>(v);
+  }
   uint64_t unsigned_integer() {
     auto v = parse_uint(text());
     if (!v) fail("a non-negative integer");
@@ -228,16 +233,16 @@ JournalRecord parse_journal_record(std::string_view line) {
   r.shape = in.shape();
   r.aperture = in.real();
   r.run = in.integer();
-  r.avalanche = static_cast<int>(in.integer());
+  r.avalanche = in.int32();
   r.sequence_end = in.boolean();
   r.first_of_fill = in.boolean();
-  r.perturbation_tries = static_cast<int>(in.integer());
+  r.perturbation_tries = in.int32();
   r.seed = in.unsigned_integer();
   r.outcome = in.outcome();
-  r.s = static_cast<int>(in.integer());
+  r.s = in.int32();
   r.censored = in.boolean();
-  r.remaining = static_cast<int>(in.integer());
-  r.arch_size = static_cast<int>(in.integer());
+  r.remaining = in.int32();
+  r.arch_size = in.int32();
   r.arch_span = in.real();
   r.arch_height = in.real();
   r.duration_s = in.real();
@@ -253,10 +258,11 @@ JournalRecord parse_journal_record(std::string_view line) {
   r.discharge_steps = in.integer();
   r.state_hash = in.hex();
   r.wall_s = in.real();
+  check_journal_record(r);
   return r;
 }
 
-JournalContents read_journal(const std::string& path) {
+JournalContents read_journal(const std::string& path, const Config* config) {
   std::ifstream in(path, std::ios::binary);
   if (!in) throw JournalError(path + ": cannot read the journal");
   std::ostringstream ss;
@@ -286,6 +292,7 @@ JournalContents read_journal(const std::string& path) {
     }
     try {
       JournalRecord r = parse_journal_record(std::string_view(text).substr(pos, end - pos));
+      if (config) check_journal_record(r, config);
       if (!seen.insert(r.key()).second)
         throw JournalError("run " + shape_name(r.shape) + " D=" + format_double(r.aperture) + " #" +
                            std::to_string(r.run) + " avalanche " + std::to_string(r.avalanche) +

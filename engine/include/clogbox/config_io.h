@@ -57,4 +57,13 @@ std::optional<double> parse_double(std::string_view text);
 std::optional<int64_t> parse_int(std::string_view text);
 std::optional<uint64_t> parse_uint(std::string_view text);
 
+// The checks of the command-line values that are not Config fields (--run-index, --timeout,
+// ...), shared by both programs so a bad value reads the same in each: nothing when `text` is a
+// whole integer / finite number from lo to hi, else "'<text>' is not an integer; allowed: 0 to
+// 4096" (an unbounded side reads "integers >= 0"). check_config_text() is set_config_field()'s
+// message for a field's text, without a Config.
+std::optional<std::string> check_integer_text(std::string_view text, int64_t lo, int64_t hi);
+std::optional<std::string> check_real_text(std::string_view text, double lo, double hi);
+std::optional<std::string> check_config_text(std::string_view name, std::string_view text);
+
 }  // namespace clogbox

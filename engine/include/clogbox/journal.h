@@ -66,8 +66,15 @@ struct JournalError : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-// Parses one line (without its '\n'); throws JournalError naming the column and the value.
+// Parses one line (without its '\n'); throws JournalError naming the column and the value. Every
+// value is range-checked by check_journal_record (without a configuration).
 JournalRecord parse_journal_record(std::string_view line);
+
+// Throws JournalError naming the column, the value and what is allowed if a record cannot have
+// been written by a run: negative counts, lengths, rates, times or packing fractions, values that
+// are not finite, censored contradicting the outcome. With the batch's configuration, also
+// remaining <= N and, but for the unclog protocol and unsettled runs, s + remaining = N.
+void check_journal_record(const JournalRecord& record, const Config* config = nullptr);
 
 struct JournalContents {
   std::vector<JournalRecord> records;  // in file order
@@ -77,8 +84,9 @@ struct JournalContents {
 
 // Reads DIR/runs.csv (or any journal path). A torn last line is left out and reported; any
 // other bad line throws JournalError naming the file and line number, as does a header that is
-// not journal_header(), or a key present twice.
-JournalContents read_journal(const std::string& path);
+// not journal_header(), or a key present twice. With `config` (the batch's, from its batch.json)
+// every record is also checked against it (check_journal_record).
+JournalContents read_journal(const std::string& path, const Config* config = nullptr);
 
 // Appends records to a journal, one write(2) per line under a mutex: safe to call from every
 // worker thread, and a record is in the file (the kernel's page cache) as soon as append returns.
