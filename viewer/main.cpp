@@ -293,7 +293,10 @@ int main(int argc, char** argv) {
   try {
     return run(options);
   } catch (const std::exception& e) {
-    std::cerr << "clogbox-viewer: " << e.what() << '\n';
+    std::cerr << "clogbox-viewer: failed: " << e.what() << '\n';
+    return 1;
+  } catch (...) {  // the last guard: nothing ends the viewer with an uncaught exception
+    std::cerr << "clogbox-viewer: failed: an unexpected error\n";
     return 1;
   }
 }

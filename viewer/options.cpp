@@ -1,6 +1,7 @@
 #include "options.h"
 
 #include <CLI/CLI.hpp>
+#include <cmath>
 #include <map>
 #include <utility>
 
@@ -16,9 +17,37 @@ const std::map<std::string, ShotWhen> kShotWhen = {{"settling", ShotWhen::kSettl
                                                    {"discharging", ShotWhen::kDischarging},
                                                    {"end", ShotWhen::kEnd}};
 
+// The engine's value checks as CLI11 validators: the same wording as clogbox's flags.
+CLI::Validator integer_in(int64_t lo, int64_t hi) {
+  return CLI::Validator(
+      [lo, hi](std::string& text) { return check_integer_text(text, lo, hi).value_or(""); }, "");
+}
+CLI::Validator real_in(double lo, double hi) {
+  return CLI::Validator(
+      [lo, hi](std::string& text) { return check_real_text(text, lo, hi).value_or(""); }, "");
+}
+
+ParseResult usage_error(const std::string& message) {
+  return {true, 2, "clogbox-viewer: error: " + message};
+}
+
+ParseResult parse_options_or_throw(int argc, const char* const* argv, ViewerOptions& options);
+
 }  // namespace
 
 ParseResult parse_options(int argc, const char* const* argv, ViewerOptions& options) {
+  // Nothing the command line holds may end the program with an exception: a value CLI11 or the
+  // JSON reader trips over is still one line and exit code 2.
+  try {
+    return parse_options_or_throw(argc, argv, options);
+  } catch (const std::exception& e) {
+    return usage_error(e.what());
+  }
+}
+
+namespace {
+
+ParseResult parse_options_or_throw(int argc, const char* const* argv, ViewerOptions& options) {
   CLI::App app{"clogbox-viewer: watch grains clog a 2D silo (Box2D), one avalanche at a time"};
   app.set_version_flag("--version", CLOGBOX_VERSION);
 
@@ -29,23 +58,47 @@ ParseResult parse_options(int argc, const char* const* argv, ViewerOptions& opti
   app.add_option("--config", config_file, "JSON configuration file; flags override it")
       ->type_name("FILE")
       ->group("Configuration");
+  const Config defaults;
   for (const auto& field : config_fields()) {
     const std::string flag = "--" + field.name;
+    const std::string help =
+        field.help + " [default: " + get_config_field(defaults, field.name) + "]";
     if (field.type == FieldType::kBool) {
-      app.add_flag_function(
-             flag + ",!--no-" + field.name,
-             [&overrides, name = field.name](std::int64_t count) {
-               overrides.emplace_back(name, count > 0 ? "true" : "false");
-             },
-             field.help)
-          ->group("Configuration");
+      // --flag[=VALUE] and --no-flag[=VALUE], as clogbox takes them (headless/config_flags.cpp):
+      // two flags, since CLI11's "--flag,!--no-flag" throws from std::stoll on a bad VALUE.
+      for (const bool negated : {false, true}) {
+        app.add_option((negated ? "--no-" : "--") + field.name,
+                       [&overrides, name = field.name, negated](const CLI::results_t& results) {
+                         for (const auto& text : results) {
+                           Config scratch;  // the text is valid: the check below ran first
+                           set_config_field(scratch, name, text);
+                           const bool on = get_config_field(scratch, name) == "true";
+                           overrides.emplace_back(name, on != negated ? "true" : "false");
+                         }
+                         return true;
+                       },
+                       negated ? "the opposite of --" + field.name : help)
+            ->expected(0)
+            ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll)
+            ->trigger_on_parse()
+            ->check(CLI::Validator(
+                [name = field.name](std::string& text) {
+                  return check_config_text(name, text).value_or("");
+                },
+                ""))
+            ->group("Configuration");
+      }
     } else {
       app.add_option_function<std::string>(
              flag,
              [&overrides, name = field.name](const std::string& text) {
                overrides.emplace_back(name, text);
              },
-             field.help)
+             help)
+          ->type_name(field.type == FieldType::kReal ? "REAL"
+                      : field.type == FieldType::kInteger || field.type == FieldType::kUnsigned
+                          ? "INT"
+                          : "NAME")
           ->group("Configuration");
     }
   }
@@ -66,7 +119,7 @@ ParseResult parse_options(int argc, const char* const* argv, ViewerOptions& opti
   app.add_option(
          "--screenshot-runs", options.screenshot_runs,
          "--screenshot-when end and --exit-after-clog wait for this many recorded runs (Auto)")
-      ->check(CLI::Range(1, 1000000));
+      ->check(integer_in(1, 1000000));
   app.add_flag("--exit-after-clog", options.exit_after_clog,
                "exit once the run has a verdict (after --screenshot); 0 if it clogged");
   app.add_flag("--exit-after-screenshot", options.exit_after_screenshot,
@@ -75,12 +128,12 @@ ParseResult parse_options(int argc, const char* const* argv, ViewerOptions& opti
   app.add_option("--colour,--color", colour, "grain colouring: arch, speed or contacts")
       ->check(CLI::IsMember({"arch", "speed", "contacts"}));
   app.add_option("--window-width", options.window_width, "window width, screen pixels")
-      ->check(CLI::Range(200, 10000));
+      ->check(integer_in(200, 10000));
   app.add_option("--window-height", options.window_height, "window height, screen pixels")
-      ->check(CLI::Range(200, 10000));
+      ->check(integer_in(200, 10000));
   app.add_option("--timeout", options.timeout,
                  "give up (exit 1) after this many wall-clock seconds; 0 = never")
-      ->check(CLI::NonNegativeNumber);
+      ->check(real_in(0, HUGE_VAL));
   app.add_flag("--profile", options.profile,
                "print UI frame rate, drawing and simulation timings once a second");
   app.add_flag("--paused", options.start_paused, "start paused (the fill is placed, not stepped)");
@@ -92,7 +145,7 @@ ParseResult parse_options(int argc, const char* const* argv, ViewerOptions& opti
   } catch (const CLI::CallForVersion&) {
     return {true, 0, std::string("clogbox-viewer ") + CLOGBOX_VERSION};
   } catch (const CLI::ParseError& e) {
-    return {true, 2, std::string("clogbox-viewer: ") + e.what()};
+    return usage_error(e.what());
   }
   options.screenshot_when = kShotWhen.at(shot_when);
   options.colour = colour;
@@ -101,19 +154,18 @@ ParseResult parse_options(int argc, const char* const* argv, ViewerOptions& opti
   try {
     if (!config_file.empty()) config = load_config_file(config_file, config);
   } catch (const ConfigFileError& e) {
-    return {true, 2, std::string("clogbox-viewer: ") + e.what()};
+    return usage_error(e.what());
   }
   for (const auto& [name, text] : overrides)
     if (auto error = set_config_field(config, name, text))
-      return {true, 2, "clogbox-viewer: --" + name + ": " + *error};
-  if (auto errors = validate(config); !errors.empty()) {
-    std::string message = "clogbox-viewer: invalid configuration:";
-    for (const auto& e : errors) message += "\n  --" + e.field + ": " + e.message;
-    return {true, 2, message};
-  }
+      return usage_error("--" + name + ": " + *error);
+  // One line, as clogbox says it.
+  if (auto errors = validate(config); !errors.empty()) return usage_error(format_errors(errors));
   options.config = config;
   if (options.exit_after_clog && !options.auto_mode) options.auto_open = true;
   return {};
 }
+
+}  // namespace
 
 }  // namespace clogbox::viewer
