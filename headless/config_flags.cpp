@@ -22,6 +22,14 @@ CLI::Validator real_in(double lo, double hi) {
       [lo, hi](std::string& text) { return check_real_text(text, lo, hi).value_or(""); }, "");
 }
 
+namespace {
+std::string choices_text(const std::vector<std::string>& choices) {  // "edge|box"
+  std::string out;
+  for (const auto& c : choices) out += (out.empty() ? "" : "|") + c;
+  return out;
+}
+}  // namespace
+
 void add_config_flags(CLI::App& app, ConfigOptions& options) {
   app.add_option("--config", options.config_file,
                  "JSON configuration file (keys as the flags below); flags override it")
@@ -73,7 +81,8 @@ void add_config_flags(CLI::App& app, ConfigOptions& options) {
           ->type_name(field.type == FieldType::kReal ? "REAL"
                       : field.type == FieldType::kInteger || field.type == FieldType::kUnsigned
                           ? "INT"
-                          : "NAME")
+                      : field.type == FieldType::kChoice ? choices_text(field.choices)
+                                                         : "NAME")
           ->group("Configuration");
     }
   }

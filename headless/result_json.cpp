@@ -22,20 +22,28 @@ std::string run_result_json(const Config& config, const RunResult& r, const RunT
                {"grains", r.arch.grains},
                {"path", r.arch.path},
                {"span", r.arch.span},
-               {"com_height", r.arch.com_height}};
+               {"com_height", r.arch.com_height},
+               {"side_share", r.arch_side_share}};
   j["duration_s"] = r.duration;
   j["flow_time_s"] = r.flow_time;
   j["flow_rate"] = r.flow_rate;
   j["window_ended_asleep"] = r.window_ended_asleep;
   j["window_ended_quiescent"] = r.window_ended_quiescent;
   j["discharge_steps"] = r.discharge_steps;
+  j["awake_at_end"] = {{"grains", r.awake_grains},
+                       {"mean_height", r.awake_height},
+                       {"mean_distance_from_aperture", r.awake_distance}};
   char hash[17];
   std::snprintf(hash, sizeof hash, "%016llx", static_cast<unsigned long long>(r.state_hash));
   j["state_hash"] = hash;
   const Packing& p = r.packing_info;
-  j["packing"] = {{"settled", p.settled},           {"fill_height", p.fill_height},
-                  {"wall_top", p.wall_top},         {"settle_time_s", p.settle_time},
-                  {"settle_steps", p.settle_steps}, {"packing_fraction", p.packing_fraction}};
+  j["packing"] = {{"settled", p.settled},
+                  {"fill_height", p.fill_height},
+                  {"wall_top", p.wall_top},
+                  {"settle_time_s", p.settle_time},
+                  {"settle_steps", p.settle_steps},
+                  {"packing_fraction", p.packing_fraction},
+                  {"packing_order", p.packing_order}};
   if (config.protocol == Protocol::kTap)
     j["packing"]["packing_fraction_before_tap"] = p.packing_fraction_before_tap;
   j["timings"] = {{"settle_wall_s", timings.settle_wall_s},

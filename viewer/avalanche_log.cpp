@@ -3,21 +3,24 @@
 #include <algorithm>
 #include <sstream>
 
+#include "clogbox/config_io.h"
+
 namespace clogbox::viewer {
 
 std::string group_key(const Config& c) {
-  // Every field that changes what an avalanche looks like; the seed is deliberately absent.
-  std::ostringstream os;
-  os.precision(17);
-  os << shape_name(c.shape) << '|' << criterion_name(c.criterion) << '|' << c.aperture << '|'
-     << c.grains << '|' << c.width << '|' << c.height << '|' << c.friction << '|' << c.restitution
-     << '|' << c.density << '|' << c.grain_size << '|' << c.gravity << '|' << c.dt_factor << '|'
-     << c.velocity_iterations << '|' << c.position_iterations << '|' << c.clog_timeout << '|'
-     << protocol_name(c.protocol);
-  // Tapping changes the packing; the refill and unclog keys stay as they were.
-  if (c.protocol == Protocol::kTap)
-    os << '|' << c.taps << '|' << c.tap_intensity << '|' << c.tap_duration;
-  return os.str();
+  // Every field from the engine's field table, so no setting can be forgotten; the seed is
+  // deliberately absent (runs of one group differ by their seeds).
+  // Parameters of a protocol that is not running change nothing, so they do not split groups.
+  Config keyed = c;
+  const Config defaults;
+  keyed.seed = 0;
+  if (c.protocol != Protocol::kTap) {
+    keyed.taps = defaults.taps;
+    keyed.tap_intensity = defaults.tap_intensity;
+    keyed.tap_duration = defaults.tap_duration;
+  }
+  if (c.protocol != Protocol::kUnclog) keyed.avalanches = defaults.avalanches;
+  return config_to_json(keyed, -1);
 }
 
 std::string group_label(const Config& c) {

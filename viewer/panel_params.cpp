@@ -5,6 +5,7 @@
 #include <string>
 
 #include "clogbox/config.h"
+#include "clogbox/config_io.h"
 #include "panels.h"
 
 namespace clogbox::viewer {
@@ -110,6 +111,31 @@ void protocol_fields(App& app, Config& c, const std::set<std::string>& changed) 
   ImGui::Unindent();
 }
 
+// The knobs the paper leaves open, each drawn from the engine's field table: a combo of its names.
+void choice_fields(App& app, Config& c, const std::set<std::string>& changed) {
+  for (const char* name :
+       {"walls", "sleep", "settle-rule", "fill", "warm-starting", "continuous"}) {
+    const ConfigFieldInfo* info = find_config_field(name);
+    if (!info) continue;
+    field(app, name, changed, [&] {
+      const std::string current = get_config_field(c, name);
+      if (ImGui::BeginCombo(name, current.c_str())) {
+        for (const std::string& choice : info->choices)
+          if (ImGui::Selectable(choice.c_str(), choice == current))
+            set_config_field(c, name, choice);
+        ImGui::EndCombo();
+      }
+      if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", info->help.c_str());
+    });
+  }
+  field(app, "restitution-threshold", changed, [&] {
+    ImGui::InputDouble("restitution threshold", &c.restitution_threshold, 0.01, 0.1, "%.3g");
+    if (ImGui::IsItemHovered())
+      ImGui::SetTooltip(
+          "no bounce below this closing speed, in sqrt(g d); negative: Box2D's 1 d/s");
+  });
+}
+
 }  // namespace
 
 void draw_params_panel(App& app, const Snapshot& snap) {
@@ -151,6 +177,9 @@ void draw_params_panel(App& app, const Snapshot& snap) {
     field(app, "position-iterations", changed,
           [&] { ImGui::InputInt("position iterations", &c.position_iterations); });
     ImGui::TextDisabled("dt = %.3g s, tau = %.3g s", c.dt(), c.tau());
+    ImGui::Separator();
+    ImGui::TextDisabled("modelling choices (docs/fidelity.md)");
+    choice_fields(app, c, changed);
     ImGui::TreePop();
   }
   ImGui::PopItemWidth();

@@ -1,5 +1,7 @@
 #include "params.h"
 
+#include "clogbox/config_io.h"
+
 namespace clogbox::viewer {
 
 const std::vector<FieldInfo>& panel_fields() {
@@ -25,6 +27,14 @@ const std::vector<FieldInfo>& panel_fields() {
       {"taps", Takes::kNewFill},
       {"tap-intensity", Takes::kNewFill},
       {"tap-duration", Takes::kNewFill},
+      // Modelling choices (docs/fidelity.md): all of them shape the packing.
+      {"walls", Takes::kNewFill},
+      {"sleep", Takes::kNewFill},
+      {"settle-rule", Takes::kNewFill},
+      {"fill", Takes::kNewFill},
+      {"warm-starting", Takes::kNewFill},
+      {"continuous", Takes::kNewFill},
+      {"restitution-threshold", Takes::kNewFill},
   };
   return fields;
 }
@@ -35,31 +45,9 @@ Takes field_takes(std::string_view field) {
   return Takes::kNewFill;  // anything not listed is conservative: a new silo
 }
 
+// Every field whose text differs, from the engine's own field table: nothing can be missed.
 std::vector<std::string> changed_fields(const Config& a, const Config& b) {
-  std::vector<std::string> out;
-  auto check = [&](bool differs, const char* name) {
-    if (differs) out.emplace_back(name);
-  };
-  check(a.shape != b.shape, "shape");
-  check(a.criterion != b.criterion, "criterion");
-  check(a.aperture != b.aperture, "aperture");
-  check(a.friction != b.friction, "friction");
-  check(a.restitution != b.restitution, "restitution");
-  check(a.grains != b.grains, "grains");
-  check(a.width != b.width, "width");
-  check(a.height != b.height, "height");
-  check(a.seed != b.seed, "seed");
-  check(a.clog_timeout != b.clog_timeout, "clog-timeout");
-  check(a.grain_size != b.grain_size, "grain-size");
-  check(a.dt_factor != b.dt_factor, "dt-factor");
-  check(a.velocity_iterations != b.velocity_iterations, "velocity-iterations");
-  check(a.position_iterations != b.position_iterations, "position-iterations");
-  check(a.protocol != b.protocol, "protocol");
-  check(a.avalanches != b.avalanches, "avalanches");
-  check(a.taps != b.taps, "taps");
-  check(a.tap_intensity != b.tap_intensity, "tap-intensity");
-  check(a.tap_duration != b.tap_duration, "tap-duration");
-  return out;
+  return config_differences(a, b);
 }
 
 ParamEditor::ParamEditor(const Config& initial) : draft_(initial) {}

@@ -98,6 +98,17 @@ std::optional<Protocol> parse_protocol(std::string_view name) {
 double Config::tau() const { return std::sqrt(grain_size / gravity); }
 double Config::dt() const { return dt_factor * tau(); }
 double Config::gravity_units() const { return gravity / grain_size; }
+double Config::restitution_threshold_units() const {
+  return restitution_threshold < 0 ? 1.0 : restitution_threshold * std::sqrt(gravity_units());
+}
+
+std::string wall_model_name(WallModel w) { return w == WallModel::kBox ? "box" : "edge"; }
+std::string settle_rule_name(SettleRule r) {
+  return r == SettleRule::kEnergy ? "energy" : r == SettleRule::kAsleep ? "asleep" : "speed";
+}
+std::string fill_mode_name(FillMode f) {
+  return f == FillMode::kColumn ? "column" : f == FillMode::kLayers ? "layers" : "box";
+}
 
 std::vector<ConfigError> validate(const Config& c) {
   std::vector<ConfigError> errors;
@@ -133,9 +144,9 @@ std::vector<ConfigError> validate(const Config& c) {
   if (!std::isfinite(c.aperture) || c.aperture <= 0)
     fail("aperture", num(c.aperture) + " d; allowed: greater than 0 and less than the width");
   else if (c.aperture < narrowest)
-    fail("aperture", num(c.aperture) + " d is narrower than any " + shape_name(c.shape) +
-                         " (" + num(narrowest) + " d across at its narrowest); allowed: " +
-                         num(narrowest) + " d or more");
+    fail("aperture", num(c.aperture) + " d is narrower than any " + shape_name(c.shape) + " (" +
+                         num(narrowest) +
+                         " d across at its narrowest); allowed: " + num(narrowest) + " d or more");
   else if (std::isfinite(c.width) && c.aperture > c.width - 2 * grain_width)
     fail("aperture", num(c.aperture) + " d is too wide for a silo " + num(c.width) +
                          " d wide; allowed: up to width - 2 grain widths = " +
@@ -171,6 +182,13 @@ std::vector<ConfigError> validate(const Config& c) {
     fail("tap-intensity", num(c.tap_intensity) + "; allowed: 0 to 1000 (units of g)");
   if (!in_range(c.tap_duration, 1e-4, 10))
     fail("tap-duration", num(c.tap_duration) + " s; allowed: 0.0001 to 10 s");
+
+  if (!std::isfinite(c.restitution_threshold) || c.restitution_threshold > 100)
+    fail("restitution-threshold",
+         num(c.restitution_threshold) +
+             "; allowed: 0 to 100 (units of sqrt(g d)), or negative for Box2D's stock 1 d/s");
+  if (c.settle_rule == SettleRule::kAsleep && !c.sleep)
+    fail("settle-rule", "'asleep' needs sleeping; allowed with --sleep off: speed, energy");
 
   // More grains than can ever be placed: the fill extends the walls upward, but a column
   // more than 50 times the silo's height is not a silo any more.

@@ -12,8 +12,22 @@ namespace clogbox {
 
 namespace {
 
-using Member = std::variant<double Config::*, int Config::*, uint64_t Config::*, bool Config::*,
-                            Shape Config::*, SizeCriterion Config::*, Protocol Config::*>;
+// A field that is one of a few names (an enum): get and set by the name's index in `choices`.
+struct ChoiceMember {
+  int (*get)(const Config&);
+  void (*set)(Config&, int);
+};
+
+using Member =
+    std::variant<double Config::*, int Config::*, uint64_t Config::*, bool Config::*,
+                 Shape Config::*, SizeCriterion Config::*, Protocol Config::*, ChoiceMember>;
+
+// The ChoiceMember of an enum member whose values are 0, 1, ... in the order of its names.
+template <typename E, E Config::*M>
+ChoiceMember choice_of() {
+  return {[](const Config& c) { return static_cast<int>(c.*M); },
+          [](Config& c, int i) { c.*M = static_cast<E>(i); }};
+}
 
 struct Field {
   ConfigFieldInfo info;
@@ -66,6 +80,27 @@ const std::vector<Field>& fields() {
        &Config::tap_intensity},
       {{"tap-duration", F::kReal, "tap protocol: half-sine pulse length, s"},
        &Config::tap_duration},
+      {{"walls", F::kChoice, "walls, base and aperture edges as Box2D shapes", {"edge", "box"}},
+       choice_of<WallModel, &Config::walls>()},
+      {{"sleep", F::kChoice, "let Box2D put resting grains to sleep", {"off", "on"}},
+       choice_of<bool, &Config::sleep>()},
+      {{"settle-rule",
+        F::kChoice,
+        "when settling ends: max speed, mean kinetic energy, asleep",
+        {"speed", "energy", "asleep"}},
+       choice_of<SettleRule, &Config::settle_rule>()},
+      {{"fill",
+        F::kChoice,
+        "initial placement: in the box, a 2H column, or dropped in layers",
+        {"box", "column", "layers"}},
+       choice_of<FillMode, &Config::fill>()},
+      {{"warm-starting", F::kChoice, "Box2D warm starting of contact impulses", {"off", "on"}},
+       choice_of<bool, &Config::warm_starting>()},
+      {{"continuous", F::kChoice, "Box2D continuous collision against the walls", {"off", "on"}},
+       choice_of<bool, &Config::continuous>()},
+      {{"restitution-threshold", F::kReal,
+        "no bounce below this closing speed, sqrt(g d); negative: Box2D's 1 d/s"},
+       &Config::restitution_threshold},
       {{"seed", F::kUnsigned, "seed of a run, or base seed of a batch"}, &Config::seed},
   };
   return table;
@@ -82,7 +117,7 @@ std::string quoted(std::string_view text) {
   std::string out;
   out.reserve(text.size() + 2);
   out += '\'';
-  out.append(text);
+  out.append(escape_control(text));  // a message stays on one line
   out += '\'';
   return out;
 }
@@ -146,6 +181,18 @@ std::optional<std::string> set_config_field(Config& config, std::string_view nam
     Config& c;
     std::string_view text;
     const std::string& v;
+    const std::vector<std::string>& choices;
+    std::optional<std::string> operator()(ChoiceMember m) const {
+      std::string allowed;
+      for (size_t i = 0; i < choices.size(); ++i) {
+        if (text == choices[i]) {
+          m.set(c, int(i));
+          return std::nullopt;
+        }
+        allowed += (i ? ", " : "") + choices[i];
+      }
+      return v + " is not one of: " + allowed;
+    }
     std::optional<std::string> operator()(double Config::*m) const {
       auto x = parse_double(text);
       if (!x) return v + " is not a number";
@@ -193,7 +240,7 @@ std::optional<std::string> set_config_field(Config& config, std::string_view nam
       return std::nullopt;
     }
   };
-  return std::visit(Setter{config, text, v}, f->member);
+  return std::visit(Setter{config, text, v, f->info.choices}, f->member);
 }
 
 std::string get_config_field(const Config& config, std::string_view name) {
@@ -201,6 +248,8 @@ std::string get_config_field(const Config& config, std::string_view name) {
   if (!f) return "";
   struct Getter {
     const Config& c;
+    const std::vector<std::string>& choices;
+    std::string operator()(ChoiceMember m) const { return choices.at(size_t(m.get(c))); }
     std::string operator()(double Config::*m) const { return format_double(c.*m); }
     std::string operator()(int Config::*m) const { return std::to_string(c.*m); }
     std::string operator()(uint64_t Config::*m) const { return std::to_string(c.*m); }
@@ -209,7 +258,7 @@ std::string get_config_field(const Config& config, std::string_view name) {
     std::string operator()(SizeCriterion Config::*m) const { return criterion_name(c.*m); }
     std::string operator()(Protocol Config::*m) const { return protocol_name(c.*m); }
   };
-  return std::visit(Getter{config}, f->member);
+  return std::visit(Getter{config, f->info.choices}, f->member);
 }
 
 std::string config_to_json(const Config& config, int indent) {
@@ -217,12 +266,16 @@ std::string config_to_json(const Config& config, int indent) {
   for (const auto& f : fields()) {
     std::visit(
         [&](auto m) {
-          using T = std::remove_cvref_t<decltype(config.*m)>;
-          if constexpr (std::is_same_v<T, Shape> || std::is_same_v<T, SizeCriterion> ||
-                        std::is_same_v<T, Protocol>)
+          if constexpr (std::is_same_v<decltype(m), ChoiceMember>) {
             j[f.info.name] = get_config_field(config, f.info.name);
-          else
-            j[f.info.name] = config.*m;
+          } else {
+            using T = std::remove_cvref_t<decltype(config.*m)>;
+            if constexpr (std::is_same_v<T, Shape> || std::is_same_v<T, SizeCriterion> ||
+                          std::is_same_v<T, Protocol>)
+              j[f.info.name] = get_config_field(config, f.info.name);
+            else
+              j[f.info.name] = config.*m;
+          }
         },
         f.member);
   }
@@ -259,8 +312,12 @@ Config config_from_json(std::string_view text, const std::string& source, const 
     const Field* f = find_field(key);
     if (!f) throw ConfigFileError(source + ": unknown key '" + key + "'; allowed keys: see --help");
     auto wrong = [&](const char* wanted) {
-      std::string shown = value.dump();
-      if (shown.size() > 40) shown = shown.substr(0, 37) + "...";  // a deep or long value
+      // An array or object is named, not printed: dump() recurses, and a value nested a million
+      // deep would overflow the stack.
+      std::string shown = value.is_array()    ? "an array"
+                          : value.is_object() ? "an object"
+                                              : value.dump();
+      if (shown.size() > 40) shown = shown.substr(0, 37) + "...";  // a long string
       return ConfigFileError(source + ": key '" + key + "' must be " + wanted + ", not " + shown);
     };
     std::optional<std::string> err;

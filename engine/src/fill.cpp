@@ -45,6 +45,29 @@ class Grid {
 
 FillResult random_fill(const Config& config, const GrainGeometry& geometry, const b2Shape& shape,
                        uint64_t seed) {
+  if (config.fill == FillMode::kLayers) {
+    // Each layer is its own random fill of a short band, from its own stream of the run's seed.
+    Config band = config;
+    band.fill = FillMode::kBox;
+    band.height = kLayerHeight;
+    const int per_layer =
+        std::max(1, int(kLayerCoverage * config.width * kLayerHeight / geometry.area));
+    FillResult all;
+    for (int k = 0; int(all.grains.size()) < config.grains; ++k) {
+      band.grains = std::min(per_layer, config.grains - int(all.grains.size()));
+      const FillResult layer =
+          random_fill(band, geometry, shape, seed ^ (0x9E3779B97F4A7C15ull * (k + 1)));
+      all.layer_start.push_back(int(all.grains.size()));
+      all.grains.insert(all.grains.end(), layer.grains.begin(), layer.grains.end());
+      all.attempts += layer.attempts;
+      all.fill_height = std::max(all.fill_height, layer.fill_height);
+    }
+    // Walls tall enough for the last layer over a loose pile (40% packing: looser than any
+    // settled pile), so that no grain is ever dropped above the walls.
+    const double pile = config.grains * geometry.area / (0.4 * config.width);
+    all.wall_top = std::max(config.height, pile + kLayerHeight + 2.0);
+    return all;
+  }
   Rng rng(seed);
   FillResult result;
   result.grains.reserve(config.grains);
@@ -81,7 +104,9 @@ FillResult random_fill(const Config& config, const GrainGeometry& geometry, cons
   };
 
   constexpr double kTwoPi = 6.283185307179586;
-  double band_low = 0, band_high = config.height;
+  // The column fill draws from twice the silo's height (its walls reach that high).
+  const double fill_top = config.fill == FillMode::kColumn ? 2 * config.height : config.height;
+  double band_low = 0, band_high = fill_top;
   const double band_step = std::max(5.0, config.height / 10);
   double top = 0;
   while (int(result.grains.size()) < config.grains) {
@@ -104,7 +129,7 @@ FillResult random_fill(const Config& config, const GrainGeometry& geometry, cons
     }
   }
   result.fill_height = top;
-  result.wall_top = std::max(config.height, top + 1.0);
+  result.wall_top = std::max(fill_top, top + 1.0);
   return result;
 }
 

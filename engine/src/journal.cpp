@@ -43,6 +43,11 @@ const char* const kColumns[] = {"shape",
                                 "window_ended_asleep",
                                 "window_ended_quiescent",
                                 "discharge_steps",
+                                "arch_side_share",
+                                "packing_order",
+                                "awake_grains",
+                                "awake_height",
+                                "awake_distance",
                                 "state_hash",
                                 "wall_s"};
 constexpr size_t kColumnCount = sizeof kColumns / sizeof kColumns[0];
@@ -72,7 +77,7 @@ class FieldReader {
   std::string_view text() { return fields_[i_++]; }
   [[noreturn]] void fail(const char* what) const {
     throw JournalError(std::string("column ") + kColumns[i_ - 1] + ": '" +
-                       std::string(fields_[i_ - 1]) + "' is not " + what);
+                       escape_control(fields_[i_ - 1]) + "' is not " + what);
   }
   double real() {
     auto v = parse_double(text());
@@ -159,6 +164,11 @@ JournalRecord make_journal_record(const RunKey& key, const RunResult& r) {
   j.window_ended_asleep = r.window_ended_asleep;
   j.window_ended_quiescent = r.window_ended_quiescent;
   j.discharge_steps = r.discharge_steps;
+  j.arch_side_share = r.arch_side_share;
+  j.packing_order = r.packing_info.packing_order;
+  j.awake_grains = r.awake_grains;
+  j.awake_height = r.awake_height;
+  j.awake_distance = r.awake_distance;
   j.state_hash = r.state_hash;
   j.wall_s = r.wall_seconds;
   return j;
@@ -214,6 +224,11 @@ std::string format_journal_record(const JournalRecord& r) {
                                std::string(b(r.window_ended_asleep)),
                                std::string(b(r.window_ended_quiescent)),
                                std::to_string(r.discharge_steps),
+                               d(r.arch_side_share),
+                               d(r.packing_order),
+                               std::to_string(r.awake_grains),
+                               d(r.awake_height),
+                               d(r.awake_distance),
                                hex64(r.state_hash),
                                d(r.wall_s)}) {
     if (!out.empty()) out += ',';
@@ -256,6 +271,11 @@ JournalRecord parse_journal_record(std::string_view line) {
   r.window_ended_asleep = in.boolean();
   r.window_ended_quiescent = in.boolean();
   r.discharge_steps = in.integer();
+  r.arch_side_share = in.real();
+  r.packing_order = in.real();
+  r.awake_grains = in.int32();
+  r.awake_height = in.real();
+  r.awake_distance = in.real();
   r.state_hash = in.hex();
   r.wall_s = in.real();
   check_journal_record(r);

@@ -60,6 +60,11 @@ void check_journal_record(const JournalRecord& r, const Config* config) {
   finite_at_least_zero("packing_fraction", r.packing_fraction);
   finite_at_least_zero("packing_fraction_before_tap", r.packing_fraction_before_tap);
   at_least_zero("discharge_steps", r.discharge_steps);
+  fraction("arch_side_share", r.arch_side_share);
+  fraction("packing_order", r.packing_order);
+  at_least_zero("awake_grains", r.awake_grains);
+  finite("awake_height", r.awake_height);
+  finite_at_least_zero("awake_distance", r.awake_distance);
   finite_at_least_zero("wall_s", r.wall_s);
   if (!config) return;
   // Against the batch's configuration: N grains are filled; once the silo has opened, under

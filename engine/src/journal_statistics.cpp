@@ -21,12 +21,13 @@ std::vector<GroupStatistics> journal_statistics(const std::vector<JournalRecord>
     SummaryInput in;
     bool unclog = false;
     for (const JournalRecord* r : rs) unclog = unclog || !r->first_of_fill;
-    double fraction_sum = 0, before_sum = 0;
+    double fraction_sum = 0, before_sum = 0, order_sum = 0, side_sum = 0, awake_sum = 0;
     int64_t packings = 0;
     for (const JournalRecord* r : rs) {
       if (r->first_of_fill && r->outcome != Outcome::kUnsettled) {  // one per packing
         fraction_sum += r->packing_fraction;
         before_sum += r->packing_fraction_before_tap;
+        order_sum += r->packing_order;
         ++packings;
       }
       if (unclog && r->first_of_fill && r->outcome != Outcome::kUnsettled) {
@@ -44,13 +45,18 @@ std::vector<GroupStatistics> journal_statistics(const std::vector<JournalRecord>
       const bool censored = r->outcome != Outcome::kClogged;
       in.avalanches.push_back({r->s, censored});
       if (r->outcome == Outcome::kClogged) in.arch_sizes.push_back(r->arch_size);
+      if (r->outcome == Outcome::kClogged) side_sum += r->arch_side_share;
+      awake_sum += r->awake_grains;
       if (r->s > 0) in.flow_rates.push_back(r->flow_rate);
     }
     g.avalanches = static_cast<int64_t>(in.avalanches.size());
     if (packings > 0) {
       g.mean_packing_fraction = fraction_sum / double(packings);
       g.mean_packing_fraction_before_tap = before_sum / double(packings);
+      g.mean_packing_order = order_sum / double(packings);
     }
+    if (!in.arch_sizes.empty()) g.mean_arch_side_share = side_sum / double(in.arch_sizes.size());
+    if (!in.avalanches.empty()) g.mean_awake_grains = awake_sum / double(in.avalanches.size());
     g.size_counts = size_counts(in.avalanches);
     g.summary = summarize(in, ns);
     out.push_back(std::move(g));
@@ -77,7 +83,8 @@ std::string summary_csv(const std::vector<GroupStatistics>& groups, const std::v
   os << "shape,aperture,runs,clogs,censored,unsettled,timeouts,mean_s,median_s";
   for (int n : ns) os << ",J_" << n << ",J_" << n << "_low,J_" << n << "_high";
   os << ",mean_arch,mean_flow_rate,tail_s_min,tail_scale,tail_scale_error,packing_fraction,"
-        "packing_fraction_before_tap,dropped_first_of_fill,protocol\n";
+        "packing_fraction_before_tap,dropped_first_of_fill,protocol,packing_order,"
+        "arch_side_share,awake_grains\n";
   for (const auto& g : groups) {
     const Summary& s = g.summary;
     os << shape_name(g.shape) << ',' << num(g.aperture) << ',' << s.runs << ',' << s.clogs << ','
@@ -90,7 +97,9 @@ std::string summary_csv(const std::vector<GroupStatistics>& groups, const std::v
     os << ',' << num(s.mean_arch) << ',' << num(s.mean_flow_rate) << ',' << s.tail.s_min << ','
        << (s.tail.ok ? num(s.tail.scale) : "") << ',' << (s.tail.ok ? num(s.tail.scale_error) : "")
        << ',' << num(g.mean_packing_fraction) << ',' << num(g.mean_packing_fraction_before_tap)
-       << ',' << g.dropped_first_of_fill << ',' << protocol_name(protocol) << '\n';
+       << ',' << g.dropped_first_of_fill << ',' << protocol_name(protocol) << ','
+       << num(g.mean_packing_order) << ',' << num(g.mean_arch_side_share) << ','
+       << num(g.mean_awake_grains) << '\n';
   }
   return os.str();
 }

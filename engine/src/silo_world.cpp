@@ -1,5 +1,7 @@
 #include "silo_world.h"
 
+#include <algorithm>
+
 #include "memory_policy.h"
 
 namespace clogbox {
@@ -12,7 +14,10 @@ SiloWorld::SiloWorld(const Config& config, double wall_top)
   apply_default_memory_policy();  // Box2D's per-step arrays stay with the process (memory.h)
   // One Box2D length unit is one grain diameter (SPEC.md, "Units"), so gravity is g/d.
   world_ = std::make_unique<b2World>(b2Vec2(0.0f, -static_cast<float>(config.gravity_units())));
-  world_->SetContinuousPhysics(true);  // keeps fast grains from tunnelling through the walls
+  // Continuous collision keeps fast grains from tunnelling through the walls; off only as a knob.
+  world_->SetContinuousPhysics(config.continuous);
+  world_->SetAllowSleeping(config.sleep);
+  world_->SetWarmStarting(config.warm_starting);
 
   b2BodyDef box_def;
   // The tap protocol moves the box, so it is kinematic there; otherwise static.
@@ -42,13 +47,49 @@ const b2Shape& SiloWorld::grain_shape() const {
 
 b2Fixture* SiloWorld::add_segment(b2Vec2 a, b2Vec2 b, WallPart part) {
   b2EdgeShape edge;
-  edge.SetTwoSided(a, b);
+  b2PolygonShape slab;
   b2FixtureDef def;
-  def.shape = &edge;
+  if (config_.walls == WallModel::kEdge) {
+    edge.SetTwoSided(a, b);
+    def.shape = &edge;
+  } else {
+    // A polygon box of kWallThickness behind the segment, its inner face on the segment. Side
+    // walls reach down past the base and the base pieces out past the side walls, so the corners
+    // are closed and the aperture's edges are the boxes' square corners.
+    constexpr float t = kWallThickness;
+    b2Vec2 lo(std::min(a.x, b.x), std::min(a.y, b.y)), hi(std::max(a.x, b.x), std::max(a.y, b.y));
+    switch (part) {
+      case WallPart::kLeftWall:
+        lo = {lo.x - t, lo.y - t};
+        break;
+      case WallPart::kRightWall:
+        lo.y -= t;
+        hi.x += t;
+        break;
+      case WallPart::kBase:
+        lo = {lo.x - t, lo.y - t};
+        hi.x += t;
+        break;
+      case WallPart::kBaseLeft:
+        lo = {lo.x - t, lo.y - t};
+        break;
+      case WallPart::kBaseRight:
+        lo.y -= t;
+        hi.x += t;
+        break;
+      case WallPart::kNone:
+        break;
+    }
+    slab.SetAsBox(0.5f * (hi.x - lo.x), 0.5f * (hi.y - lo.y), 0.5f * (lo + hi), 0.0f);
+    def.shape = &slab;
+  }
   def.friction = static_cast<float>(config_.friction);
   def.restitution = static_cast<float>(config_.restitution);
+  def.restitutionThreshold = static_cast<float>(config_.restitution_threshold_units());
   def.userData.pointer = static_cast<uintptr_t>(part);
-  return box_->CreateFixture(&def);
+  b2Fixture* f = box_->CreateFixture(&def);
+  segments_.push_back({f, a, b});
+  return f;
 }
 
 b2Body* SiloWorld::add_grain(int id, float x, float y, float angle) {
@@ -64,6 +105,7 @@ b2Body* SiloWorld::add_grain(int id, float x, float y, float angle) {
   fd.density = static_cast<float>(config_.density * config_.grain_size * config_.grain_size);
   fd.friction = static_cast<float>(config_.friction);
   fd.restitution = static_cast<float>(config_.restitution);
+  fd.restitutionThreshold = static_cast<float>(config_.restitution_threshold_units());
   body->CreateFixture(&fd);
   return body;
 }
@@ -82,6 +124,9 @@ WallPart SiloWorld::wall_part(const b2Fixture* fixture) {
 void SiloWorld::open_aperture() {
   if (open_) return;
   box_->DestroyFixture(base_);
+  segments_.erase(std::remove_if(segments_.begin(), segments_.end(),
+                                 [&](const Segment& seg) { return seg.fixture == base_; }),
+                  segments_.end());
   base_ = nullptr;
   const float w = static_cast<float>(config_.width);
   const float half = static_cast<float>(config_.aperture / 2);
@@ -97,10 +142,10 @@ void SiloWorld::open_aperture() {
 std::vector<b2Vec2> SiloWorld::wall_segments() const {
   std::vector<b2Vec2> out;
   const b2Vec2 offset = box_->GetPosition();
-  for (const b2Fixture* f = box_->GetFixtureList(); f; f = f->GetNext()) {
-    const auto* edge = static_cast<const b2EdgeShape*>(f->GetShape());
-    out.push_back(edge->m_vertex1 + offset);
-    out.push_back(edge->m_vertex2 + offset);
+  // Newest first, the order of Box2D's fixture list (frames have always listed walls so).
+  for (auto seg = segments_.rbegin(); seg != segments_.rend(); ++seg) {
+    out.push_back(seg->a + offset);
+    out.push_back(seg->b + offset);
   }
   return out;
 }

@@ -44,7 +44,15 @@ class SiloWorld {
   void step();
 
  private:
+  // A wall piece whose inner face is the segment a-b: an edge, or a box behind it (Config::walls).
   b2Fixture* add_segment(b2Vec2 a, b2Vec2 b, WallPart part);
+  static constexpr float kWallThickness = 2.0f;  // box walls, in d: thicker than any grain
+
+  struct Segment {
+    const b2Fixture* fixture;
+    b2Vec2 a, b;  // the inner face, in the box's frame
+  };
+  std::vector<Segment> segments_;
 
   Config config_;
   GrainGeometry geometry_;

@@ -9,6 +9,7 @@
 
 #include "arch.h"
 #include "contact_graph.h"
+#include "diagnostics.h"
 #include "fill.h"
 #include "line_of_sight.h"
 #include "random.h"
@@ -48,6 +49,12 @@ struct Simulation::Impl {
   TapPulse tap;
   int taps_done = 0;
   int64_t tap_step = 0;
+  // FillMode::kLayers: grains not yet dropped, layer by layer (fill order = grain id).
+  std::vector<Placement> layered;
+  std::vector<int> layer_start;
+  size_t next_layer = 0;
+  double layer_top = 0;     // highest grain top within a layer's band, in d
+  double settle_start = 0;  // s: settling's clocks (min and max time) run from the last drop
   std::chrono::steady_clock::time_point started = std::chrono::steady_clock::now();
 
   Impl(const Config& c, uint64_t s)
@@ -96,25 +103,98 @@ struct Simulation::Impl {
                                     silo->box()->GetPosition().y);
   }
 
+  // The free surface as the packing fraction takes it: the 98th percentile of centre heights.
+  double surface_height() const {
+    std::vector<double> ys;
+    const double base = silo->box()->GetPosition().y;
+    for (size_t i = 0; i < bodies.size(); ++i)
+      if (bodies[i] && !passed[i]) ys.push_back(bodies[i]->GetPosition().y - base);
+    if (ys.empty()) return 0;
+    std::sort(ys.begin(), ys.end());
+    return ys[size_t(0.98 * double(ys.size() - 1))];
+  }
+
+  double packing_order() const {
+    std::vector<Bond> bonds = touching_bonds(*silo, bodies, passed);
+    const double base = silo->box()->GetPosition().y;
+    for (Bond& b : bonds) b.a.y -= base, b.b.y -= base;
+    return bond_order(bonds, config.width, surface_height());
+  }
+
   void wake_all() {
     for (b2Body* b : bodies)
       if (b) b->SetAwake(true);
   }
 
+  // Root-mean-square over the grains of v^2 + (I/m) w^2: the speed of a grain whose kinetic
+  // energy (translation and rotation) is the mean one.
+  double energy_speed() const {
+    double sum = 0;
+    int n = 0;
+    for (size_t i = 0; i < bodies.size(); ++i) {
+      if (!bodies[i] || passed[i]) continue;
+      const b2Body* b = bodies[i];
+      const double w = b->GetAngularVelocity();
+      sum += double(b->GetLinearVelocity().LengthSquared()) +
+             double(b->GetInertia()) / double(b->GetMass()) * w * w;
+      ++n;
+    }
+    return n ? std::sqrt(sum / n) : 0;
+  }
+
+  bool at_rest() const {
+    switch (config.settle_rule) {
+      case SettleRule::kEnergy:
+        return energy_speed() < config.settle_speed * speed_unit();
+      case SettleRule::kAsleep:
+        return all_asleep();
+      case SettleRule::kSpeed:
+        break;
+    }
+    return max_speed() < config.settle_speed * speed_unit();
+  }
+
+  // --- layered fill ---
+
+  void add_layer(size_t k, float lift) {
+    const int end = k + 1 < layer_start.size() ? layer_start[k + 1] : int(layered.size());
+    for (int i = layer_start[k]; i < end; ++i) {
+      const Placement& p = layered[i];
+      bodies.push_back(silo->add_grain(i, p.x, p.y + lift, p.angle));
+      passed.push_back(0);
+    }
+  }
+
+  // Drops the next layer 1 d above the highest grain once the last has had its time to land.
+  void maybe_drop_layer() {
+    if (next_layer >= layer_start.size()) return;
+    const double t = now();
+    if (t - settle_start < kLayerInterval * config.tau()) return;
+    float top = 0;
+    for (const b2Body* b : bodies) top = std::max(top, b->GetPosition().y);
+    const float lift = top + float(silo->geometry().circumradius) + 1.0f;
+    add_layer(next_layer++, lift);
+    info.fill_height = std::max(info.fill_height, lift + layer_top);
+    settle_start = t;
+  }
+
   // --- settling and tapping ---
 
   void step_settling() {
+    maybe_drop_layer();
     silo->step();
     ++steps;
-    const double t = now();
-    if (t >= config.settle_min_time && max_speed() < config.settle_speed * speed_unit()) {
+    const double t = now(), since = t - settle_start;
+    if (next_layer < layer_start.size()) return;  // grains still to drop
+    if (since >= config.settle_min_time && at_rest()) {
       info.settle_time += t;
       info.settle_steps += steps;
       if (config.protocol == Protocol::kTap && taps_done < config.taps) return start_tap();
       info.settled = true;
       info.packing_fraction = packing_fraction();
+      info.packing_order = packing_order();
       phase = Phase::kSettled;
-    } else if (t >= config.settle_max_time) {
+    } else if (since >= config.settle_max_time) {
       info.settle_time += t;
       info.settle_steps += steps;
       info.settled = false;
@@ -139,6 +219,7 @@ struct Simulation::Impl {
       ++taps_done;
       wake_all();
       steps = 0;
+      settle_start = 0;
       phase = Phase::kSettling;
     }
   }
@@ -213,10 +294,15 @@ struct Simulation::Impl {
       return;
     }
     result.arch = arch_of(*silo, bodies, passed);
+    result.arch_side_share = arch_side_share(*silo, result.arch.grains);
     finish_discharge(Outcome::kClogged);
   }
 
   void finish_discharge(Outcome outcome) {
+    const AwakeSummary awake = awake_summary(*silo, bodies, passed);
+    result.awake_grains = awake.grains;
+    result.awake_height = awake.height;
+    result.awake_distance = awake.distance;
     result.discharge_steps = steps;
     result.flow_time = double(last_pass_step) * dt();
     result.duration = outcome == Outcome::kClogged || (outcome == Outcome::kDischarged && !unclog())
@@ -300,9 +386,20 @@ void Simulation::fill() {
   Impl& s = *impl_;
   const FillResult f = random_fill(s.config, s.silo->geometry(), s.silo->grain_shape(), s.seed);
   s.build(f.wall_top);
-  std::vector<Packing::Body> grains;
-  for (const Placement& p : f.grains) grains.push_back({p.x, p.y, p.angle});
-  s.add_bodies(grains);
+  s.layered.clear();
+  s.layer_start.clear();
+  s.next_layer = 0;
+  s.settle_start = 0;
+  if (!f.layer_start.empty()) {  // the first layer rests on the base; the others come later
+    s.layered = f.grains;
+    s.layer_start = f.layer_start;
+    s.layer_top = f.fill_height;
+    s.add_layer(s.next_layer++, 0.0f);
+  } else {
+    std::vector<Packing::Body> grains;
+    for (const Placement& p : f.grains) grains.push_back({p.x, p.y, p.angle});
+    s.add_bodies(grains);
+  }
   s.info = Packing{};
   s.info.fill_height = f.fill_height;
   s.info.wall_top = f.wall_top;

@@ -25,8 +25,20 @@ enum class Shape : int {
 // How polygons are sized relative to the disk of diameter d (SPEC.md, "Grains").
 enum class SizeCriterion { kArea, kCircumdiameter, kPerimeter };
 
-// How avalanches are produced (SPEC.md, "One avalanche" and "Other protocols").
+// How avalanches are produced (docs/physics.md, "One avalanche" and "Other protocols").
 enum class Protocol { kRefill, kUnclog, kTap };
+
+// Modelling choices the paper leaves open (docs/fidelity.md). Each is uniform for every shape.
+// Walls, base and aperture edges: Box2D edge shapes, or polygon boxes (Box2D before 2.2 had no
+// edge shape, so a program of the paper's time built its silo from boxes).
+enum class WallModel { kEdge, kBox };
+// When settling ends: every grain slower than settle_speed (rim speed of rotation included); the
+// mean kinetic energy per grain below that of a grain moving at settle_speed; every grain asleep.
+enum class SettleRule { kSpeed, kEnergy, kAsleep };
+// How the grains are placed before settling: random sequential addition in the box; the same in
+// a column twice the silo's height (the grains fall further and hit harder); or in layers of
+// about a hundred grains, each dropped onto the pile a few tau after the previous one.
+enum class FillMode { kBox, kColumn, kLayers };
 
 int vertex_count(Shape shape);  // 0 for the disk
 std::string shape_name(Shape shape);
@@ -38,6 +50,9 @@ std::string criterion_name(SizeCriterion c);
 std::optional<SizeCriterion> parse_criterion(std::string_view name);
 std::string protocol_name(Protocol p);
 std::optional<Protocol> parse_protocol(std::string_view name);
+std::string wall_model_name(WallModel w);
+std::string settle_rule_name(SettleRule r);
+std::string fill_mode_name(FillMode f);
 
 struct Config {
   // Grains.
@@ -86,12 +101,24 @@ struct Config {
   double tap_intensity = 2.0;
   double tap_duration = 0.05;  // s, length of one half-sine pulse
 
+  // Modelling choices (docs/fidelity.md); the defaults are what clogbox has always done.
+  WallModel walls = WallModel::kEdge;
+  bool sleep = true;  // Box2D may put resting bodies to sleep (and the clog window may end early)
+  SettleRule settle_rule = SettleRule::kSpeed;
+  FillMode fill = FillMode::kBox;
+  bool warm_starting = true;  // Box2D reuses last step's contact impulses
+  bool continuous = true;     // Box2D's continuous collision (time of impact) against the walls
+  // Contacts closing slower than this do not bounce, in units of sqrt(g d). Negative: Box2D's
+  // stock threshold, 1 length unit (one d) per second, whatever g and d are.
+  double restitution_threshold = -1;
+
   uint64_t seed = 1;  // base seed of a batch, or the seed of a single run
 
   // Derived quantities (not settable).
-  double tau() const;            // sqrt(d/g), s
-  double dt() const;             // time step, s
-  double gravity_units() const;  // g/d, the gravity in Box2D units (d/s^2)
+  double tau() const;                          // sqrt(d/g), s
+  double dt() const;                           // time step, s
+  double gravity_units() const;                // g/d, the gravity in Box2D units (d/s^2)
+  double restitution_threshold_units() const;  // the threshold in Box2D units (d/s)
 };
 
 struct ConfigError {

@@ -13,12 +13,14 @@
 
 namespace clogbox {
 
-enum class FieldType { kReal, kInteger, kUnsigned, kBool, kShape, kCriterion, kProtocol };
+// kChoice: one of a few names (ConfigFieldInfo::choices), e.g. --walls edge|box.
+enum class FieldType { kReal, kInteger, kUnsigned, kBool, kShape, kCriterion, kProtocol, kChoice };
 
 struct ConfigFieldInfo {
   std::string name;  // "grain-size": flag --grain-size, JSON key "grain-size", validate() field
   FieldType type;
-  std::string help;  // one line, with the unit
+  std::string help;                       // one line, with the unit
+  std::vector<std::string> choices = {};  // kChoice only: the allowed names, in enum order
 };
 
 // Every settable Config field, in the order of Config's declaration.
@@ -65,5 +67,8 @@ std::optional<uint64_t> parse_uint(std::string_view text);
 std::optional<std::string> check_integer_text(std::string_view text, int64_t lo, int64_t hi);
 std::optional<std::string> check_real_text(std::string_view text, double lo, double hi);
 std::optional<std::string> check_config_text(std::string_view name, std::string_view text);
+// `text` with control characters written as \n, \t, \xNN: a value quoted in a message (or a
+// whole message) keeps the message on one line.
+std::string escape_control(std::string_view text);
 
 }  // namespace clogbox

@@ -45,6 +45,11 @@ struct JournalRecord {
   bool window_ended_asleep = false;
   bool window_ended_quiescent = false;
   int64_t discharge_steps = 0;
+  double arch_side_share = 0;  // clogs: share of the arch's contacts that are side to side
+  double packing_order = 0;    // bond-orientational order of the settled packing (0 to 1)
+  int awake_grains = 0;        // grains awake when the clog window closed
+  double awake_height = 0;     // their mean height above the base, d
+  double awake_distance = 0;   // their mean distance from the aperture's centre, d
   uint64_t state_hash = 0;
   double wall_s = 0;  // real seconds: the only column that differs between identical runs
 
@@ -123,6 +128,9 @@ struct GroupStatistics {
   int64_t dropped_first_of_fill = 0;            // unclog: first avalanches of a fill, left out
   double mean_packing_fraction = 0;             // of the packings as discharged
   double mean_packing_fraction_before_tap = 0;  // tap protocol (0 otherwise)
+  double mean_packing_order = 0;                // bond-orientational order of the packings
+  double mean_arch_side_share = 0;              // over the clogs: side-to-side arch contacts
+  double mean_awake_grains = 0;                 // over the avalanches: awake at the window's end
 };
 
 // Groups by (shape, D) in key order and summarises each with summarize(); `ns` lists the N of
@@ -135,7 +143,8 @@ std::vector<GroupStatistics> journal_statistics(const std::vector<JournalRecord>
 // DIR/summary.csv: shape,aperture,runs,clogs,censored,unsettled,timeouts,mean_s,median_s,
 // then J_<N>,J_<N>_low,J_<N>_high for each N, then mean_arch,mean_flow_rate,tail_s_min,
 // tail_scale,tail_scale_error, then packing_fraction,packing_fraction_before_tap (means over the
-// packings), dropped_first_of_fill (unclog) and protocol (which protocol made the avalanches).
+// packings), dropped_first_of_fill (unclog) and protocol (which protocol made the avalanches),
+// then packing_order, arch_side_share and awake_grains (means: the diagnostics of fidelity.md).
 std::string summary_csv(const std::vector<GroupStatistics>& groups, const std::vector<int>& ns,
                         Protocol protocol = Protocol::kRefill);
 // DIR/distribution.csv: shape,aperture,s,count,fraction (fraction = count / avalanches, censored

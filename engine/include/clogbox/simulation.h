@@ -32,6 +32,7 @@ struct Packing {
   int64_t settle_steps = 0;
   double packing_fraction_before_tap = 0;  // tap protocol only (0 otherwise)
   double packing_fraction = 0;             // of the packing as stored
+  double packing_order = 0;  // bond-orientational order |<exp(6 i phi)>| of its contacts (bulk)
 };
 
 // The blocking arch found after a clog (SPEC.md, "The arch").
@@ -58,6 +59,12 @@ struct RunResult {
   double flow_rate = 0;              // grains per second over the avalanche (size / flow_time)
   bool window_ended_asleep = false;  // the clog window closed early, every body asleep
   bool window_ended_quiescent = false;  // ... by the optional quiescence shortcut
+  double arch_side_share = 0;           // clogs: share of the arch's contacts that are side to side
+  // When the window closed: grains still awake, their mean height above the base and mean
+  // distance from the aperture's centre (d). What kept a pile from sleeping, and where.
+  int awake_grains = 0;
+  double awake_height = 0;
+  double awake_distance = 0;
   int64_t discharge_steps = 0;
   Packing packing_info;     // fill/settle facts (bodies not kept)
   uint64_t state_hash = 0;  // FNV-1a of the final grain transforms and the end step
