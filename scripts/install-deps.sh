@@ -7,10 +7,12 @@ packages=(
   libbox2d-dev                       # the physics (Box2D 2.4.1)
   libgtest-dev libbenchmark-dev      # tests and benchmarks
   nlohmann-json3-dev libcli11-dev    # config files / JSON output, argument parsing
-  libosmesa6-dev libstb-dev          # off-screen GL, PNG encode/decode, font rasteriser
+  libegl-dev libegl-mesa0            # off-screen GL through EGL (Mesa's surfaceless platform)
+  libosmesa6-dev libstb-dev          # off-screen GL through OSMesa, PNG encode/decode, font rasteriser
   fonts-dejavu-core                  # the font used for labels in figures
   libimgui-dev libglfw3-dev libgl-dev  # the viewer
   xvfb xauth                         # the viewer's screenshot test in CI
+  slurmctld slurmd slurm-client munge  # scripts/test-cluster.sh: a single-node Slurm in CI
 )
 missing=()
 for p in "${packages[@]}"; do

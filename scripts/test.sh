@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Installs what is needed, builds, and runs every test: the Release build, the same tests under
-# AddressSanitizer + UndefinedBehaviorSanitizer, and a smoke batch of the command-line program.
+# AddressSanitizer + UndefinedBehaviorSanitizer, a smoke batch of the command-line program, and
+# the cluster scripts on a real single-node Slurm (scripts/test-cluster.sh).
 # This is what CI runs (.ci/run).
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
@@ -33,4 +34,7 @@ for f in runs.csv summary.csv distribution.csv metadata.json figure2.png figure3
   test -s "$out/quick/$f" || { echo "smoke reproduce did not write $f"; exit 1; }
 done
 rm -rf "$out"
+
+echo "== Cluster test: the Slurm scripts of assets/cluster on a single-node Slurm started here"
+scripts/test-cluster.sh build/headless/clogbox
 echo "all tests passed"

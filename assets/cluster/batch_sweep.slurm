@@ -28,9 +28,18 @@ APERTURES=${APERTURES:-1.5:7:0.5}
 RUNS=${RUNS:-1500}
 SEED=${SEED:-1}
 
-# Slurm's array ids are 0-based like --shard; the count is the size of the array.
-: "${SLURM_ARRAY_TASK_ID:?submit with sbatch --array=0-(n-1)}"
-SHARD="${SLURM_ARRAY_TASK_ID}/${SLURM_ARRAY_TASK_COUNT}"
+# This task's shard: its 0-based position in the array, whatever the array's first id
+# (--array=1-16 gives shards 0..15 of 16, as --array=0-15 does). Slurm's SLURM_ARRAY_TASK_COUNT is
+# the number of tasks; an array that is not one evenly stepped range (--array=0,2,5) is refused,
+# since its ids do not number the shards.
+: "${SLURM_ARRAY_TASK_ID:?submit as a job array: sbatch --array=0-(n-1)}"
+step=${SLURM_ARRAY_TASK_STEP:-1}
+if ((SLURM_ARRAY_TASK_MAX != SLURM_ARRAY_TASK_MIN + (SLURM_ARRAY_TASK_COUNT - 1) * step)); then
+  echo "batch_sweep.slurm: --array must be one range such as 0-15 or 1-16 (got ids ${SLURM_ARRAY_TASK_MIN}..${SLURM_ARRAY_TASK_MAX} for ${SLURM_ARRAY_TASK_COUNT} tasks)" >&2
+  exit 2
+fi
+index=$(((SLURM_ARRAY_TASK_ID - SLURM_ARRAY_TASK_MIN) / step))
+SHARD="${index}/${SLURM_ARRAY_TASK_COUNT}"
 
 mkdir -p "$OUT"
 # --resume starts the shard if its directory is new and finishes it otherwise. SIGTERM (sent by
@@ -38,4 +47,4 @@ mkdir -p "$OUT"
 # exec, so the batch itself receives the signal.
 exec "$CLOGBOX" batch --config "$PRESET" --shapes "$SHAPES" --apertures "$APERTURES" \
   --runs "$RUNS" --seed "$SEED" --threads "${SLURM_CPUS_PER_TASK:-1}" \
-  --shard "$SHARD" --out "$OUT/shard-${SLURM_ARRAY_TASK_ID}" --resume
+  --shard "$SHARD" --out "$OUT/shard-${index}" --resume
