@@ -27,7 +27,8 @@ int main(int argc, char** argv) {
   app.failure_message([](const CLI::App* top, const CLI::Error& e) {
     std::string command;
     for (const CLI::App* sub : top->get_subcommands()) command = " " + sub->get_name();
-    return "clogbox: error: " + std::string(e.what()) + " (see clogbox" + command + " --help)\n";
+    return "clogbox: error: " + clogbox::escape_control(e.what()) + " (see clogbox" + command +
+           " --help)\n";
   });
 
   std::vector<std::shared_ptr<BatchPlugin>> batch_plugins;
@@ -41,6 +42,7 @@ int main(int argc, char** argv) {
   add_reproduce_command(app);
   add_plot_command(app);
   add_compare_command(app);
+  add_study_command(app);
 #ifdef CLOGBOX_HAS_SNAPSHOT
   add_snapshot_command(app);
 #endif
@@ -57,8 +59,8 @@ int main(int argc, char** argv) {
       names += (names.empty() ? "" : ", ") + sub->get_name();
     }
     if (!known) {
-      std::fprintf(stderr, "clogbox: error: unknown subcommand '%s'; allowed: %s\n", argv[1],
-                   names.c_str());
+      std::fprintf(stderr, "clogbox: error: unknown subcommand '%s'; allowed: %s\n",
+                   clogbox::escape_control(argv[1]).c_str(), names.c_str());
       return kUsageExitCode;
     }
   }
@@ -73,13 +75,13 @@ int main(int argc, char** argv) {
   } catch (const ExitStatus& e) {
     code = e.code;
   } catch (const UsageError& e) {
-    std::fprintf(stderr, "clogbox: error: %s\n", e.what());
+    std::fprintf(stderr, "clogbox: error: %s\n", clogbox::escape_control(e.what()).c_str());
     return kUsageExitCode;
   } catch (const clogbox::ConfigFileError& e) {
-    std::fprintf(stderr, "clogbox: error: %s\n", e.what());
+    std::fprintf(stderr, "clogbox: error: %s\n", clogbox::escape_control(e.what()).c_str());
     return kUsageExitCode;
   } catch (const std::exception& e) {
-    std::fprintf(stderr, "clogbox: failed: %s\n", e.what());
+    std::fprintf(stderr, "clogbox: failed: %s\n", clogbox::escape_control(e.what()).c_str());
     return 1;
   } catch (...) {  // the last guard: nothing ends the program with an uncaught exception
     std::fprintf(stderr, "clogbox: failed: an unexpected error\n");
@@ -92,8 +94,8 @@ int main(int argc, char** argv) {
                             errno == EDQUOT || errno == EBADF
                         ? errno
                         : 0;
-    std::fprintf(stderr, "clogbox: failed: cannot write to standard output%s%s\n",
-                 err ? ": " : "", err ? std::strerror(err) : "");
+    std::fprintf(stderr, "clogbox: failed: cannot write to standard output%s%s\n", err ? ": " : "",
+                 err ? std::strerror(err) : "");
     return 1;
   }
   return code;

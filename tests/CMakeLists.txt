@@ -9,7 +9,7 @@ target_link_libraries(clogbox_engine_tests PRIVATE clogbox_engine box2d::box2d G
 target_include_directories(clogbox_engine_tests PRIVATE ${PROJECT_SOURCE_DIR}/engine/src)
 gtest_discover_tests(clogbox_engine_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 
-foreach(part render cli viewer)
+foreach(part render cli viewer fuzz)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${part}/CMakeLists.txt)
     add_subdirectory(${part})
   endif()

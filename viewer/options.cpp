@@ -28,7 +28,7 @@ CLI::Validator real_in(double lo, double hi) {
 }
 
 ParseResult usage_error(const std::string& message) {
-  return {true, 2, "clogbox-viewer: error: " + message};
+  return {true, 2, "clogbox-viewer: error: " + escape_control(message)};  // one line
 }
 
 ParseResult parse_options_or_throw(int argc, const char* const* argv, ViewerOptions& options);

@@ -34,7 +34,7 @@ double round_significant(double v, int digits) {
 std::string q(std::string_view s) {
   std::string out =
       "'";  // appended, not "'" + std::string: dodges a GCC 12 -Wrestrict false positive
-  out.append(s);
+  out.append(escape_control(s));  // a message stays on one line
   out += '\'';
   return out;
 }

@@ -12,7 +12,7 @@ namespace {
 
 std::string quoted(std::string_view text) {
   std::string out = "'";
-  out.append(text);
+  out.append(escape_control(text));
   out += '\'';
   return out;
 }
@@ -58,6 +58,29 @@ std::optional<std::string> check_real_text(std::string_view text, double lo, dou
     return quoted(text) + " is not a finite number; allowed: " + real_range(lo, hi);
   if (*v < lo || *v > hi) return quoted(text) + " is out of range; allowed: " + real_range(lo, hi);
   return std::nullopt;
+}
+
+std::string escape_control(std::string_view text) {
+  std::string out;
+  out.reserve(text.size());
+  for (const char ch : text) {
+    const auto c = static_cast<unsigned char>(ch);
+    if (c == '\n') {
+      out += "\\n";
+    } else if (c == '\t') {
+      out += "\\t";
+    } else if (c == '\r') {
+      out += "\\r";
+    } else if (c < 0x20 || c == 0x7f) {
+      static const char* const kHex = "0123456789abcdef";
+      out += "\\x";
+      out += kHex[c >> 4];
+      out += kHex[c & 15];
+    } else {
+      out += ch;
+    }
+  }
+  return out;
 }
 
 std::optional<std::string> check_config_text(std::string_view name, std::string_view text) {
