@@ -259,7 +259,7 @@ scontrol requeue "$task"
 # The cancel made the merge's afterok dependency unsatisfiable for good, and the array as a whole
 # keeps that failure after the requeue: the merge now waits for the three tasks one by one.
 scontrol update JobId="$merged" Dependency=afterok:"${array}_0:${array}_1:${array}_2"
-say "cancelled task $task after $done_before runs of its shard ($state), requeued it, re-armed the merge's dependency"
+say "cancelled task $task mid-run (journal: $done_before of its shard's runs; $state), requeued it, re-armed the merge's dependency"
 wait_job "$merged"
 wait_job "$array"
 restarts=$(scontrol -o show job "$task" | grep -o 'Restarts=[0-9]*')

@@ -101,12 +101,7 @@ Backend resolve_backend() {
   std::lock_guard<std::mutex> lock(c.mutex);
   if (c.resolved) return *c.resolved;
   if (c.requested != Backend::kAuto) {
-    try {
-      c.description = try_backend(c.requested);
-    } catch (const OffscreenError& e) {
-      throw OffscreenError(std::string("off-screen GL backend ") + backend_name(c.requested) +
-                           ": " + e.what());
-    }
+    c.description = try_backend(c.requested);  // throws with the reason
     c.resolved = c.requested;
     return *c.resolved;
   }

@@ -27,8 +27,10 @@ struct CliRun {
   std::string output;  // stdout and stderr
 };
 
-CliRun run_clogbox(const std::string& args) {
-  const std::string cmd = "env -u DISPLAY " + std::string(CLOGBOX_EXE) + " " + args + " 2>&1";
+// `env` is put before the program: VAR=value settings for this run.
+CliRun run_clogbox(const std::string& args, const std::string& env = "") {
+  const std::string cmd =
+      "env -u DISPLAY " + env + " " + std::string(CLOGBOX_EXE) + " " + args + " 2>&1";
   CliRun r;
   FILE* p = popen(cmd.c_str(), "r");
   if (!p) return r;
@@ -93,9 +95,9 @@ class GlBackends : public ::testing::Test {
 
 constexpr const char* kSmall = "--grains 200 --width 12 --height 30 --clog-timeout 1";
 
-// The measured result (README, "Off-screen rendering"): byte-identical PNGs from both backends
-// (both are Mesa's llvmpipe, fed the same GL calls). The test allows what the issue allows, under
-// 0.1% of pixels differing by more than 2 levels, and reports which it was.
+// Both backends are Mesa's llvmpipe fed the same GL calls, but the bytes are not always the same
+// (README, "Off-screen rendering": Figure 1 identical, the snapshot 4 edge pixels apart). The test
+// requires under 0.1% of the pixels to differ by more than 2 levels, and prints what it found.
 void expect_same_picture(const fs::path& egl, const fs::path& osmesa, const char* what) {
   const PixelDiff d = compare_png(egl, osmesa);
   EXPECT_LT(d.fraction(), 0.001) << what << ": " << d.over_2_levels << " of " << d.pixels
@@ -153,6 +155,30 @@ TEST_F(GlBackends, MetadataRecordsTheBackendOfABatchThatDraws) {
                                kSmall + " --quiet --out " + plain.string());
   ASSERT_EQ(r.code, 0) << r.output;
   EXPECT_EQ(slurp(plain / "metadata.json").find("\"gl\""), std::string::npos);
+}
+
+// Where libEGL has no Mesa vendor (libglvnd pointed at none), auto falls back to OSMesa and says
+// why, and an explicit --gl egl fails at once with the reason, writing nothing.
+TEST_F(GlBackends, AutoFallsBackToOsmesaWhenEglCannotStart) {
+  const std::string no_egl = "__EGL_VENDOR_LIBRARY_FILENAMES=/nonexistent/vendor.json";
+  const CliRun version = run_clogbox("--version", no_egl);
+  ASSERT_EQ(version.code, 0) << version.output;
+  EXPECT_NE(version.output.find("(--gl auto): osmesa (OSMesa; "), std::string::npos)
+      << version.output;
+  EXPECT_NE(version.output.find("; not egl: "), std::string::npos) << version.output;
+
+  const fs::path png = dir_ / "auto.png";
+  CliRun r = run_clogbox(std::string("snapshot --shape square --aperture 3 --seed 2 ") + kSmall +
+                             " --size 200x150 --png " + png.string(),
+                         no_egl);
+  EXPECT_EQ(r.code, 0) << r.output;
+  EXPECT_TRUE(fs::exists(png));
+
+  const fs::path never = dir_ / "never.png";
+  r = run_clogbox(std::string("snapshot --gl egl ") + kSmall + " --png " + never.string(), no_egl);
+  EXPECT_EQ(r.code, 1) << r.output;
+  EXPECT_NE(r.output.find("clogbox: failed: --gl egl: "), std::string::npos) << r.output;
+  EXPECT_FALSE(fs::exists(never));
 }
 
 TEST_F(GlBackends, BadGlValueIsOneLineAndExitCode2) {
