@@ -33,12 +33,14 @@ bool has_extension(const char* list, const char* name) {
   return false;
 }
 
-// The process's EGL display and the RGBA8 pbuffer config every context uses.
+// The process's EGL display and the RGBA8 pbuffer config every context uses. It lives until the
+// process ends and is never terminated: eglTerminate at exit would unload Mesa's driver while the
+// exit-time leak check still needs its name (scripts/lsan.supp), and the process is ending anyway.
 class Display {
  public:
   static Display& get() {
-    static Display d;
-    return d;
+    static Display* d = new Display;
+    return *d;
   }
   // Throws OffscreenError with the reason when EGL cannot be used here (every time it is asked).
   void check() const {
@@ -48,13 +50,6 @@ class Display {
   EGLConfig config() const { return config_; }
   const std::string& summary() const { return summary_; }
 
-  ~Display() {
-    if (display_ != EGL_NO_DISPLAY) {
-      eglMakeCurrent(display_, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
-      eglTerminate(display_);
-      eglReleaseThread();
-    }
-  }
   Display(const Display&) = delete;
   Display& operator=(const Display&) = delete;
 
