@@ -7,6 +7,7 @@
 #include <set>
 #include <thread>
 
+#include "batch_command.h"
 #include "batch_files.h"
 #include "batch_plugin.h"
 #include "clogbox/batch.h"
@@ -19,16 +20,6 @@
 namespace clogbox::cli {
 
 namespace {
-
-struct BatchOptions {
-  ConfigOptions config;
-  std::string shapes, apertures, out, shard = "0/1";
-  int64_t runs = 1;
-  int threads = 0;
-  bool resume = false, quiet = false;
-  std::vector<int> ns = {15, 50};
-  std::vector<std::shared_ptr<BatchPlugin>> plugins;
-};
 
 // SIGINT / SIGTERM stop the batch after the runs in flight (their lines are written); a second
 // signal kills at once (SA_RESETHAND restores the default).
@@ -78,6 +69,8 @@ std::set<RunKey> keys_of(const std::vector<JournalRecord>& records) {
   return keys;
 }
 
+}  // namespace
+
 void batch_command(const BatchOptions& o) {
   // Everything the user typed is checked before anything is written.
   const Config base = resolve_config(o.config, /*check=*/false);
@@ -104,7 +97,7 @@ void batch_command(const BatchOptions& o) {
   const bool has_journal = fs::exists(paths.journal, ec);
   std::vector<JournalRecord> done;
   uint64_t keep_bytes = 0;
-  bool resumed = false;
+  bool resumed = false, grow_runs = false;
   if (has_manifest || has_journal) {
     if (!o.resume)
       throw UsageError("--out: " + o.out +
@@ -114,7 +107,12 @@ void batch_command(const BatchOptions& o) {
       throw UsageError(paths.journal + " has no " + paths.manifest +
                        " beside it; cannot check it belongs to this configuration");
     const auto old = read_manifest(paths.manifest);
-    const auto diffs = manifest_differences(*old, manifest);
+    // More runs than the batch was started with only extends it: runs 0 .. old-1 are a prefix
+    // of the new sweep, with the same seeds. The manifest then records the new count.
+    BatchManifest compared = *old;
+    grow_runs = old->sweep.runs < manifest.sweep.runs;
+    if (grow_runs) compared.sweep.runs = manifest.sweep.runs;
+    const auto diffs = manifest_differences(compared, manifest);
     if (!diffs.empty()) {
       std::string text;
       for (const auto& d : diffs) {
@@ -160,7 +158,7 @@ void batch_command(const BatchOptions& o) {
       throw UsageError("--out: another process started a batch in " + o.out +
                        " meanwhile; add --resume to finish it, or choose another directory");
   }
-  if (!has_manifest) write_file_atomically(paths.manifest, manifest_to_json(manifest));
+  if (!has_manifest || grow_runs) write_file_atomically(paths.manifest, manifest_to_json(manifest));
   JournalWriter journal(paths.journal, !has_journal, keep_bytes);
   for (const auto& p : o.plugins) p->start(info);
 
@@ -209,8 +207,6 @@ void batch_command(const BatchOptions& o) {
     throw ExitStatus{128 + static_cast<int>(g_signal)};
   }
 }
-
-}  // namespace
 
 void add_batch_command(CLI::App& app, std::vector<std::shared_ptr<BatchPlugin>> plugins) {
   auto o = std::make_shared<BatchOptions>();

@@ -73,7 +73,9 @@ void add_stats_command(CLI::App& app);
 // The paper's study and its figures (headless/cmd_reproduce.cpp, headless/cmd_plot.cpp).
 void add_reproduce_command(CLI::App& app);
 void add_plot_command(CLI::App& app);
-void add_compare_command(CLI::App& app);  // refill vs unclog J_N(D) (cmd_compare.cpp)
+void add_compare_command(CLI::App& app);   // refill vs unclog J_N(D) (cmd_compare.cpp)
+void add_study_command(CLI::App& app);     // arms x sweeps of a study file (cmd_study.cpp)
+void add_validate_command(CLI::App& app);  // the paper's shape claims (cmd_validate.cpp)
 
 // Rendering commands (headless/cmd_snapshot.cpp, headless/cmd_figure1.cpp). main.cpp calls
 // them when CMake found the files: CLOGBOX_HAS_SNAPSHOT / CLOGBOX_HAS_FIGURE1.

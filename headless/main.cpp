@@ -42,6 +42,8 @@ int main(int argc, char** argv) {
   add_reproduce_command(app);
   add_plot_command(app);
   add_compare_command(app);
+  add_study_command(app);
+  add_validate_command(app);
 #ifdef CLOGBOX_HAS_SNAPSHOT
   add_snapshot_command(app);
 #endif

@@ -33,6 +33,27 @@ for f in runs.csv summary.csv distribution.csv metadata.json figure2.png figure3
   figure1_montage.png; do
   test -s "$out/quick/$f" || { echo "smoke reproduce did not write $f"; exit 1; }
 done
+
+echo "== Smoke test: a two-arm study on a small silo, then its report"
+cat >"$out/study.json" <<'JSON'
+{"runs": 2, "set": {"grains": 150, "width": 10, "height": 25, "clog-timeout": 1},
+ "sweeps": [{"name": "sq", "shapes": "square", "apertures": "3"}],
+ "arms": [{"name": "default"}, {"name": "walls-box", "set": {"walls": "box"}}]}
+JSON
+build/headless/clogbox study "$out/study.json" --out "$out/study" --quiet --threads 2 >/dev/null
+build/headless/clogbox study "$out/study.json" --out "$out/study" --report --no-figure >/dev/null
+for arm in default walls-box; do
+  grep -q "^$arm,square,3,2," "$out/study/study.csv" || { echo "study.csv lacks arm $arm"; exit 1; }
+done
+
+echo "== clogbox validate --quick: the paper's claims on a small silo (a failing claim is shown)"
+status=0
+build/headless/clogbox validate --quick --quiet --threads 2 | tee "$out/validate.txt" || status=$?
+[ "$status" -le 1 ] || { echo "validate --quick exited $status"; exit 1; }
+for claim in disks-vs-polygons triangles-vs-squares heptagons-vs-disks j15-ordering; do
+  grep -q "^$claim " "$out/validate.txt" || { echo "validate printed no verdict for $claim"; exit 1; }
+done
+[ "$status" -eq 0 ] || echo "note: a claim of the paper FAILS at this sample size (above)"
 rm -rf "$out"
 
 echo "== Cluster test: the Slurm scripts of assets/cluster on a single-node Slurm started here"

@@ -7,6 +7,8 @@ add_executable(clogbox_engine_tests ${CLOGBOX_ENGINE_TESTS})
 target_link_libraries(clogbox_engine_tests PRIVATE clogbox_engine box2d::box2d GTest::gtest_main)
 # Unit tests reach the engine's internal modules (fill, arch) as well as its public API.
 target_include_directories(clogbox_engine_tests PRIVATE ${PROJECT_SOURCE_DIR}/engine/src)
+# The shipped study files are parsed by a test.
+target_compile_definitions(clogbox_engine_tests PRIVATE CLOGBOX_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(clogbox_engine_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 
 foreach(part render cli viewer fuzz)

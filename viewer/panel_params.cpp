@@ -134,6 +134,11 @@ void choice_fields(App& app, Config& c, const std::set<std::string>& changed) {
       ImGui::SetTooltip(
           "no bounce below this closing speed, in sqrt(g d); negative: Box2D's 1 d/s");
   });
+  field(app, "polygon-skin", changed, [&] {
+    ImGui::InputDouble("polygon skin (d)", &c.polygon_skin, 0.005, 0.05, "%.3g");
+    if (ImGui::IsItemHovered())
+      ImGui::SetTooltip("Box2D's rounding of polygons and walls; stock 0.01 of its length unit");
+  });
 }
 
 }  // namespace

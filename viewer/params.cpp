@@ -35,6 +35,7 @@ const std::vector<FieldInfo>& panel_fields() {
       {"warm-starting", Takes::kNewFill},
       {"continuous", Takes::kNewFill},
       {"restitution-threshold", Takes::kNewFill},
+      {"polygon-skin", Takes::kNewFill},
   };
   return fields;
 }

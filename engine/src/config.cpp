@@ -187,6 +187,8 @@ std::vector<ConfigError> validate(const Config& c) {
     fail("restitution-threshold",
          num(c.restitution_threshold) +
              "; allowed: 0 to 100 (units of sqrt(g d)), or negative for Box2D's stock 1 d/s");
+  if (!in_range(c.polygon_skin, 0.001, 0.25))
+    fail("polygon-skin", num(c.polygon_skin) + " d; allowed: 0.001 to 0.25 d");
   if (c.settle_rule == SettleRule::kAsleep && !c.sleep)
     fail("settle-rule", "'asleep' needs sleeping; allowed with --sleep off: speed, energy");
 

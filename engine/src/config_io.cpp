@@ -101,6 +101,8 @@ const std::vector<Field>& fields() {
       {{"restitution-threshold", F::kReal,
         "no bounce below this closing speed, sqrt(g d); negative: Box2D's 1 d/s"},
        &Config::restitution_threshold},
+      {{"polygon-skin", F::kReal, "Box2D's rounding skin of polygons and walls, in d"},
+       &Config::polygon_skin},
       {{"seed", F::kUnsigned, "seed of a run, or base seed of a batch"}, &Config::seed},
   };
   return table;

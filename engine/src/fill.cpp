@@ -74,9 +74,10 @@ FillResult random_fill(const Config& config, const GrainGeometry& geometry, cons
   const double R = geometry.circumradius;
   const double r_in = geometry.inradius;
   const bool disk = geometry.vertices == 0;
-  // The walls (edges) and polygons carry Box2D's skin b2_polygonRadius: keep both clear of each
-  // other so that nothing starts in contact with a wall.
-  const double margin = (disk ? 1 : 2) * b2_polygonRadius + 1e-3;
+  // The walls (edges) and polygons carry Box2D's skin (Config::polygon_skin): keep both clear of
+  // each other so that nothing starts in contact with a wall. The skin as the float Box2D holds, so
+  // the stock 0.01 gives exactly the margin it always did.
+  const double margin = (disk ? 1 : 2) * double(float(config.polygon_skin)) + 1e-3;
   const double reach = 2 * R + 2 * margin;  // beyond this centre distance nothing can overlap
   const double W = config.width;
   Grid grid(W, reach);

@@ -29,7 +29,7 @@ class OverlapQuery : public b2QueryCallback {
 b2Body* Reinjector::reinject(SiloWorld& silo, std::vector<b2Body*>& bodies,
                              const std::vector<char>& ignore, int id, Rng& rng) {
   const double R = silo.geometry().circumradius, W = silo.config().width;
-  const double margin = 2 * b2_polygonRadius + 1e-3;
+  const double margin = 2 * double(float(silo.config().polygon_skin)) + 1e-3;
   double top = 0;  // highest point of any other grain in the silo
   for (size_t i = 0; i < bodies.size(); ++i)
     if (bodies[i] && !ignore[i] && int(i) != id)

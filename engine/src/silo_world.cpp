@@ -37,6 +37,7 @@ SiloWorld::SiloWorld(const Config& config, double wall_top)
       v[i].Set(static_cast<float>(geometry_.local_vertices[i].x),
                static_cast<float>(geometry_.local_vertices[i].y));
     polygon_.Set(v, geometry_.vertices);
+    polygon_.m_radius = static_cast<float>(config.polygon_skin);  // Box2D's own: 0.01 (stock)
   }
 }
 
@@ -51,6 +52,7 @@ b2Fixture* SiloWorld::add_segment(b2Vec2 a, b2Vec2 b, WallPart part) {
   b2FixtureDef def;
   if (config_.walls == WallModel::kEdge) {
     edge.SetTwoSided(a, b);
+    edge.m_radius = static_cast<float>(config_.polygon_skin);
     def.shape = &edge;
   } else {
     // A polygon box of kWallThickness behind the segment, its inner face on the segment. Side
@@ -81,6 +83,7 @@ b2Fixture* SiloWorld::add_segment(b2Vec2 a, b2Vec2 b, WallPart part) {
         break;
     }
     slab.SetAsBox(0.5f * (hi.x - lo.x), 0.5f * (hi.y - lo.y), 0.5f * (lo + hi), 0.0f);
+    slab.m_radius = static_cast<float>(config_.polygon_skin);
     def.shape = &slab;
   }
   def.friction = static_cast<float>(config_.friction);

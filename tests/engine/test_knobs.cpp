@@ -194,3 +194,24 @@ TEST(Knobs, DefaultsAreWhatClogboxAlwaysDid) {
   EXPECT_TRUE(c.continuous);
   EXPECT_DOUBLE_EQ(c.restitution_threshold_units(), 1.0);
 }
+
+TEST(Knobs, PolygonSkinRoundsGrainsAndWallsAlike) {
+  Config c = small_silo(Shape::kHeptagon, 3);
+  SiloWorld stock(c, c.height);
+  EXPECT_EQ(stock.grain_shape().m_radius, b2_polygonRadius);  // Box2D's own, bit for bit
+  c.polygon_skin = 0.1;
+  SiloWorld thick(c, c.height);
+  EXPECT_FLOAT_EQ(thick.grain_shape().m_radius, 0.1f);
+  for (const b2Fixture* f = thick.box()->GetFixtureList(); f; f = f->GetNext())
+    EXPECT_FLOAT_EQ(f->GetShape()->m_radius, 0.1f);
+  // Two heptagons touch 2 skins apart: a grain resting on the base sits a skin higher.
+  c.grains = 1;
+  Simulation sim(c, 3);
+  sim.fill();
+  while (sim.phase() == Phase::kSettling) sim.step();
+  const GrainState g = sim.frame().grains.at(0);
+  const double inradius = make_grain_geometry(c.shape, c.criterion).inradius;
+  const double circumradius = make_grain_geometry(c.shape, c.criterion).circumradius;
+  EXPECT_GT(g.y, inradius + 0.1 + 0.1 - 0.02);  // its own skin and the base's
+  EXPECT_LT(g.y, circumradius + 0.2 + 0.02);
+}

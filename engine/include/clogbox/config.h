@@ -111,6 +111,10 @@ struct Config {
   // Contacts closing slower than this do not bounce, in units of sqrt(g d). Negative: Box2D's
   // stock threshold, 1 length unit (one d) per second, whatever g and d are.
   double restitution_threshold = -1;
+  // The skin Box2D rounds every polygon and wall edge by (b2_polygonRadius), in d. Box2D's is
+  // 0.01 of its length unit; a program whose world had d = 0.1 unit would have a skin of 0.1 d.
+  // Disks have none. The fill keeps grains this far apart and from the walls.
+  double polygon_skin = 0.01;
 
   uint64_t seed = 1;  // base seed of a batch, or the seed of a single run
 

@@ -1,0 +1,71 @@
+// A study: several arms (a configuration each: the default, or one modelling knob changed) run
+// over the same sweeps of shapes x apertures with the same seeds, so every arm is compared with
+// the default run for run (paired). Each arm x sweep is an ordinary batch directory,
+// OUT/<arm>/<sweep>/, resumable and extendable to more runs. The study file is JSON:
+//   { "description": "...", "runs": 10, "set": {config key: value, ...},
+//     "sweeps": [{"name": "heptagon-4.5", "shapes": "heptagon", "apertures": "4.5"}, ...],
+//     "arms":   [{"name": "default", "set": {}}, {"name": "walls-box", "set": {"walls": "box"},
+//                 "sweeps": ["heptagon-4.5"]}] }          (an arm's "sweeps": only those)
+#pragma once
+
+#include <stdexcept>
+#include <string>
+#include <string_view>
+#include <utility>
+#include <vector>
+
+#include "clogbox/journal.h"
+
+namespace clogbox {
+
+// (config key, value as text), applied in order over the defaults with set_config_field().
+using Settings = std::vector<std::pair<std::string, std::string>>;
+
+struct StudySweep {
+  std::string name;       // directory name: [a-z0-9.-]+
+  std::string shapes;     // as batch --shapes
+  std::string apertures;  // as batch --apertures
+};
+
+struct StudyArm {
+  std::string name;                 // directory name: [a-z0-9.-]+
+  std::string note;                 // what the arm changes and why, for tables
+  Settings set;                     // over the study's own settings
+  std::vector<std::string> sweeps;  // the sweeps this arm runs, by name; empty: every sweep
+  bool runs_sweep(const std::string& sweep) const;
+};
+
+struct StudyPlan {
+  std::string description;
+  int64_t runs = 0;  // per shape and aperture
+  Settings set;      // every arm's base
+  std::vector<StudySweep> sweeps;
+  std::vector<StudyArm> arms;
+};
+
+struct StudyError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+// Parses and checks a study file: every key known, every setting a valid value of its field,
+// every arm's configuration valid, names unique. Throws StudyError naming `source` and the key.
+StudyPlan parse_study(std::string_view text, const std::string& source);
+StudyPlan load_study_file(const std::string& path);
+
+// The arm's settings: the study's, then the arm's own.
+Settings arm_settings(const StudyPlan& plan, const StudyArm& arm);
+// OUT/<arm>/<sweep>
+std::string study_batch_dir(const std::string& out, const StudyArm& arm, const StudySweep& sweep);
+
+// One line of the study's table: an arm at one (shape, D).
+struct StudyRow {
+  std::string arm;
+  GroupStatistics stats;
+};
+// OUT/study.csv: arm,shape,aperture,runs,avalanches,unsettled,J_<N>,low,high...,mean_s,mean_arch,
+// arch_side_share,packing_fraction,packing_order,awake_grains.
+std::string study_csv(const std::vector<StudyRow>& rows, const std::vector<int>& ns);
+// The same as an aligned table for a terminal.
+std::string study_table(const std::vector<StudyRow>& rows, const std::vector<int>& ns);
+
+}  // namespace clogbox

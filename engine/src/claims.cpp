@@ -1,0 +1,136 @@
+#include "clogbox/claims.h"
+
+#include <algorithm>
+#include <cstdio>
+
+#include "clogbox/config_io.h"
+
+namespace clogbox {
+
+const char* verdict_name(Verdict v) {
+  switch (v) {
+    case Verdict::kHolds:
+      return "holds";
+    case Verdict::kFails:
+      return "fails";
+    case Verdict::kNotResolved:
+      break;
+  }
+  return "not resolved at this sample size";
+}
+
+Verdict compare_less(const Proportion& a, const Proportion& b) {
+  if (a.trials == 0 || b.trials == 0) return Verdict::kNotResolved;
+  if (a.high < b.low) return Verdict::kHolds;
+  if (a.low > b.high) return Verdict::kFails;
+  return Verdict::kNotResolved;
+}
+
+namespace {
+
+const GroupStatistics* find_group(const std::vector<GroupStatistics>& groups, Shape shape,
+                                  double aperture) {
+  for (const auto& g : groups)
+    if (g.shape == shape && g.aperture == aperture) return &g;
+  return nullptr;
+}
+
+Comparison compare(const std::vector<GroupStatistics>& groups, Shape less, Shape more, double d,
+                   int n) {
+  Comparison c;
+  c.less = less;
+  c.more = more;
+  c.aperture = d;
+  c.n = n;
+  auto jam = [&](Shape s) {
+    const GroupStatistics* g = find_group(groups, s, d);
+    if (!g) return Proportion{};
+    auto it = g->summary.jamming.find(n);
+    return it == g->summary.jamming.end() ? Proportion{} : it->second;
+  };
+  c.a = jam(less);
+  c.b = jam(more);
+  c.verdict = compare_less(c.a, c.b);
+  return c;
+}
+
+Verdict combine(const std::vector<Comparison>& cs) {
+  bool all_hold = !cs.empty();
+  for (const auto& c : cs) {
+    if (c.verdict == Verdict::kFails) return Verdict::kFails;
+    all_hold = all_hold && c.verdict == Verdict::kHolds;
+  }
+  return all_hold ? Verdict::kHolds : Verdict::kNotResolved;
+}
+
+}  // namespace
+
+std::vector<Claim> evaluate_paper_claims(const std::vector<GroupStatistics>& groups) {
+  std::vector<double> apertures;
+  for (const auto& g : groups) apertures.push_back(g.aperture);
+  std::sort(apertures.begin(), apertures.end());
+  apertures.erase(std::unique(apertures.begin(), apertures.end()), apertures.end());
+  const double small = apertures.empty() ? 0 : apertures.front();
+  const std::string at_small = " at D = " + format_double(small);
+
+  std::vector<Claim> out;
+  Claim dp{
+      "disks-vs-polygons", "disks jam less than triangles to hexagons (J_15" + at_small + ")", {}};
+  // Heptagons are the paper's own exception ("similar to disks"): they have their claim below.
+  for (Shape p : {Shape::kTriangle, Shape::kSquare, Shape::kPentagon, Shape::kHexagon})
+    dp.comparisons.push_back(compare(groups, Shape::kDisk, p, small, 15));
+  out.push_back(dp);
+
+  Claim ts{"triangles-vs-squares", "triangles jam less than squares (J_15 and J_50, every D)", {}};
+  for (double d : apertures)
+    for (int n : {15, 50})
+      ts.comparisons.push_back(compare(groups, Shape::kTriangle, Shape::kSquare, d, n));
+  out.push_back(ts);
+
+  Claim hd{"heptagons-vs-disks", "heptagons jam less than disks (J_15" + at_small + ")", {}};
+  hd.comparisons.push_back(compare(groups, Shape::kHeptagon, Shape::kDisk, small, 15));
+  out.push_back(hd);
+
+  // Squares > hexagons ~ pentagons > triangles > disks > heptagons (from most to least prone).
+  Claim order{
+      "j15-ordering",
+      "J_15" + at_small + ": squares > hexagons ~ pentagons > triangles > disks > heptagons",
+      {}};
+  const std::pair<Shape, Shape> pairs[] = {
+      {Shape::kHexagon, Shape::kSquare},   {Shape::kPentagon, Shape::kSquare},
+      {Shape::kTriangle, Shape::kHexagon}, {Shape::kTriangle, Shape::kPentagon},
+      {Shape::kDisk, Shape::kTriangle},    {Shape::kHeptagon, Shape::kDisk}};
+  for (const auto& [less, more] : pairs)
+    order.comparisons.push_back(compare(groups, less, more, small, 15));
+  out.push_back(order);
+
+  for (Claim& c : out) c.verdict = combine(c.comparisons);
+  return out;
+}
+
+std::string format_claims(const std::vector<Claim>& claims) {
+  std::string out;
+  char buf[320];
+  auto interval = [](const Proportion& p) {
+    char b[64];
+    if (p.trials == 0) return std::string("no data");
+    std::snprintf(b, sizeof b, "%.3f [%.3f,%.3f] n=%lld", p.value, p.low, p.high,
+                  static_cast<long long>(p.trials));
+    return std::string(b);
+  };
+  for (const Claim& c : claims) {
+    std::snprintf(buf, sizeof buf, "%-22s %s: %s\n", c.id.c_str(), verdict_name(c.verdict),
+                  c.text.c_str());
+    out += buf;
+    for (const Comparison& k : c.comparisons) {
+      std::snprintf(buf, sizeof buf, "    J_%d D=%s  %-9s %-30s < %-9s %-30s %s\n", k.n,
+                    format_double(k.aperture).c_str(), shape_name(k.less).c_str(),
+                    interval(k.a).c_str(), shape_name(k.more).c_str(), interval(k.b).c_str(),
+                    verdict_name(k.verdict));
+      out += buf;
+    }
+  }
+  return out;
+}
+
+}  // namespace clogbox

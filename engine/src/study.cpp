@@ -1,0 +1,234 @@
+#include "clogbox/study.h"
+
+#include <cstdio>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <set>
+#include <sstream>
+
+#include "clogbox/batch.h"
+#include "clogbox/config_io.h"
+
+namespace clogbox {
+
+namespace {
+
+bool good_name(const std::string& name) {
+  if (name.empty() || name.size() > 64 || name == "." || name == "..") return false;
+  for (char c : name)
+    if (!((c >= 'a' && c <= 'z') || (c >= '0' && c <= '9') || c == '-' || c == '.' || c == '_'))
+      return false;
+  return true;
+}
+
+// A JSON scalar as the text a flag would carry.
+std::string value_text(const nlohmann::ordered_json& v, const std::string& where) {
+  if (v.is_string()) return v.get<std::string>();
+  if (v.is_boolean()) return v.get<bool>() ? "true" : "false";
+  if (v.is_number_unsigned()) return std::to_string(v.get<uint64_t>());
+  if (v.is_number_integer()) return std::to_string(v.get<int64_t>());
+  if (v.is_number_float()) return format_double(v.get<double>());
+  throw StudyError(where + " must be a string, a number or true/false, not " + v.dump());
+}
+
+Settings read_settings(const nlohmann::ordered_json& j, const std::string& where) {
+  if (!j.is_object()) throw StudyError(where + " must be an object of config keys");
+  Settings out;
+  for (const auto& [key, value] : j.items()) {
+    const std::string at = where + "." + key;
+    if (!find_config_field(key)) throw StudyError(at + ": unknown config key '" + key + "'");
+    if (key == "shape" || key == "aperture")
+      throw StudyError(at + ": shapes and apertures come from the sweeps");
+    std::string text = value_text(value, at);
+    Config probe;
+    if (auto err = set_config_field(probe, key, text)) throw StudyError(at + ": " + *err);
+    out.emplace_back(key, std::move(text));
+  }
+  return out;
+}
+
+std::string get_string(const nlohmann::ordered_json& j, const char* key, const std::string& where,
+                       bool required = true) {
+  if (!j.contains(key)) {
+    if (required) throw StudyError(where + ": missing key '" + key + "'");
+    return "";
+  }
+  if (!j.at(key).is_string()) throw StudyError(where + "." + key + " must be a string");
+  return j.at(key).get<std::string>();
+}
+
+void check_keys(const nlohmann::ordered_json& j, const std::set<std::string>& allowed,
+                const std::string& where) {
+  for (const auto& [key, value] : j.items())
+    if (!allowed.count(key)) {
+      std::string list;
+      for (const auto& a : allowed) list += (list.empty() ? "" : ", ") + a;
+      throw StudyError(where + ": unknown key '" + key + "'; allowed: " + list);
+    }
+}
+
+}  // namespace
+
+StudyPlan parse_study(std::string_view text, const std::string& source) {
+  nlohmann::ordered_json j;
+  try {
+    j = nlohmann::ordered_json::parse(text.begin(), text.end());
+  } catch (const nlohmann::json::exception& e) {
+    std::string what = e.what();
+    auto pos = what.find("] ");
+    throw StudyError(
+        source + ": not valid JSON: " + (pos == std::string::npos ? what : what.substr(pos + 2)));
+  }
+  if (!j.is_object()) throw StudyError(source + ": must be a JSON object");
+  check_keys(j, {"description", "runs", "set", "sweeps", "arms"}, source);
+  StudyPlan plan;
+  plan.description = get_string(j, "description", source, false);
+  if (!j.contains("runs") || !j.at("runs").is_number_integer() || j.at("runs").get<int64_t>() < 1 ||
+      j.at("runs").get<int64_t>() > 100000000)
+    throw StudyError(source + ": runs must be an integer from 1 to 100000000");
+  plan.runs = j.at("runs").get<int64_t>();
+  if (j.contains("set")) plan.set = read_settings(j.at("set"), source + ": set");
+  if (!j.contains("sweeps") || !j.at("sweeps").is_array() || j.at("sweeps").empty())
+    throw StudyError(source + ": sweeps must be a non-empty array");
+  if (!j.contains("arms") || !j.at("arms").is_array() || j.at("arms").empty())
+    throw StudyError(source + ": arms must be a non-empty array");
+  std::set<std::string> names;
+  for (size_t i = 0; i < j.at("sweeps").size(); ++i) {
+    const auto& s = j.at("sweeps")[i];
+    const std::string where = source + ": sweeps[" + std::to_string(i) + "]";
+    if (!s.is_object()) throw StudyError(where + " must be an object");
+    check_keys(s, {"name", "shapes", "apertures"}, where);
+    StudySweep sweep{get_string(s, "name", where), get_string(s, "shapes", where),
+                     get_string(s, "apertures", where)};
+    if (!good_name(sweep.name))
+      throw StudyError(where + ".name '" + sweep.name + "': allowed: a-z, 0-9, '-', '.', '_'");
+    if (!names.insert("sweep:" + sweep.name).second)
+      throw StudyError(where + ".name '" + sweep.name + "' appears twice");
+    try {
+      parse_shape_list(sweep.shapes);
+      parse_aperture_list(sweep.apertures);
+    } catch (const std::invalid_argument& e) {
+      throw StudyError(where + ": " + e.what());
+    }
+    plan.sweeps.push_back(sweep);
+  }
+  for (size_t i = 0; i < j.at("arms").size(); ++i) {
+    const auto& a = j.at("arms")[i];
+    const std::string where = source + ": arms[" + std::to_string(i) + "]";
+    if (!a.is_object()) throw StudyError(where + " must be an object");
+    check_keys(a, {"name", "note", "set", "sweeps"}, where);
+    StudyArm arm;
+    arm.name = get_string(a, "name", where);
+    arm.note = get_string(a, "note", where, false);
+    if (!good_name(arm.name))
+      throw StudyError(where + ".name '" + arm.name + "': allowed: a-z, 0-9, '-', '.', '_'");
+    if (!names.insert("arm:" + arm.name).second)
+      throw StudyError(where + ".name '" + arm.name + "' appears twice");
+    if (a.contains("set")) arm.set = read_settings(a.at("set"), where + ".set");
+    if (a.contains("sweeps")) {
+      const auto& list = a.at("sweeps");
+      if (!list.is_array() || list.empty())
+        throw StudyError(where + ".sweeps must be a non-empty array of sweep names");
+      for (const auto& name : list) {
+        if (!name.is_string() || !names.count("sweep:" + name.get<std::string>()))
+          throw StudyError(where + ".sweeps: " + name.dump() + " is not a sweep of this study");
+        arm.sweeps.push_back(name.get<std::string>());
+      }
+    }
+    plan.arms.push_back(arm);
+  }
+  // Every arm at every point of every sweep must be a valid configuration.
+  for (const StudyArm& arm : plan.arms) {
+    Config base;
+    for (const auto& [k, v] : arm_settings(plan, arm)) set_config_field(base, k, v);
+    for (const StudySweep& sweep : plan.sweeps)
+      if (arm.runs_sweep(sweep.name))
+        for (Shape shape : parse_shape_list(sweep.shapes))
+          for (double d : parse_aperture_list(sweep.apertures)) {
+            const auto errors = validate(run_config(base, shape, d));
+            if (!errors.empty())
+              throw StudyError(source + ": arm '" + arm.name + "', " + shape_name(shape) +
+                               " at D = " + format_double(d) + ": " + format_errors(errors));
+          }
+  }
+  return plan;
+}
+
+StudyPlan load_study_file(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw StudyError(path + ": cannot read the study file");
+  std::ostringstream ss;
+  ss << in.rdbuf();
+  return parse_study(ss.str(), path);
+}
+
+bool StudyArm::runs_sweep(const std::string& sweep) const {
+  if (sweeps.empty()) return true;
+  for (const auto& s : sweeps)
+    if (s == sweep) return true;
+  return false;
+}
+
+Settings arm_settings(const StudyPlan& plan, const StudyArm& arm) {
+  Settings out = plan.set;
+  out.insert(out.end(), arm.set.begin(), arm.set.end());
+  return out;
+}
+
+std::string study_batch_dir(const std::string& out, const StudyArm& arm, const StudySweep& sweep) {
+  return out + "/" + arm.name + "/" + sweep.name;
+}
+
+std::string study_csv(const std::vector<StudyRow>& rows, const std::vector<int>& ns) {
+  std::ostringstream os;
+  os << "arm,shape,aperture,runs,avalanches,unsettled";
+  for (int n : ns) os << ",J_" << n << ",J_" << n << "_low,J_" << n << "_high";
+  os << ",mean_s,median_s,mean_arch,arch_side_share,packing_fraction,packing_order,awake_grains\n";
+  const auto d = format_double;
+  for (const StudyRow& r : rows) {
+    const GroupStatistics& g = r.stats;
+    const Summary& s = g.summary;
+    os << r.arm << ',' << shape_name(g.shape) << ',' << d(g.aperture) << ',' << s.runs << ','
+       << g.avalanches << ',' << s.unsettled;
+    for (int n : ns) {
+      const Proportion& j = s.jamming.at(n);
+      os << ',' << d(j.value) << ',' << d(j.low) << ',' << d(j.high);
+    }
+    os << ',' << d(s.mean_s) << ',' << d(s.median_s) << ',' << d(s.mean_arch) << ','
+       << d(g.mean_arch_side_share) << ',' << d(g.mean_packing_fraction) << ','
+       << d(g.mean_packing_order) << ',' << d(g.mean_awake_grains) << '\n';
+  }
+  return os.str();
+}
+
+std::string study_table(const std::vector<StudyRow>& rows, const std::vector<int>& ns) {
+  std::string out;
+  char buf[256];
+  std::snprintf(buf, sizeof buf, "%-16s %-9s %5s %5s %5s", "arm", "shape", "D", "aval", "unset");
+  out += buf;
+  for (int n : ns) {
+    std::snprintf(buf, sizeof buf, " %20s", ("J_" + std::to_string(n) + " [95%]").c_str());
+    out += buf;
+  }
+  out += "  mean_s  arch  side  order    phi  awake\n";
+  for (const StudyRow& r : rows) {
+    const GroupStatistics& g = r.stats;
+    const Summary& s = g.summary;
+    std::snprintf(buf, sizeof buf, "%-16s %-9s %5s %5lld %5lld", r.arm.c_str(),
+                  shape_name(g.shape).c_str(), format_double(g.aperture).c_str(),
+                  static_cast<long long>(g.avalanches), static_cast<long long>(s.unsettled));
+    out += buf;
+    for (int n : ns) {
+      const Proportion& j = s.jamming.at(n);
+      std::snprintf(buf, sizeof buf, " %5.3f [%5.3f,%5.3f]", j.value, j.low, j.high);
+      out += buf;
+    }
+    std::snprintf(buf, sizeof buf, " %7.1f %5.2f %5.2f %6.3f %6.3f %6.1f\n", s.mean_s, s.mean_arch,
+                  g.mean_arch_side_share, g.mean_packing_order, g.mean_packing_fraction,
+                  g.mean_awake_grains);
+    out += buf;
+  }
+  return out;
+}
+
+}  // namespace clogbox

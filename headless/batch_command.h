@@ -1,0 +1,28 @@
+// `clogbox batch` as a function: the options of one batch directory and the call that runs it
+// (create or resume, journal, summaries). `study` and `validate` run their batches through it.
+#pragma once
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "batch_plugin.h"
+#include "commands.h"
+
+namespace clogbox::cli {
+
+struct BatchOptions {
+  ConfigOptions config;
+  std::string shapes, apertures, out, shard = "0/1";
+  int64_t runs = 1;
+  int threads = 0;
+  bool resume = false, quiet = false;
+  std::vector<int> ns = {15, 50};
+  std::vector<std::shared_ptr<BatchPlugin>> plugins;
+};
+
+// Runs (or, with resume, finishes or extends to more runs) the batch in o.out. Throws
+// UsageError on bad input before anything is written; ExitStatus when stopped by a signal.
+void batch_command(const BatchOptions& o);
+
+}  // namespace clogbox::cli

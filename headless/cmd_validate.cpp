@@ -1,0 +1,97 @@
+// `clogbox validate`: runs the six shapes of the paper at small apertures and prints each of the
+// paper's shape claims with the intervals behind it: holds, fails, or not resolved at this
+// sample size. Exit 0 when no claim fails, 1 when one fails, 2 on bad input.
+#include <unistd.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <memory>
+
+#include "batch_command.h"
+#include "clogbox/claims.h"
+#include "clogbox/study.h"
+#include "clogbox/journal.h"
+#include "commands.h"
+
+namespace clogbox::cli {
+
+namespace {
+
+struct ValidateOptions {
+  BatchOptions batch;
+  bool quick = false;
+  std::string apertures;  // empty: 3.5,4.5 (quick: 2.5,3.5)
+  int64_t runs = 0;       // 0: 100 (quick: 8)
+};
+
+// The small silo of --quick: a few minutes on two cores, enough to see the pipeline give verdicts
+// (most claims are then not resolved: that is what a small sample honestly says).
+const Settings kQuickSilo = {
+    {"grains", "150"}, {"width", "10"}, {"height", "25"}, {"clog-timeout", "1"}};
+
+void validate_command(ValidateOptions& o) {
+  BatchOptions b = o.batch;
+  b.shapes = "disk,triangle,square,pentagon,hexagon,heptagon";
+  b.apertures = !o.apertures.empty() ? o.apertures : o.quick ? "2.5,3.5" : "3.5,4.5";
+  b.runs = o.runs > 0 ? o.runs : o.quick ? 8 : 100;
+  b.ns = {15, 50};
+  if (o.quick) {  // the small silo first: the user's own flags still win
+    Settings s = kQuickSilo;
+    s.insert(s.end(), b.config.overrides.begin(), b.config.overrides.end());
+    b.config.overrides = s;
+  }
+  namespace fs = std::filesystem;
+  std::string temp;
+  if (b.out.empty()) {
+    if (b.resume) throw UsageError("--resume: needs --out DIR (the batch to finish)");
+    std::string pattern = (fs::temp_directory_path() / "clogbox-validate-XXXXXX").string();
+    if (!::mkdtemp(pattern.data())) throw std::runtime_error("cannot create a temporary directory");
+    temp = b.out = pattern;
+  }
+  try {
+    batch_command(b);
+  } catch (...) {
+    if (!temp.empty()) fs::remove_all(temp);
+    throw;
+  }
+  const JournalContents contents = read_journal(b.out + "/runs.csv");
+  if (!temp.empty()) fs::remove_all(temp);
+  const auto claims = evaluate_paper_claims(journal_statistics(contents.records, {15, 50}));
+  std::printf("\nclaims of the paper (95%% Wilson intervals; a claim holds when they separate):\n");
+  std::fputs(format_claims(claims).c_str(), stdout);
+  std::fflush(stdout);
+  for (const auto& c : claims)
+    if (c.verdict == Verdict::kFails) throw ExitStatus{1};
+}
+
+}  // namespace
+
+void add_validate_command(CLI::App& app) {
+  auto o = std::make_shared<ValidateOptions>();
+  CLI::App* sub = app.add_subcommand(
+      "validate",
+      "Check the paper's shape claims statistically: run the six shapes at small apertures and "
+      "print each claim (disks vs polygons, triangles vs squares, heptagons vs disks, the J_15 "
+      "ordering) with its intervals and holds / fails / not resolved at this sample size. Exit "
+      "0 when none fails, 1 when one fails.");
+  sub->add_flag("--quick", o->quick,
+                "a small silo (150 grains, 10 x 25 d, 1 s window), D = 2.5 and 3.5, 8 runs: "
+                "minutes, for CI");
+  sub->add_option("--apertures", o->apertures,
+                  "apertures in d [default: 3.5,4.5; --quick: 2.5,3.5]; claims at small D use "
+                  "the smallest")
+      ->type_name("LIST");
+  sub->add_option("--runs", o->runs, "runs per shape and aperture [default: 100; --quick: 8]")
+      ->check(CLI::Range(int64_t{1}, int64_t{100000000}));
+  sub->add_option("--out", o->batch.out,
+                  "keep the batch in this directory [default: a temporary one, removed]")
+      ->type_name("DIR");
+  sub->add_flag("--resume", o->batch.resume, "finish or extend the batch in --out");
+  sub->add_option("--threads", o->batch.threads, "worker threads [default: all cores]")
+      ->check(CLI::Range(0, 4096));
+  sub->add_flag("--quiet", o->batch.quiet, "no progress on stderr");
+  add_config_flags(*sub, o->batch.config);
+  sub->callback([o] { validate_command(*o); });
+}
+
+}  // namespace clogbox::cli

@@ -1,0 +1,75 @@
+// Study files: what is accepted, what is refused (naming file and key), and the arm settings.
+#include <gtest/gtest.h>
+
+#include "clogbox/study.h"
+
+using namespace clogbox;
+
+namespace {
+
+const char* kGood = R"({
+  "description": "d",
+  "runs": 12,
+  "set": {"grains": 300, "width": 12, "height": 40},
+  "sweeps": [{"name": "hept", "shapes": "heptagon", "apertures": "3,4"},
+             {"name": "disk", "shapes": "disk", "apertures": "3"}],
+  "arms": [{"name": "default"},
+           {"name": "walls-box", "set": {"walls": "box", "grains": 200}, "sweeps": ["hept"]}]
+})";
+
+std::string with(std::string text, const std::string& from, const std::string& to) {
+  return text.replace(text.find(from), from.size(), to);
+}
+
+std::string error_of(const std::string& text) {
+  try {
+    parse_study(text, "s.json");
+  } catch (const StudyError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+}  // namespace
+
+TEST(Study, ParsesArmsSweepsAndSettings) {
+  const StudyPlan p = parse_study(kGood, "s.json");
+  EXPECT_EQ(p.runs, 12);
+  ASSERT_EQ(p.sweeps.size(), 2u);
+  ASSERT_EQ(p.arms.size(), 2u);
+  EXPECT_TRUE(p.arms[0].runs_sweep("disk"));
+  EXPECT_FALSE(p.arms[1].runs_sweep("disk"));
+  const Settings s = arm_settings(p, p.arms[1]);
+  ASSERT_EQ(s.size(), 5u);  // the study's three, then the arm's two (the later one wins)
+  EXPECT_EQ(s[3], (std::pair<std::string, std::string>{"walls", "box"}));
+  EXPECT_EQ(s[4], (std::pair<std::string, std::string>{"grains", "200"}));
+  EXPECT_EQ(study_batch_dir("out", p.arms[1], p.sweeps[0]), "out/walls-box/hept");
+}
+
+TEST(Study, RefusesBadFilesNamingTheKey) {
+  EXPECT_NE(error_of("{").find("s.json: not valid JSON"), std::string::npos);
+  const std::string t = kGood;
+  auto error_with = [&](const std::string& from, const std::string& to) {
+    return error_of(with(t, from, to));
+  };
+  EXPECT_NE(error_with("\"walls\": \"box\"", "\"walls\": \"wood\"").find("arms[1].set.walls"),
+            std::string::npos);
+  EXPECT_NE(error_with("\"grains\": 300", "\"grain\": 300").find("unknown config key 'grain'"),
+            std::string::npos);
+  EXPECT_NE(error_with("\"sweeps\": [\"hept\"]", "\"sweeps\": [\"nope\"]").find("not a sweep"),
+            std::string::npos);
+  EXPECT_NE(error_with("\"name\": \"walls-box\"", "\"name\": \"default\"").find("appears twice"),
+            std::string::npos);
+  EXPECT_NE(error_with("\"3,4\"", "\"3,x\"").find("sweeps[0]"), std::string::npos);
+  // An arm whose configuration is invalid at a point of its sweeps.
+  EXPECT_NE(error_with("\"grains\": 200", "\"grains\": 0").find("arm 'walls-box'"),
+            std::string::npos);
+  EXPECT_NE(error_with("\"runs\": 12", "\"runs\": 0").find("runs must be"), std::string::npos);
+}
+
+TEST(Study, TheShippedStudiesParse) {
+  for (const char* f : {"fidelity-screen.json", "fidelity-confirm.json"}) {
+    const std::string path = std::string(CLOGBOX_SOURCE_DIR) + "/assets/studies/" + f;
+    EXPECT_NO_THROW(load_study_file(path)) << path;
+  }
+}
