@@ -26,6 +26,17 @@ void expect_usage_error(const Output& o, const std::string& says, const std::str
 TEST(CliErrors, BadValuesExit2WithOneLineNamingThem) {
   const std::vector<BadCase> cases = {
       {{"run", "--shape", "circle"}, "'circle'"},
+      {{"run", "--walls", "wood"}, "'wood' is not one of: edge, box"},
+      {{"run", "--sleep", "maybe"}, "'maybe' is not one of: off, on"},
+      {{"run", "--settle-rule", "asleep", "--sleep", "off"},
+       "settle-rule: 'asleep' needs sleeping"},
+      {{"run", "--fill", "pour"}, "is not one of: box, column, layers"},
+      {{"run", "--polygon-skin", "0.5"}, "polygon-skin: 0.5 d; allowed: 0.001 to 0.25 d"},
+      {{"run", "--restitution-threshold", "nan"}, "restitution-threshold"},
+      {{"study", "/nonexistent/study.json", "--out", "/tmp/clogbox-never"},
+       "cannot read the study"},
+      {{"validate", "--runs", "0"}, "--runs"},
+      {{"validate", "--apertures", "3,x"}, "--apertures"},
       {{"run", "--shape", "circle"}, "allowed: disk, triangle"},
       {{"run", "--aperture", "-1"}, "aperture: -1"},
       {{"run", "--aperture", "19"}, "too wide"},
