@@ -1,5 +1,5 @@
-// The blocking arch (SPEC.md, "The arch", after the follow-up paper's section 3), on a plain
-// contact graph so it can be tested on hand-built configurations.
+// The blocking arch (README, physics: "The arch", after the follow-up paper's section 3), on a
+// plain contact graph so it can be tested on hand-built configurations.
 #pragma once
 
 #include <vector>

@@ -1,4 +1,5 @@
-// Grain sizes by criterion (SPEC.md, "Grains"): R_n from the disk's area, diameter or perimeter.
+// Grain sizes by criterion (README, physics: "Grains"): R_n from the disk's area, diameter or
+// perimeter.
 #include "clogbox/geometry.h"
 
 #include <cmath>

@@ -1,5 +1,6 @@
-// The unclog protocol's perturbation (SPEC.md, "Other protocols"): the grains that can "see" the
-// aperture's centre, i.e. the segment from the grain's centre to it crosses no other grain.
+// The unclog protocol's perturbation (README, physics: "Other protocols"): the grains that can
+// "see" the aperture's centre, i.e. the segment from the grain's centre to it crosses no other
+// grain.
 #pragma once
 
 #include <vector>

@@ -1,4 +1,5 @@
-// Run seeds: a function of (base seed, shape, run index), never of the aperture (SPEC.md, "Seeds").
+// Run seeds: a function of (base seed, shape, run index), never of the aperture (README, physics:
+// "Seeds").
 #include <cstdint>
 
 #include "clogbox/simulation.h"

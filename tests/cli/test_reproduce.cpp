@@ -346,7 +346,8 @@ TEST(ReproducePresets, ThePaperPresetIsTheSeedsStudy) {
   EXPECT_EQ(paper.at("sweep").at("shapes"), "disk,triangle,square,pentagon,hexagon,heptagon");
   EXPECT_EQ(paper.at("sweep").at("apertures"), "1.5:7:0.5");
   EXPECT_EQ(paper.at("sweep").at("runs"), 1500);
-  EXPECT_TRUE(paper.at("config").empty()) << "the paper preset is SPEC.md's defaults";
+  EXPECT_TRUE(paper.at("config").empty())
+      << "the paper preset is the README's physics section's defaults";
   const json quick =
       json::parse(slurp(std::string(CLOGBOX_SOURCE_DIR) + "/assets/reproduce/quick.json"));
   EXPECT_EQ(quick.at("sweep").at("shapes"), paper.at("sweep").at("shapes"));

@@ -70,7 +70,7 @@ TEST(Fill, PapersSiloFillsCompactly) {
     const FillResult f = fill_for(c, 1);
     EXPECT_EQ(int(f.grains.size()), 2000);
     // Exact overlap tests pack far more than circumscribed disks would (about 980 triangles in
-    // the box, SPEC.md): the column above the box stays short.
+    // the box, the README's physics section): the column above the box stays short.
     EXPECT_LE(f.fill_height, 1.25 * c.height) << shape_name(s);
     int in_box = 0;
     for (const Placement& p : f.grains) in_box += p.y < c.height;

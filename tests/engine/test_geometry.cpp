@@ -1,4 +1,4 @@
-// Equal-area (and equal circumdiameter / perimeter) grains: SPEC.md, "Grains".
+// Equal-area (and equal circumdiameter / perimeter) grains: README, physics: "Grains".
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -72,7 +72,8 @@ TEST(Geometry, PerimeterCriterionMatchesTheDisksPerimeter) {
 }
 
 TEST(Geometry, KnownTriangleSize) {
-  // Equal-area triangle: R_3 = sqrt(2A / (3 sin 120deg)) = 0.7776 d (SPEC.md formula).
+  // Equal-area triangle: R_3 = sqrt(2A / (3 sin 120deg)) = 0.7776 d (the README's physics section
+  // formula).
   const GrainGeometry g = make_grain_geometry(Shape::kTriangle, SizeCriterion::kArea);
   EXPECT_NEAR(g.circumradius, std::sqrt(2 * (kPi / 4) / (3 * std::sin(2 * kPi / 3))), 1e-12);
   EXPECT_NEAR(g.circumradius, 0.7776, 1e-4);

@@ -1,5 +1,6 @@
-// The configuration of one silo experiment. Defaults are the paper's (SPEC.md); every value can be
-// changed by the front ends, and every front end goes through validate() before using a Config.
+// The configuration of one silo experiment. Defaults are the paper's (README, physics); every value
+// can be changed by the front ends, and every front end goes through validate() before using a
+// Config.
 #pragma once
 
 #include <cstdint>
@@ -22,7 +23,7 @@ enum class Shape : int {
   kOctagon = 8
 };
 
-// How polygons are sized relative to the disk of diameter d (SPEC.md, "Grains").
+// How polygons are sized relative to the disk of diameter d (README, physics: "Grains").
 enum class SizeCriterion { kArea, kCircumdiameter, kPerimeter };
 
 // How avalanches are produced (docs/physics.md, "One avalanche" and "Other protocols").

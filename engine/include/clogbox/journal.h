@@ -136,7 +136,7 @@ struct GroupStatistics {
 // Groups by (shape, D) in key order and summarises each with summarize(); `ns` lists the N of
 // the J_N to report. In unclog journals (a group holding avalanches that are not the first of
 // their fill) the first avalanche of every fill is left out: it started from a fresh fill, not
-// from a perturbed clog (SPEC.md, "Other protocols").
+// from a perturbed clog (README, physics: "Other protocols").
 std::vector<GroupStatistics> journal_statistics(const std::vector<JournalRecord>& records,
                                                 const std::vector<int>& ns);
 
@@ -148,7 +148,7 @@ std::vector<GroupStatistics> journal_statistics(const std::vector<JournalRecord>
 std::string summary_csv(const std::vector<GroupStatistics>& groups, const std::vector<int>& ns,
                         Protocol protocol = Protocol::kRefill);
 // DIR/distribution.csv: shape,aperture,s,count,fraction (fraction = count / avalanches, censored
-// included in the denominator, as n_s is normalised in SPEC.md).
+// included in the denominator, as n_s is normalised in the README's physics section).
 std::string distribution_csv(const std::vector<GroupStatistics>& groups);
 // The summary as an aligned text table for a terminal.
 std::string summary_table(const std::vector<GroupStatistics>& groups, const std::vector<int>& ns);

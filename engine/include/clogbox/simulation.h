@@ -35,7 +35,7 @@ struct Packing {
   double packing_order = 0;  // bond-orientational order |<exp(6 i phi)>| of its contacts (bulk)
 };
 
-// The blocking arch found after a clog (SPEC.md, "The arch").
+// The blocking arch found after a clog (README, physics: "The arch").
 struct Arch {
   std::vector<int> path;    // shortest left-base -> right-base path of grain ids, before trimming
   std::vector<int> grains;  // the arch proper, left to right

@@ -1,5 +1,6 @@
-// Avalanche statistics (SPEC.md, "Statistics"): n_s, J_N with Wilson intervals, the exponential
-// tail, and the per-(shape, D) summary. Pure functions of avalanche lists; no simulation here.
+// Avalanche statistics (README, physics: "Statistics"): n_s, J_N with Wilson intervals, the
+// exponential tail, and the per-(shape, D) summary. Pure functions of avalanche lists; no
+// simulation here.
 #pragma once
 
 #include <cstdint>
