@@ -9,8 +9,8 @@
 
 #include "batch_command.h"
 #include "clogbox/claims.h"
-#include "clogbox/study.h"
 #include "clogbox/journal.h"
+#include "clogbox/study.h"
 #include "commands.h"
 
 namespace clogbox::cli {

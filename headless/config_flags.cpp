@@ -48,18 +48,17 @@ void add_config_flags(CLI::App& app, ConfigOptions& options) {
       // applied in the order given. Two flags, not CLI11's "--flag,!--no-flag": that one converts
       // --no-flag=VALUE with std::stoll and throws on a bad VALUE.
       for (const bool negated : {false, true}) {
-        app.add_option(
-               (negated ? "--no-" : "--") + field.name,
-               [&options, name = field.name, negated](const CLI::results_t& results) {
-                 for (const auto& text : results) {
-                   Config scratch;  // the text is valid: the check below ran first
-                   set_config_field(scratch, name, text);
-                   const bool on = get_config_field(scratch, name) == "true";
-                   options.overrides.emplace_back(name, on != negated ? "true" : "false");
-                 }
-                 return true;
-               },
-               negated ? "the opposite of --" + field.name : help)
+        app.add_option((negated ? "--no-" : "--") + field.name,
+                       [&options, name = field.name, negated](const CLI::results_t& results) {
+                         for (const auto& text : results) {
+                           Config scratch;  // the text is valid: the check below ran first
+                           set_config_field(scratch, name, text);
+                           const bool on = get_config_field(scratch, name) == "true";
+                           options.overrides.emplace_back(name, on != negated ? "true" : "false");
+                         }
+                         return true;
+                       },
+                       negated ? "the opposite of --" + field.name : help)
             ->expected(0)
             ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll)
             ->trigger_on_parse()
