@@ -25,6 +25,21 @@ struct Watch {
       sim.step();
       ASSERT_EQ(sim.passed() + sim.in_silo(), n) << "grain count not conserved";
       const Frame f = sim.frame();
+      // Counted from the bodies themselves, not from the counters (which move together): every
+      // id at most once, the grains still in the silo are in_silo(), and a grain leaves the
+      // world only after it has passed.
+      std::vector<char> present(n, 0);
+      int in_frame_unpassed = 0;
+      for (const GrainState& g : f.grains) {
+        ASSERT_GE(g.id, 0);
+        ASSERT_LT(g.id, n);
+        ASSERT_FALSE(present[g.id]) << "grain " << g.id << " duplicated";
+        present[g.id] = 1;
+        in_frame_unpassed += !g.passed;
+      }
+      ASSERT_EQ(in_frame_unpassed, sim.in_silo()) << "a body was lost or added";
+      for (int id = 0; id < n; ++id)
+        ASSERT_TRUE(present[id] || was_passed[id]) << "grain " << id << " vanished unpassed";
       for (const GrainState& g : f.grains) {
         // Centres stay between the walls (a grain's centre is at least its inradius inside).
         ASSERT_GT(g.x, 0.0) << "grain " << g.id << " through the left wall";
