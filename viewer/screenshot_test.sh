@@ -21,7 +21,7 @@ set +e
 "$viewer" --aperture -1 >"$out/bad.out" 2>"$out/bad.err"
 status=$?
 set -e
-if [[ $status -ne 2 ]] || ! grep -q -- "--aperture" "$out/bad.err"; then
+if [[ $status -ne 2 ]] || ! grep -q -- "aperture: -1" "$out/bad.err"; then
   echo "FAIL: --aperture -1 gave status $status, stderr: $(cat "$out/bad.err")" >&2
   exit 1
 fi

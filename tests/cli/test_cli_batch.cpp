@@ -178,9 +178,10 @@ TEST_F(CliBatch, RefusesToOverwriteOrResumeAnotherConfiguration) {
   o = run(batch(dir / "b", {"--resume", "--grains", "70"}));
   EXPECT_EQ(o.code, 2);
   EXPECT_NE(o.err.find("grains: 60 vs 70"), std::string::npos) << o.err;
-  o = run(batch(dir / "b", {"--resume", "--runs", "4"}));
+  // Fewer runs than started is another batch (more runs extend it: the next test).
+  o = run(batch(dir / "b", {"--resume", "--runs", "2"}));
   EXPECT_EQ(o.code, 2);
-  EXPECT_NE(o.err.find("runs: 3 vs 4"), std::string::npos) << o.err;
+  EXPECT_NE(o.err.find("runs: 3 vs 2"), std::string::npos) << o.err;
   o = run(batch(dir / "b", {"--resume", "--shard", "1/2"}));
   EXPECT_EQ(o.code, 2);
   EXPECT_NE(o.err.find("shard: 0/1 vs 1/2"), std::string::npos) << o.err;
@@ -197,6 +198,19 @@ TEST_F(CliBatch, RefusesToOverwriteOrResumeAnotherConfiguration) {
   EXPECT_EQ(mixed.code, 2);
   EXPECT_NE(mixed.err.find("grains: 60 vs 70"), std::string::npos) << mixed.err;
   EXPECT_FALSE(exists(dir / "mixed"));
+}
+
+TEST_F(CliBatch, ResumeWithMoreRunsExtendsTheBatchWithTheNextRunIndices) {
+  TempDir dir("extend");
+  std::filesystem::copy(ref(""), dir / "b");
+  const std::string journal = slurp(dir / "b/runs.csv");
+  const Output o = run(batch(dir / "b", {"--resume", "--runs", "4"}));
+  ASSERT_EQ(o.code, 0) << o.err;
+  const std::string extended = slurp(dir / "b/runs.csv");
+  EXPECT_EQ(extended.substr(0, journal.size()), journal) << "the old runs must stay as they were";
+  EXPECT_EQ(count_lines(dir / "b/runs.csv"), count_lines(ref("runs.csv")) + 4);  // run 3 x 4 points
+  EXPECT_NE(extended.find(",3,0,1,1,0,"), std::string::npos) << "run index 3 was not added";
+  EXPECT_NE(slurp(dir / "b/batch.json").find("\"runs\": 4"), std::string::npos);
 }
 
 TEST_F(CliBatch, StatsRecomputesWithOtherN) {
