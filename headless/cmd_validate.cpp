@@ -20,7 +20,7 @@ namespace {
 struct ValidateOptions {
   BatchOptions batch;
   bool quick = false;
-  std::string apertures;  // empty: 3.5,4.5 (quick: 2.5,3.5)
+  std::string apertures;  // empty: 3.5,4.5 (the paper's small D)
   int64_t runs = 0;       // 0: 100 (quick: 8)
 };
 
@@ -32,7 +32,7 @@ const Settings kQuickSilo = {
 void validate_command(ValidateOptions& o) {
   BatchOptions b = o.batch;
   b.shapes = "disk,triangle,square,pentagon,hexagon,heptagon";
-  b.apertures = !o.apertures.empty() ? o.apertures : o.quick ? "2.5,3.5" : "3.5,4.5";
+  b.apertures = !o.apertures.empty() ? o.apertures : "3.5,4.5";
   b.runs = o.runs > 0 ? o.runs : o.quick ? 8 : 100;
   b.ns = {15, 50};
   if (o.quick) {  // the small silo first: the user's own flags still win
@@ -75,10 +75,10 @@ void add_validate_command(CLI::App& app) {
       "ordering) with its intervals and holds / fails / not resolved at this sample size. Exit "
       "0 when none fails, 1 when one fails.");
   sub->add_flag("--quick", o->quick,
-                "a small silo (150 grains, 10 x 25 d, 1 s window), D = 2.5 and 3.5, 8 runs: "
+                "a small silo (150 grains, 10 x 25 d, 1 s window) and 8 runs per point: "
                 "minutes, for CI");
   sub->add_option("--apertures", o->apertures,
-                  "apertures in d [default: 3.5,4.5; --quick: 2.5,3.5]; claims at small D use "
+                  "apertures in d [default: 3.5,4.5]; claims at small D use "
                   "the smallest")
       ->type_name("LIST");
   sub->add_option("--runs", o->runs, "runs per shape and aperture [default: 100; --quick: 8]")
