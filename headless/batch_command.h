@@ -18,6 +18,11 @@ struct BatchOptions {
   int threads = 0;
   bool resume = false, quiet = false;
   std::vector<int> ns = {15, 50};
+  // --precision H (not given: a fixed --runs per point), --min-runs (not given: 50, or max-runs
+  // if fewer), --max-runs (not given: --runs).
+  double precision = 0;
+  int64_t min_runs = 0, max_runs = 0;
+  bool precision_given = false, min_runs_given = false, max_runs_given = false;
   std::vector<std::shared_ptr<BatchPlugin>> plugins;
 };
 

@@ -6,6 +6,7 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "batch_precision.h"
 #include "clogbox/config_io.h"
 #include "commands.h"
 #include "offscreen/offscreen_context.h"
@@ -104,6 +105,7 @@ std::vector<GroupStatistics> write_outputs(const std::string& dir,
                                            const std::vector<int>& ns, const MetadataInfo& info) {
   const BatchPaths paths(dir);
   auto groups = journal_statistics(records, ns);
+  if (info.manifest) set_runs_targets(groups, known_targets(*info.manifest, records));
   const Protocol protocol = info.manifest ? info.manifest->config.protocol : Protocol::kRefill;
   write_file_atomically(paths.summary, summary_csv(groups, ns, protocol));
   write_file_atomically(paths.distribution, distribution_csv(groups));

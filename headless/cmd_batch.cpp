@@ -10,6 +10,7 @@
 #include "batch_command.h"
 #include "batch_files.h"
 #include "batch_plugin.h"
+#include "batch_precision.h"
 #include "clogbox/batch.h"
 #include "clogbox/config_io.h"
 #include "clogbox/journal.h"
@@ -49,7 +50,7 @@ Sweep make_sweep(const BatchOptions& o, const Config& base) {
   } catch (const std::invalid_argument& e) {
     throw UsageError(std::string("--apertures: ") + e.what());
   }
-  sweep.runs = o.runs;
+  sweep.runs = o.precision_given && o.max_runs_given ? o.max_runs : o.runs;
   return sweep;
 }
 
@@ -69,6 +70,34 @@ std::set<RunKey> keys_of(const std::vector<JournalRecord>& records) {
   return keys;
 }
 
+
+// The --precision rule of the flags (off without --precision), checked.
+PrecisionRule precision_rule(const BatchOptions& o, const Sweep& sweep, ShardSpec shard) {
+  PrecisionRule rule;
+  if (!o.precision_given) {
+    if (o.min_runs_given || o.max_runs_given)
+      throw UsageError(std::string(o.min_runs_given ? "--min-runs" : "--max-runs") +
+                       ": only with --precision H");
+    return rule;
+  }
+  // A point's final size comes from its whole pilot, which shards would split (see docs/cli.md).
+  if (shard.count > 1)
+    throw UsageError("--shard: " + format_shard(shard) +
+                     " with --precision: not supported yet; run a precision batch unsharded");
+  rule.halfwidth = o.precision;
+  rule.max_runs = sweep.runs;
+  if (rule.max_runs < 1)
+    throw UsageError("--max-runs: " + std::to_string(rule.max_runs) + "; allowed: integers >= 1");
+  rule.min_runs = o.min_runs_given ? o.min_runs : std::min<int64_t>(50, rule.max_runs);
+  rule.ns = o.ns;
+  try {
+    check_precision_rule(rule);
+  } catch (const std::invalid_argument& e) {
+    throw UsageError(e.what());
+  }
+  return rule;
+}
+
 }  // namespace
 
 void batch_command(const BatchOptions& o) {
@@ -84,9 +113,10 @@ void batch_command(const BatchOptions& o) {
   }
   for (int n : o.ns)
     if (n < 1) throw UsageError("--N: " + std::to_string(n) + "; allowed: integers >= 1");
+  const PrecisionRule rule = precision_rule(o, sweep, shard);
 
   const BatchPaths paths(o.out);
-  const BatchManifest manifest{CLOGBOX_VERSION, base, sweep, shard};
+  const BatchManifest manifest{CLOGBOX_VERSION, base, sweep, shard, rule};
   namespace fs = std::filesystem;
   std::error_code ec;
   // One writer per directory: an existing one is locked before anything in it is read (a new one
@@ -133,7 +163,7 @@ void batch_command(const BatchOptions& o) {
     }
     resumed = true;
   }
-  const std::vector<WorkUnit> units = plan_work(sweep, shard, keys_of(done));
+  const std::vector<WorkUnit> units = units_to_run(manifest, done);
   // Journal lines outside this batch's sweep or shard would mean a foreign journal.
   {
     const auto all = plan_work(sweep, shard);
@@ -165,9 +195,10 @@ void batch_command(const BatchOptions& o) {
   const int threads = o.threads > 0
                           ? o.threads
                           : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-  const int64_t todo = count_runs(units);
   const int64_t already = static_cast<int64_t>(keys_of(done).size());
-  Progress progress(already, todo + already, o.quiet);
+  // Points whose pilot is unfinished count at max-runs until their size is fixed.
+  auto targets = known_targets(manifest, done);
+  Progress progress(already, planned_runs(manifest, targets), o.quiet);
   const auto t0 = std::chrono::steady_clock::now();
   install_signal_handlers();
   BatchCallbacks callbacks;
@@ -181,6 +212,17 @@ void batch_command(const BatchOptions& o) {
   };
   callbacks.stop_requested = [] { return g_signal != 0; };
   run_batch(base, units, threads, callbacks);
+  if (rule.enabled() && g_signal == 0 &&
+      targets.size() < sweep.shapes.size() * sweep.apertures.size()) {
+    // Stage 2: the pilots are done (none can be missing unless stopped), so every point's final
+    // size is now fixed, from the journal as it is on disk.
+    const auto records = read_journal(paths.journal).records;
+    const auto fixed = known_targets(manifest, records);
+    if (!o.quiet) std::fputs(target_lines(rule, targets, fixed, records).c_str(), stderr);
+    targets = fixed;
+    progress.set_total(planned_runs(manifest, targets));
+    run_batch(base, units_to_run(manifest, records), threads, callbacks);
+  }
   progress.finish();
   for (const auto& p : o.plugins) p->finish();
 
@@ -193,10 +235,12 @@ void batch_command(const BatchOptions& o) {
   meta.shards = {shard};
   meta.threads = threads;
   meta.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  meta.expected_runs = count_runs(plan_work(sweep, shard));
-  meta.complete = static_cast<int64_t>(contents.records.size()) == meta.expected_runs;
+  targets = known_targets(manifest, contents.records);
+  meta.expected_runs = planned_runs(manifest, targets);
+  meta.complete = static_cast<int64_t>(keys_of(contents.records).size()) == meta.expected_runs &&
+                  targets.size() == sweep.shapes.size() * sweep.apertures.size();
   const auto groups = write_outputs(o.out, contents.records, o.ns, meta);
-  std::fputs(summary_table(groups, o.ns).c_str(), stdout);
+  std::fputs(summary_table(groups, o.ns, rule.enabled()).c_str(), stdout);
   std::fflush(stdout);
   if (g_signal != 0) {
     std::fprintf(stderr,
@@ -250,10 +294,31 @@ void add_batch_command(CLI::App& app, std::vector<std::shared_ptr<BatchPlugin>> 
       ->delimiter(',')
       ->capture_default_str()
       ->type_name("LIST");
+  CLI::Option* precision =
+      sub->add_option(
+             "--precision", o->precision,
+             "run each (shape, D) point until the 95% Wilson intervals of its J_N (--N) are "
+             "about +-H: a pilot of --min-runs fixes the point's final size, at most "
+             "--max-runs (docs/cli.md)")
+          ->type_name("H")
+          ->multi_option_policy(CLI::MultiOptionPolicy::TakeLast);
+  CLI::Option* min_runs =
+      sub->add_option("--min-runs", o->min_runs,
+                      "with --precision: the pilot's runs per point [default: 50, or --max-runs]")
+          ->type_name("M")
+          ->multi_option_policy(CLI::MultiOptionPolicy::TakeLast);
+  CLI::Option* max_runs =
+      sub->add_option("--max-runs", o->max_runs,
+                      "with --precision: the most runs per point [default: --runs]")
+          ->type_name("M")
+          ->multi_option_policy(CLI::MultiOptionPolicy::TakeLast);
   sub->add_flag("--quiet", o->quiet, "no progress on stderr");
   add_config_flags(*sub, o->config);
   for (const auto& p : o->plugins) p->add_flags(*sub);
-  sub->callback([o] {
+  sub->callback([o, precision, min_runs, max_runs] {
+    o->precision_given = precision->count() > 0;
+    o->min_runs_given = min_runs->count() > 0;
+    o->max_runs_given = max_runs->count() > 0;
     drop_duplicates(o->ns);
     batch_command(*o);
   });

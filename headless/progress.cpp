@@ -92,6 +92,11 @@ void Progress::tick() {
   if (!quiet_) draw(false);
 }
 
+void Progress::set_total(int64_t total) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  total_ = total;
+}
+
 void Progress::finish() {
   std::lock_guard<std::mutex> lock(mutex_);
   if (quiet_) return;

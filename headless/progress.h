@@ -18,6 +18,8 @@ class Progress {
            std::string label = "clogbox batch");
   // One more run finished. Thread-safe.
   void tick();
+  // The total changed (--precision: the pilots fixed the points' final sizes). Thread-safe.
+  void set_total(int64_t total);
   // Final line (the bar is finished with a newline).
   void finish();
 

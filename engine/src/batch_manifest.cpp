@@ -5,6 +5,7 @@
 
 #include "clogbox/batch.h"
 #include "clogbox/config_io.h"
+#include "clogbox/precision.h"
 
 namespace clogbox {
 
@@ -20,6 +21,11 @@ std::string manifest_to_json(const BatchManifest& m) {
   for (Shape s : m.sweep.shapes) shapes.push_back(shape_name(s));
   j["sweep"] = {{"shapes", shapes}, {"apertures", m.sweep.apertures}, {"runs", m.sweep.runs}};
   j["shard"] = {{"index", m.shard.index}, {"count", m.shard.count}};
+  // Only batches that use it say so: the manifests of fixed-size batches stay as they were.
+  if (m.precision.enabled())
+    j["precision"] = {{"halfwidth", m.precision.halfwidth},
+                      {"min_runs", m.precision.min_runs},
+                      {"N", m.precision.ns}};
   j["seed_rule"] = "run seed = derive_run_seed(config.seed, shape, run), independent of D";
   return j.dump(2) + "\n";
 }
@@ -39,6 +45,14 @@ BatchManifest manifest_from_json(std::string_view text, const std::string& sourc
     m.sweep.runs = j.at("sweep").at("runs").get<int64_t>();
     m.shard.index = j.at("shard").at("index").get<int>();
     m.shard.count = j.at("shard").at("count").get<int>();
+    if (j.contains("precision")) {
+      const auto& p = j.at("precision");
+      m.precision.halfwidth = p.at("halfwidth").get<double>();
+      m.precision.min_runs = p.at("min_runs").get<int64_t>();
+      m.precision.ns = p.at("N").get<std::vector<int>>();
+      m.precision.max_runs = m.sweep.runs;
+      check_precision_rule(m.precision);
+    }
   } catch (const ConfigFileError& e) {
     throw std::invalid_argument(e.what());
   } catch (const std::exception& e) {
@@ -77,6 +91,17 @@ std::vector<std::string> manifest_differences(const BatchManifest& a, const Batc
     out.push_back("apertures: " + apertures(a.sweep) + " vs " + apertures(b.sweep));
   if (a.sweep.runs != b.sweep.runs)
     out.push_back("runs: " + std::to_string(a.sweep.runs) + " vs " + std::to_string(b.sweep.runs));
+  const auto rule = [](const PrecisionRule& r) {
+    if (!r.enabled()) return std::string("off");
+    std::string t = format_double(r.halfwidth) + " (min-runs " + std::to_string(r.min_runs) + ", N";
+    for (int n : r.ns) {
+      t += ' ';  // appended, not " " + ...: that trips a GCC 12 -Wrestrict false positive
+      t += std::to_string(n);
+    }
+    return t + ")";
+  };
+  if (rule(a.precision) != rule(b.precision))
+    out.push_back("precision: " + rule(a.precision) + " vs " + rule(b.precision));
   if (compare_shard && (a.shard.index != b.shard.index || a.shard.count != b.shard.count))
     out.push_back("shard: " + format_shard(a.shard) + " vs " + format_shard(b.shard));
   return out;

@@ -75,6 +75,9 @@ std::string fixed(double v, int digits) {
   return buf;
 }
 
+// Half the Wilson interval's width: the +-H of --precision.
+double half_width(const Proportion& p) { return (p.high - p.low) / 2; }
+
 }  // namespace
 
 std::string summary_csv(const std::vector<GroupStatistics>& groups, const std::vector<int>& ns,
@@ -84,7 +87,9 @@ std::string summary_csv(const std::vector<GroupStatistics>& groups, const std::v
   for (int n : ns) os << ",J_" << n << ",J_" << n << "_low,J_" << n << "_high";
   os << ",mean_arch,mean_flow_rate,tail_s_min,tail_scale,tail_scale_error,packing_fraction,"
         "packing_fraction_before_tap,dropped_first_of_fill,protocol,packing_order,"
-        "arch_side_share,awake_grains\n";
+        "arch_side_share,awake_grains,runs_target";
+  for (int n : ns) os << ",halfwidth_J_" << n;
+  os << '\n';
   for (const auto& g : groups) {
     const Summary& s = g.summary;
     os << shape_name(g.shape) << ',' << num(g.aperture) << ',' << s.runs << ',' << s.clogs << ','
@@ -99,7 +104,10 @@ std::string summary_csv(const std::vector<GroupStatistics>& groups, const std::v
        << ',' << num(g.mean_packing_fraction) << ',' << num(g.mean_packing_fraction_before_tap)
        << ',' << g.dropped_first_of_fill << ',' << protocol_name(protocol) << ','
        << num(g.mean_packing_order) << ',' << num(g.mean_arch_side_share) << ','
-       << num(g.mean_awake_grains) << '\n';
+       << num(g.mean_awake_grains) << ','
+       << (g.runs_target > 0 ? std::to_string(g.runs_target) : "");
+    for (int n : ns) os << ',' << num(half_width(s.jamming.at(n)));
+    os << '\n';
   }
   return os.str();
 }
@@ -115,12 +123,17 @@ std::string distribution_csv(const std::vector<GroupStatistics>& groups) {
   return os.str();
 }
 
-std::string summary_table(const std::vector<GroupStatistics>& groups, const std::vector<int>& ns) {
+std::string summary_table(const std::vector<GroupStatistics>& groups, const std::vector<int>& ns,
+                          bool targets) {
   std::vector<std::vector<std::string>> rows;
   std::vector<std::string> head = {"shape", "D",     "runs",   "clogs",
                                    "cens",  "unset", "mean_s", "median_s"};
   for (int n : ns) head.push_back("J_" + std::to_string(n) + " [95%]");
   head.push_back("arch");
+  if (targets) {
+    head.push_back("target");
+    for (int n : ns) head.push_back("+-J_" + std::to_string(n));
+  }
   rows.push_back(head);
   for (const auto& g : groups) {
     const Summary& s = g.summary;
@@ -133,6 +146,10 @@ std::string summary_table(const std::vector<GroupStatistics>& groups, const std:
       row.push_back(fixed(j.value, 3) + " [" + fixed(j.low, 3) + "," + fixed(j.high, 3) + "]");
     }
     row.push_back(fixed(s.mean_arch, 2));
+    if (targets) {
+      row.push_back(g.runs_target > 0 ? std::to_string(g.runs_target) : "?");
+      for (int n : ns) row.push_back(fixed(half_width(s.jamming.at(n)), 3));
+    }
     rows.push_back(row);
   }
   std::vector<size_t> width(head.size(), 0);

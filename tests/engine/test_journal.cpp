@@ -212,7 +212,8 @@ TEST(JournalStatistics, GroupsCountsAndJamming) {
             "shape,aperture,runs,clogs,censored,unsettled,timeouts,mean_s,median_s,J_15,J_15_low,"
             "J_15_high,J_50,J_50_low,J_50_high,mean_arch,mean_flow_rate,tail_s_min,tail_scale,"
             "tail_scale_error,packing_fraction,packing_fraction_before_tap,dropped_first_of_fill,"
-            "protocol,packing_order,arch_side_share,awake_grains");
+            "protocol,packing_order,arch_side_share,awake_grains,runs_target,halfwidth_J_15,"
+            "halfwidth_J_50");
   EXPECT_NE(summary.find("\nsquare,3,5,3,1,1,0,"), std::string::npos) << summary;
 
   const std::string dist = distribution_csv(groups);

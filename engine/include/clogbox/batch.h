@@ -14,6 +14,7 @@
 
 #include "clogbox/config.h"
 #include "clogbox/frame.h"
+#include "clogbox/precision_rule.h"
 #include "clogbox/simulation.h"
 
 namespace clogbox {
@@ -104,6 +105,8 @@ struct BatchManifest {
   Config config;  // the base configuration; shape and aperture come from the sweep
   Sweep sweep;
   ShardSpec shard;
+  // --precision (precision.h); off for a fixed number of runs. Its max_runs is sweep.runs.
+  PrecisionRule precision = {};
 };
 std::string manifest_to_json(const BatchManifest& manifest);
 // Throws std::invalid_argument naming `source` and what is wrong.

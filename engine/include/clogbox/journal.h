@@ -131,6 +131,9 @@ struct GroupStatistics {
   double mean_packing_order = 0;                // bond-orientational order of the packings
   double mean_arch_side_share = 0;              // over the clogs: side-to-side arch contacts
   double mean_awake_grains = 0;                 // over the avalanches: awake at the window's end
+  // The runs the batch plans for this point: the sweep's runs, or the final size --precision
+  // fixed from the pilot (precision.h); 0 when not known (a pilot unfinished, no manifest).
+  int64_t runs_target = 0;
 };
 
 // Groups by (shape, D) in key order and summarises each with summarize(); `ns` lists the N of
@@ -144,13 +147,17 @@ std::vector<GroupStatistics> journal_statistics(const std::vector<JournalRecord>
 // then J_<N>,J_<N>_low,J_<N>_high for each N, then mean_arch,mean_flow_rate,tail_s_min,
 // tail_scale,tail_scale_error, then packing_fraction,packing_fraction_before_tap (means over the
 // packings), dropped_first_of_fill (unclog) and protocol (which protocol made the avalanches),
-// then packing_order, arch_side_share and awake_grains (means: the diagnostics of fidelity.md).
+// then packing_order, arch_side_share and awake_grains (means: the diagnostics of fidelity.md),
+// then runs_target (empty when 0) and halfwidth_J_<N> for each N (half the width of J_N's
+// Wilson interval, what --precision asks to bring down to H).
 std::string summary_csv(const std::vector<GroupStatistics>& groups, const std::vector<int>& ns,
                         Protocol protocol = Protocol::kRefill);
 // DIR/distribution.csv: shape,aperture,s,count,fraction (fraction = count / avalanches, censored
 // included in the denominator, as n_s is normalised in the README's physics section).
 std::string distribution_csv(const std::vector<GroupStatistics>& groups);
-// The summary as an aligned text table for a terminal.
-std::string summary_table(const std::vector<GroupStatistics>& groups, const std::vector<int>& ns);
+// The summary as an aligned text table for a terminal. With targets, two more kinds of column:
+// the runs the rule asks for ("target") and the half-width reached of each J_N ("+-J_N").
+std::string summary_table(const std::vector<GroupStatistics>& groups, const std::vector<int>& ns,
+                          bool targets = false);
 
 }  // namespace clogbox

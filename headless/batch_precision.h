@@ -1,0 +1,42 @@
+// `clogbox batch --precision H`: what to run and what to report, from the batch's manifest and
+// the journal (the rule itself is the engine's, clogbox/precision.h). A fixed-size batch goes
+// through the same calls, with every point's target the sweep's runs.
+#pragma once
+
+#include <cstdint>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "clogbox/batch.h"
+#include "clogbox/journal.h"
+#include "clogbox/precision.h"
+
+namespace clogbox::cli {
+
+// The final size of every point whose size is known: the sweep's runs without --precision; with
+// it, the points whose pilot is all in `records`.
+std::map<PointKey, int64_t> known_targets(const BatchManifest& manifest,
+                                          const std::vector<JournalRecord>& records);
+
+// The work units still to run in the manifest's shard, minus the runs in `records`.
+std::vector<WorkUnit> units_to_run(const BatchManifest& manifest,
+                                   const std::vector<JournalRecord>& records);
+
+// Runs the shard plans in all: each point's target where known, max-runs where not (an upper
+// bound until the pilots finish).
+int64_t planned_runs(const BatchManifest& manifest, const std::map<PointKey, int64_t>& targets);
+
+// Fills GroupStatistics::runs_target from `targets` (0 where unknown).
+void set_runs_targets(std::vector<GroupStatistics>& groups,
+                      const std::map<PointKey, int64_t>& targets);
+
+// One line per point whose target is in `fresh` but not in `before`, for stderr: the pilot's
+// J_N with their intervals and the size they fix, e.g.
+// "clogbox batch: precision +-0.05: disk D=3: pilot of 20 runs, J_15 0.950 [0.764,0.991] -> 120
+// runs".
+std::string target_lines(const PrecisionRule& rule, const std::map<PointKey, int64_t>& before,
+                         const std::map<PointKey, int64_t>& fresh,
+                         const std::vector<JournalRecord>& records);
+
+}  // namespace clogbox::cli

@@ -1,0 +1,168 @@
+// `clogbox batch --precision H`: each point stops at the size its pilot fixes, the same with 1 or
+// 2 threads and after a kill -9 and --resume; summary.csv's runs_target and halfwidth_J_N; the
+// flags' errors.
+#include <gtest/gtest.h>
+#include <signal.h>
+
+#include <chrono>
+#include <map>
+#include <sstream>
+#include <thread>
+
+#include "cli_helpers.h"
+#include "clogbox/journal.h"
+#include "clogbox/precision.h"
+
+using namespace clitest;
+
+namespace {
+
+// 2 shapes x 2 apertures; a pilot of 6 runs per point, at most 12.
+std::vector<std::string> batch(const std::string& out, std::vector<std::string> extra = {}) {
+  return concat(concat({"batch",
+                        "--out",
+                        out,
+                        "--shapes",
+                        "disk,square",
+                        "--apertures",
+                        "2.5,4.5",
+                        "--precision",
+                        "0.25",
+                        "--min-runs",
+                        "6",
+                        "--max-runs",
+                        "12",
+                        "--N",
+                        "15",
+                        "--seed",
+                        "3",
+                        "--quiet",
+                        "--grains",
+                        "150",
+                        "--width",
+                        "10",
+                        "--height",
+                        "25",
+                        "--clog-timeout",
+                        "1"},
+                       extra),
+                {});
+}
+
+std::vector<std::string> split(const std::string& line) {
+  std::vector<std::string> out;
+  std::stringstream ss(line);
+  std::string cell;
+  while (std::getline(ss, cell, ',')) out.push_back(cell);
+  return out;
+}
+
+class CliPrecision : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    ref_dir_ = new TempDir("precision");
+    const Output o = run(batch(*ref_dir_ / "b", {"--threads", "1"}));
+    ASSERT_EQ(o.code, 0) << o.err;
+  }
+  static void TearDownTestSuite() { delete ref_dir_; }
+  static std::string ref(const std::string& leaf) { return *ref_dir_ / ("b/" + leaf); }
+  static TempDir* ref_dir_;
+};
+TempDir* CliPrecision::ref_dir_ = nullptr;
+
+}  // namespace
+
+TEST_F(CliPrecision, EachPointStopsAtTheSizeItsPilotFixes) {
+  const auto records = clogbox::read_journal(ref("runs.csv")).records;
+  const clogbox::PrecisionRule rule{0.25, 6, 12, {15}};
+  const clogbox::Sweep sweep{{clogbox::Shape::kDisk, clogbox::Shape::kSquare}, {2.5, 4.5}, 12};
+  const auto targets = clogbox::precision_targets(rule, sweep, records);
+  ASSERT_EQ(targets.size(), 4u);
+  std::map<clogbox::PointKey, int64_t> runs;
+  for (const auto& r : records) {
+    ++runs[{r.shape, r.aperture}];
+    EXPECT_LT(r.run, targets.at({r.shape, r.aperture})) << "a run beyond its point's target";
+  }
+  for (const auto& [key, target] : targets) {
+    EXPECT_EQ(runs[key], target) << clogbox::shape_name(key.first) << " D=" << key.second;
+    EXPECT_GE(target, 6);
+    EXPECT_LE(target, 12);
+  }
+  // summary.csv: runs_target is the journal's count, halfwidth_J_15 half the Wilson interval.
+  std::stringstream summary(slurp(ref("summary.csv")));
+  std::string line;
+  std::getline(summary, line);
+  const auto head = split(line);
+  auto col = [&](const std::string& name) {
+    return static_cast<size_t>(std::find(head.begin(), head.end(), name) - head.begin());
+  };
+  ASSERT_LT(col("halfwidth_J_15"), head.size()) << line;
+  int rows = 0;
+  while (std::getline(summary, line)) {
+    const auto cells = split(line);
+    ASSERT_EQ(cells.size(), head.size()) << line;
+    EXPECT_EQ(cells[col("runs_target")], cells[col("runs")]) << line;
+    const double half =
+        (std::stod(cells[col("J_15_high")]) - std::stod(cells[col("J_15_low")])) / 2;
+    EXPECT_NEAR(std::stod(cells[col("halfwidth_J_15")]), half, 1e-12) << line;
+    ++rows;
+  }
+  EXPECT_EQ(rows, 4);
+  const std::string manifest = slurp(ref("batch.json"));
+  EXPECT_NE(manifest.find("\"precision\""), std::string::npos) << manifest;
+}
+
+TEST_F(CliPrecision, TwoThreadsGiveTheSameJournal) {
+  TempDir dir("precision-threads");
+  const Output o = run(batch(dir / "b", {"--threads", "2"}));
+  ASSERT_EQ(o.code, 0) << o.err;
+  EXPECT_EQ(comparable_runs(dir / "b/runs.csv"), comparable_runs(ref("runs.csv")));
+  EXPECT_EQ(slurp(dir / "b/summary.csv"), slurp(ref("summary.csv")));
+}
+
+TEST_F(CliPrecision, KilledAndResumedGivesTheSameJournal) {
+  TempDir dir("precision-kill");
+  const std::string journal = dir / "b/runs.csv";
+  const pid_t pid = start(batch(dir / "b", {"--threads", "2"}));
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(120);
+  while (count_lines(journal) < 1 + 10 && std::chrono::steady_clock::now() < deadline)
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  ::kill(pid, SIGKILL);
+  EXPECT_EQ(wait_for(pid), 128 + SIGKILL);
+  ASSERT_LT(count_lines(journal) - 1, count_lines(ref("runs.csv")) - 1)
+      << "the batch finished before it could be killed";
+  const Output o = run(batch(dir / "b", {"--threads", "2", "--resume"}));
+  ASSERT_EQ(o.code, 0) << o.err;
+  EXPECT_EQ(comparable_runs(journal), comparable_runs(ref("runs.csv")));
+  EXPECT_EQ(slurp(dir / "b/summary.csv"), slurp(ref("summary.csv")));
+  // Another rule is another batch.
+  auto other = batch(dir / "b", {"--resume"});
+  other[std::find(other.begin(), other.end(), "0.25") - other.begin()] = "0.3";
+  const Output refused = run(other);
+  EXPECT_EQ(refused.code, 2);
+  EXPECT_NE(refused.err.find("precision: 0.25 (min-runs 6, N 15) vs 0.3"), std::string::npos)
+      << refused.err;
+}
+
+TEST(CliPrecisionErrors, BadValuesExit2WithOneLineAndCreateNothing) {
+  TempDir dir("precision-errors");
+  const std::vector<std::pair<std::vector<std::string>, std::string>> cases = {
+      {{"--precision", "0"}, "--precision: 0; allowed: a half-width in (0, 0.5]"},
+      {{"--precision", "0.6"}, "--precision: 0.6; allowed"},
+      {{"--precision", "nan"}, "--precision: nan"},
+      {{"--precision", "x"}, "--precision"},
+      {{"--precision", "0.1", "--min-runs", "0"}, "--min-runs: 0; allowed: integers >= 1"},
+      {{"--precision", "0.1", "--min-runs", "9", "--max-runs", "5"},
+       "--min-runs: 9 is more than --max-runs 5"},
+      {{"--precision", "0.1", "--max-runs", "0"}, "--max-runs: 0"},
+      {{"--min-runs", "5"}, "--min-runs: only with --precision H"},
+      {{"--precision", "0.1", "--shard", "1/3"}, "--shard: 1/3 with --precision: not supported"},
+  };
+  for (const auto& [args, says] : cases) {
+    const Output o = run(concat({"batch", "--out", dir / "never"}, args));
+    EXPECT_EQ(o.code, 2) << says << "\n" << o.err;
+    EXPECT_NE(o.err.find(says), std::string::npos) << o.err;
+    EXPECT_EQ(std::count(o.err.begin(), o.err.end(), '\n'), 1) << o.err;
+    EXPECT_FALSE(exists(dir / "never")) << says;
+  }
+}
