@@ -104,9 +104,11 @@ std::vector<GroupStatistics> write_outputs(const std::string& dir,
                                            const std::vector<JournalRecord>& records,
                                            const std::vector<int>& ns, const MetadataInfo& info) {
   const BatchPaths paths(dir);
-  auto groups = journal_statistics(records, ns);
+  std::optional<Protocol> known;
+  if (info.manifest) known = info.manifest->config.protocol;
+  auto groups = journal_statistics(records, ns, known);
   if (info.manifest) set_runs_targets(groups, known_targets(*info.manifest, records));
-  const Protocol protocol = info.manifest ? info.manifest->config.protocol : Protocol::kRefill;
+  const Protocol protocol = known.value_or(Protocol::kRefill);
   write_file_atomically(paths.summary, summary_csv(groups, ns, protocol));
   write_file_atomically(paths.distribution, distribution_csv(groups));
   write_file_atomically(paths.metadata, metadata_json(records, ns, info));

@@ -6,11 +6,13 @@
 
 #include "clogbox/config_io.h"
 #include "clogbox/journal.h"
+#include "clogbox/protocol.h"
 
 namespace clogbox {
 
 std::vector<GroupStatistics> journal_statistics(const std::vector<JournalRecord>& records,
-                                                const std::vector<int>& ns) {
+                                                const std::vector<int>& ns,
+                                                std::optional<Protocol> protocol) {
   std::map<std::pair<Shape, double>, std::vector<const JournalRecord*>> groups;
   for (const auto& r : records) groups[{r.shape, r.aperture}].push_back(&r);
   std::vector<GroupStatistics> out;
@@ -19,8 +21,9 @@ std::vector<GroupStatistics> journal_statistics(const std::vector<JournalRecord>
     g.shape = key.first;
     g.aperture = key.second;
     SummaryInput in;
-    bool unclog = false;
-    for (const JournalRecord* r : rs) unclog = unclog || !r->first_of_fill;
+    bool unclog = protocol && protocol_info(*protocol).avalanche_sequence;
+    if (!protocol)
+      for (const JournalRecord* r : rs) unclog = unclog || !r->first_of_fill;
     double fraction_sum = 0, before_sum = 0, order_sum = 0, side_sum = 0, awake_sum = 0;
     int64_t packings = 0;
     for (const JournalRecord* r : rs) {
@@ -58,6 +61,7 @@ std::vector<GroupStatistics> journal_statistics(const std::vector<JournalRecord>
     if (!in.arch_sizes.empty()) g.mean_arch_side_share = side_sum / double(in.arch_sizes.size());
     if (!in.avalanches.empty()) g.mean_awake_grains = awake_sum / double(in.avalanches.size());
     g.size_counts = size_counts(in.avalanches);
+    g.samples = in.avalanches;
     g.summary = summarize(in, ns);
     out.push_back(std::move(g));
   }

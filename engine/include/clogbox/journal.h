@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <map>
 #include <mutex>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <string_view>
@@ -17,7 +18,8 @@
 
 namespace clogbox {
 
-// One journal line.
+// One journal line. Its columns (names, order, formats, ranges, meanings) are one table in
+// engine/src/journal_columns.cpp: a new column is a member here and a row there.
 struct JournalRecord {
   Shape shape = Shape::kDisk;
   double aperture = 0;
@@ -63,6 +65,9 @@ const std::vector<std::string>& journal_columns();
 // Columns measuring real time, which identical runs do not share (tests compare the rest).
 const std::vector<std::string>& journal_wall_clock_columns();
 std::string journal_header();  // column names joined by ',', with '\n'
+// The column reference as a Markdown table (column, type, allowed values, meaning): docs/cli.md
+// holds exactly this text, and a test keeps the two equal.
+std::string journal_columns_markdown();
 // One CSV line with '\n'. Doubles are written in their shortest exact form, so parsing the line
 // gives back the same record bit for bit; state_hash is 16 hex digits.
 std::string format_journal_record(const JournalRecord& record);
@@ -131,17 +136,23 @@ struct GroupStatistics {
   double mean_packing_order = 0;                // bond-orientational order of the packings
   double mean_arch_side_share = 0;              // over the clogs: side-to-side arch contacts
   double mean_awake_grains = 0;                 // over the avalanches: awake at the window's end
+  // The avalanches counted, in record order (censored ones at their lower bound): what n_s, J_N
+  // and the viewer's plots are computed from.
+  std::vector<AvalancheSample> samples;
   // The runs the batch plans for this point: the sweep's runs, or the final size --precision
   // fixed from the pilot (precision.h); 0 when not known (a pilot unfinished, no manifest).
   int64_t runs_target = 0;
 };
 
 // Groups by (shape, D) in key order and summarises each with summarize(); `ns` lists the N of
-// the J_N to report. In unclog journals (a group holding avalanches that are not the first of
-// their fill) the first avalanche of every fill is left out: it started from a fresh fill, not
-// from a perturbed clog (README, physics: "Other protocols").
+// the J_N to report. Under the unclog protocol the first avalanche of every fill is left out: it
+// started from a fresh fill, not from a perturbed clog (README, physics: "Other protocols").
+// `protocol` is the one that made the records when it is known (a batch's batch.json, the
+// viewer's configuration); without it a group is taken as unclog when it holds an avalanche that
+// is not the first of its fill (so an unclog group whose every fill discharged at once is not).
 std::vector<GroupStatistics> journal_statistics(const std::vector<JournalRecord>& records,
-                                                const std::vector<int>& ns);
+                                                const std::vector<int>& ns,
+                                                std::optional<Protocol> protocol = std::nullopt);
 
 // DIR/summary.csv: shape,aperture,runs,clogs,censored,unsettled,timeouts,mean_s,median_s,
 // then J_<N>,J_<N>_low,J_<N>_high for each N, then mean_arch,mean_flow_rate,tail_s_min,
