@@ -4,6 +4,7 @@
 #include <sstream>
 
 #include "clogbox/config_io.h"
+#include "clogbox/protocol.h"
 
 namespace clogbox::viewer {
 
@@ -14,12 +15,10 @@ std::string group_key(const Config& c) {
   Config keyed = c;
   const Config defaults;
   keyed.seed = 0;
-  if (c.protocol != Protocol::kTap) {
-    keyed.taps = defaults.taps;
-    keyed.tap_intensity = defaults.tap_intensity;
-    keyed.tap_duration = defaults.tap_duration;
-  }
-  if (c.protocol != Protocol::kUnclog) keyed.avalanches = defaults.avalanches;
+  for (const ProtocolInfo& p : protocols())
+    if (p.id != c.protocol)
+      for (const std::string& name : p.fields)
+        set_config_field(keyed, name, get_config_field(defaults, name));
   return config_to_json(keyed, -1);
 }
 
@@ -32,16 +31,23 @@ std::string group_label(const Config& c) {
 
 namespace {
 
-void recompute(GroupStats& g) {
+void recompute(GroupStats& g, Protocol protocol) {
+  // Every record has the group's shape and D, so journal_statistics gives exactly one group.
+  const std::vector<GroupStatistics> all = journal_statistics(g.records, {}, protocol);
+  g.stats = all.front();
+  const Summary& s = g.stats.summary;
+  g.runs = s.runs;
+  g.clogs = s.clogs;
+  g.censored = s.censored;
+  g.unsettled = s.unsettled;
+  g.dropped_first_of_fill = g.stats.dropped_first_of_fill;
+  g.samples = g.stats.samples;
+  g.mean_s = s.mean_s;
+  g.mean_arch = s.mean_arch;
   g.histogram = size_distribution(g.samples, Binning::kLog, kHistogramBinsPerDecade);
   g.jamming.clear();
   int max_s = 0;
-  double sum = 0;
-  for (const auto& s : g.samples) {
-    max_s = std::max(max_s, s.size);
-    sum += s.size;
-  }
-  g.mean_s = g.samples.empty() ? 0 : sum / static_cast<double>(g.samples.size());
+  for (const auto& a : g.samples) max_s = std::max(max_s, a.size);
   // J_N is a step function of N that only changes just above each observed s; N up to max s + 1
   // shows it reach its plateau.
   for (int n = 1; n <= max_s + 1; ++n) g.jamming.push_back({n, jamming_probability(g.samples, n)});
@@ -52,26 +58,14 @@ void recompute(GroupStats& g) {
 void AvalancheLog::record(const Config& config, const RunResult& r) {
   GroupStats& g = groups_[group_key(config)];
   g.label = group_label(config);
-  ++g.runs;
-  if (r.outcome == Outcome::kUnsettled) {
-    ++g.unsettled;
-    return;
-  }
-  if (config.protocol == Protocol::kUnclog && r.first_of_fill) {
-    ++g.dropped_first_of_fill;
+  const RunKey key{config.shape, config.aperture, static_cast<int64_t>(g.records.size()),
+                   r.avalanche_index};
+  g.records.push_back(make_journal_record(key, r));
+  if (r.outcome != Outcome::kUnsettled) {
     g.last_size = r.size;
     g.last_censored = r.censored;
-    return;
   }
-  g.samples.push_back({r.size, r.censored});
-  g.last_size = r.size;
-  g.last_censored = r.censored;
-  if (r.outcome == Outcome::kClogged) {
-    ++g.clogs;
-    g.arch_sizes.push_back(static_cast<int>(r.arch.grains.size()));
-  }
-  if (r.censored) ++g.censored;
-  recompute(g);
+  recompute(g, config.protocol);
 }
 
 const GroupStats* AvalancheLog::group(const Config& config) const {

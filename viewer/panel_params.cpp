@@ -6,6 +6,7 @@
 
 #include "clogbox/config.h"
 #include "clogbox/config_io.h"
+#include "clogbox/protocol.h"
 #include "panels.h"
 
 namespace clogbox::viewer {
@@ -77,37 +78,42 @@ bool combo_criterion(SizeCriterion& c) {
 bool combo_protocol(Protocol& p) {
   bool changed = false;
   if (ImGui::BeginCombo("protocol", protocol_name(p).c_str())) {
-    for (auto v : {Protocol::kRefill, Protocol::kUnclog, Protocol::kTap}) {
-      if (ImGui::Selectable(protocol_name(v).c_str(), v == p)) {
-        p = v;
+    for (const ProtocolInfo& v : protocols()) {
+      if (ImGui::Selectable(v.name, v.id == p)) {
+        p = v.id;
         changed = true;
       }
+      if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", v.summary);
     }
     ImGui::EndCombo();
   }
-  if (ImGui::IsItemHovered())
-    ImGui::SetTooltip(
-        "refill: every avalanche a new silo (the paper); unclog: after a clog remove the grains "
-        "in line of sight of the aperture, reinject them at the top and go on; tap: tap the "
-        "settled packing before opening");
+  if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", protocol_info(p).summary);
   return changed;
 }
 
-// The protocol and, under it, only the parameters that protocol uses.
+// A number field of the engine's field table, edited through its text form (so the viewer needs
+// no per-field code); the tooltip is the table's help line.
+void number_field_input(Config& c, const std::string& name) {
+  const ConfigFieldInfo* info = find_config_field(name);
+  if (!info) return;
+  const std::string text = get_config_field(c, name);
+  if (info->type == FieldType::kInteger) {
+    int v = static_cast<int>(parse_int(text).value_or(0));
+    if (ImGui::InputInt(name.c_str(), &v, 1, 10)) set_config_field(c, name, std::to_string(v));
+  } else {
+    double v = parse_double(text).value_or(0);
+    if (ImGui::InputDouble(name.c_str(), &v, 0, 0, "%.4g"))
+      set_config_field(c, name, format_double(v));
+  }
+  if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", info->help.c_str());
+}
+
+// The protocol and, under it, only the parameters that protocol reads (from the protocol list).
 void protocol_fields(App& app, Config& c, const std::set<std::string>& changed) {
   field(app, "protocol", changed, [&] { combo_protocol(c.protocol); });
   ImGui::Indent();
-  if (c.protocol == Protocol::kUnclog) {
-    field(app, "avalanches", changed,
-          [&] { ImGui::InputInt("avalanches per fill", &c.avalanches, 1, 10); });
-  } else if (c.protocol == Protocol::kTap) {
-    field(app, "taps", changed, [&] { ImGui::InputInt("taps", &c.taps, 1, 10); });
-    field(app, "tap-intensity", changed,
-          [&] { ImGui::InputDouble("tap intensity (g)", &c.tap_intensity, 0.5, 2, "%.3g"); });
-    field(app, "tap-duration", changed,
-          [&] { ImGui::InputDouble("tap duration (s)", &c.tap_duration, 0.01, 0.05, "%.3g"); });
-    if (c.taps == 0) ImGui::TextDisabled("0 taps: the packing is opened as settled");
-  }
+  for (const std::string& name : protocol_info(c.protocol).fields)
+    field(app, name.c_str(), changed, [&] { number_field_input(c, name); });
   ImGui::Unindent();
 }
 

@@ -118,11 +118,8 @@ void stats_section(const Snapshot& snap, GlCallbacks& gl, float ui) {
   ImGui::TextWrapped("%s: %lld runs, %lld clogs, %lld censored, %lld unsettled", g->label.c_str(),
                      static_cast<long long>(g->runs), static_cast<long long>(g->clogs),
                      static_cast<long long>(g->censored), static_cast<long long>(g->unsettled));
-  double mean_arch = 0;
-  for (int a : g->arch_sizes) mean_arch += a;
-  if (!g->arch_sizes.empty()) mean_arch /= g->arch_sizes.size();
-  ImGui::TextWrapped("mean s = %.1f, mean arch = %.2f grains, latest s = %d", g->mean_s, mean_arch,
-                     g->last_size);
+  ImGui::TextWrapped("mean s = %.1f, mean arch = %.2f grains, latest s = %d", g->mean_s,
+                     g->mean_arch, g->last_size);
   if (c.protocol == Protocol::kUnclog)
     ImGui::TextWrapped(
         "unclog: the first avalanche of each fill (%lld so far) starts from a fresh packing, "

@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "clogbox/geometry.h"
+#include "clogbox/protocol.h"
 
 namespace clogbox {
 
@@ -77,21 +78,11 @@ std::optional<SizeCriterion> parse_criterion(std::string_view name) {
   return std::nullopt;
 }
 
-std::string protocol_name(Protocol p) {
-  switch (p) {
-    case Protocol::kRefill:
-      return "refill";
-    case Protocol::kUnclog:
-      return "unclog";
-    case Protocol::kTap:
-      return "tap";
-  }
-  return "unknown";
-}
+std::string protocol_name(Protocol p) { return protocol_info(p).name; }
 
 std::optional<Protocol> parse_protocol(std::string_view name) {
-  for (auto p : {Protocol::kRefill, Protocol::kUnclog, Protocol::kTap})
-    if (name == protocol_name(p)) return p;
+  for (const ProtocolInfo& p : protocols())
+    if (name == p.name) return p.id;
   return std::nullopt;
 }
 
@@ -125,13 +116,13 @@ std::vector<ConfigError> validate(const Config& c) {
   if (!(c.grains >= 1 && c.grains <= 200000))
     fail("grains", std::to_string(c.grains) + " grains; allowed: 1 to 200000");
   if (!in_range(c.density, 1e-9, 1e9) || c.density <= 0)
-    fail("density", num(c.density) + " kg/m^2; allowed: a positive number");
+    fail("density", num(c.density) + " kg/m^2; allowed: 1e-9 to 1e9 kg/m^2");
   if (!in_range(c.friction, 0, 10)) fail("friction", num(c.friction) + "; allowed: 0 to 10");
   if (!in_range(c.restitution, 0, 1)) fail("restitution", num(c.restitution) + "; allowed: 0 to 1");
   if (!in_range(c.grain_size, 1e-6, 1e3))
     fail("grain-size", num(c.grain_size) + " m; allowed: 1e-6 to 1000 m");
   if (!in_range(c.gravity, 1e-6, 1e6))
-    fail("gravity", num(c.gravity) + " m/s^2; allowed: a positive number up to 1e6");
+    fail("gravity", num(c.gravity) + " m/s^2; allowed: 1e-6 to 1e6 m/s^2");
 
   const GrainGeometry g = make_grain_geometry(c.shape, c.criterion);
   const double grain_width = 2 * g.circumradius;
@@ -147,6 +138,14 @@ std::vector<ConfigError> validate(const Config& c) {
     fail("aperture", num(c.aperture) + " d is narrower than any " + shape_name(c.shape) + " (" +
                          num(narrowest) +
                          " d across at its narrowest); allowed: " + num(narrowest) + " d or more");
+  else if (std::isfinite(c.width) && c.width - 2 * grain_width < narrowest)
+    // No aperture fits: the silo is too narrow for this shape whatever D is (and "up to width -
+    // 2 grain widths" would be a negative number).
+    fail("width", num(c.width) + " d is too narrow for a silo of " + shape_name(c.shape) +
+                      "s: the narrowest aperture a " + shape_name(c.shape) + " passes (" +
+                      num(narrowest) + " d) and a grain width of base on each side (" +
+                      num(2 * grain_width) + " d in all) need " + num(narrowest + 2 * grain_width) +
+                      " d; allowed: " + num(narrowest + 2 * grain_width) + " d or more");
   else if (std::isfinite(c.width) && c.aperture > c.width - 2 * grain_width)
     fail("aperture", num(c.aperture) + " d is too wide for a silo " + num(c.width) +
                          " d wide; allowed: up to width - 2 grain widths = " +

@@ -1,11 +1,13 @@
 // All the avalanches of one fill under the configured protocol.
+#include "clogbox/protocol.h"
 #include "clogbox/simulation.h"
 
 namespace clogbox {
 
 std::vector<RunResult> discharge_sequence(const Config& config, const Packing& packing,
                                           uint64_t seed) {
-  if (config.protocol != Protocol::kUnclog) return {discharge_packing(config, packing, seed)};
+  if (!protocol_info(config.protocol).avalanche_sequence)
+    return {discharge_packing(config, packing, seed)};
   Simulation sim(config, seed);
   sim.load(packing);
   if (sim.phase() != Phase::kSettled) return {sim.result()};

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 
+#include "clogbox/protocol.h"
 #include "memory_policy.h"
 
 namespace clogbox {
@@ -21,7 +22,7 @@ SiloWorld::SiloWorld(const Config& config, double wall_top)
 
   b2BodyDef box_def;
   // The tap protocol moves the box, so it is kinematic there; otherwise static.
-  box_def.type = config.protocol == Protocol::kTap ? b2_kinematicBody : b2_staticBody;
+  box_def.type = protocol_info(config.protocol).moving_silo ? b2_kinematicBody : b2_staticBody;
   box_ = world_->CreateBody(&box_def);
   const float w = static_cast<float>(config.width);
   const float top = static_cast<float>(wall_top);

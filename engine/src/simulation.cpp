@@ -8,25 +8,16 @@
 #include <cmath>
 
 #include "arch.h"
+#include "clogbox/protocol.h"
 #include "contact_graph.h"
 #include "diagnostics.h"
 #include "fill.h"
 #include "line_of_sight.h"
-#include "random.h"
-#include "reinject.h"
+#include "protocol_rules.h"
 #include "silo_world.h"
 #include "state_hash.h"
-#include "tap_pulse.h"
 
 namespace clogbox {
-
-namespace {
-// Grains are removed (or, in the unclog protocol, reinjected) this far below the base: far enough
-// that they no longer touch anything above it.
-constexpr float kRemoveDepth = 3.0f;
-// The unclog protocol gives up a fill after this many perturbations that restart nothing.
-constexpr int kMaxPerturbationTries = 100;
-}  // namespace
 
 struct Simulation::Impl {
   Config config;
@@ -44,11 +35,8 @@ struct Simulation::Impl {
   Packing info;              // fill, settle and tap facts
   RunResult result;          // the current (or last) avalanche
   std::vector<RunResult> results;
-  bool done = false;  // no further avalanche for this fill
-  Rng reinject_rng;   // unclog reinjection positions, from the run's seed
-  TapPulse tap;
-  int taps_done = 0;
-  int64_t tap_step = 0;
+  bool done = false;                     // no further avalanche for this fill
+  std::unique_ptr<ProtocolRules> rules;  // where the protocols differ (protocol_rules.h)
   // FillMode::kLayers: grains not yet dropped, layer by layer (fill order = grain id).
   std::vector<Placement> layered;
   std::vector<int> layer_start;
@@ -57,12 +45,11 @@ struct Simulation::Impl {
   double settle_start = 0;  // s: settling's clocks (min and max time) run from the last drop
   std::chrono::steady_clock::time_point started = std::chrono::steady_clock::now();
 
-  Impl(const Config& c, uint64_t s)
-      : config(c), seed(s), reinject_rng(s ^ 0x5EED0F5EED0F5EEDull), tap(c) {
+  Impl(const Config& c, uint64_t s) : config(c), seed(s), rules(make_protocol_rules(c, s)) {
     window_steps = int64_t(std::ceil(config.clog_timeout / config.dt() - 1e-9));
   }
 
-  bool unclog() const { return config.protocol == Protocol::kUnclog; }
+  SiloState state() { return {config, *silo, bodies, passed, below, info, result}; }
   double dt() const { return config.dt(); }
   double now() const { return double(steps) * dt(); }
   double speed_unit() const { return std::sqrt(config.gravity_units()); }  // sqrt(g d) in d/s
@@ -119,11 +106,6 @@ struct Simulation::Impl {
     const double base = silo->box()->GetPosition().y;
     for (Bond& b : bonds) b.a.y -= base, b.b.y -= base;
     return bond_order(bonds, config.width, surface_height());
-  }
-
-  void wake_all() {
-    for (b2Body* b : bodies)
-      if (b) b->SetAwake(true);
   }
 
   // Root-mean-square over the grains of v^2 + (I/m) w^2: the speed of a grain whose kinetic
@@ -189,7 +171,11 @@ struct Simulation::Impl {
     if (since >= config.settle_min_time && at_rest()) {
       info.settle_time += t;
       info.settle_steps += steps;
-      if (config.protocol == Protocol::kTap && taps_done < config.taps) return start_tap();
+      SiloState st = state();
+      if (rules->take_over_at_rest(st, packing_fraction())) {
+        phase = Phase::kTapping;
+        return;
+      }
       info.settled = true;
       info.packing_fraction = packing_fraction();
       info.packing_order = packing_order();
@@ -202,26 +188,12 @@ struct Simulation::Impl {
     }
   }
 
-  void start_tap() {
-    if (taps_done == 0) info.packing_fraction_before_tap = packing_fraction();
-    phase = Phase::kTapping;
-    tap_step = 0;
-    wake_all();  // resting grains must feel the box move
-  }
-
-  void step_tapping() {
-    silo->box()->SetLinearVelocity(b2Vec2(0, float(tap.velocity_at_step(tap_step))));
-    silo->step();
-    ++tap_step;
-    if (tap_step >= tap.steps()) {  // back exactly where it started, then let the pile settle
-      silo->box()->SetLinearVelocity(b2Vec2(0, 0));
-      silo->box()->SetTransform(b2Vec2(0, 0), 0);
-      ++taps_done;
-      wake_all();
-      steps = 0;
-      settle_start = 0;
-      phase = Phase::kSettling;
-    }
+  void step_protocol_phase() {
+    SiloState st = state();
+    if (!rules->step_own_phase(st)) return;
+    steps = 0;  // the pile settles again, its clocks from zero
+    settle_start = 0;
+    phase = Phase::kSettling;
   }
 
   // --- discharge ---
@@ -240,18 +212,13 @@ struct Simulation::Impl {
         last_pass_step = steps;
       }
       if (y < -kRemoveDepth) {
-        if (unclog()) {  // every grain that leaves comes back at the top
-          Reinjector::reinject(*silo, bodies, passed, int(i), reinject_rng);
-        } else {
-          silo->remove_grain(b);
-          bodies[i] = nullptr;
-        }
-        if (unclog()) passed[i] = 0, --below;
+        SiloState st = state();
+        rules->grain_out(st, int(i));
       }
     }
     // With reinjection a wide aperture never clogs: past N grains the avalanche is censored, as the
     // refill protocol's discharges are.
-    if (unclog() && passed_count >= config.grains) return finish_discharge(Outcome::kDischarged);
+    if (rules->exhausted(state(), passed_count)) return finish_discharge(Outcome::kDischarged);
     const int64_t quiet = steps - last_pass_step;
     if (quiet >= window_steps) return decide();
     // Exact early end: every grain in the silo asleep, so nothing can ever move or pass again.
@@ -286,13 +253,8 @@ struct Simulation::Impl {
     }
     if (!held) return finish_discharge(Outcome::kDischarged);
     // Unclog: a perturbation that restarted nothing is repeated, not counted as an avalanche.
-    if (unclog() && !result.first_of_fill && passed_count == 0 &&
-        result.perturbation_tries < kMaxPerturbationTries) {
-      remove_line_of_sight();
-      ++result.perturbation_tries;
-      restart_window();
-      return;
-    }
+    SiloState st = state();
+    if (passed_count == 0 && rules->retry_empty_clog(st)) return restart_window();
     result.arch = arch_of(*silo, bodies, passed);
     result.arch_side_share = arch_side_share(*silo, result.arch.grains);
     finish_discharge(Outcome::kClogged);
@@ -305,9 +267,9 @@ struct Simulation::Impl {
     result.awake_distance = awake.distance;
     result.discharge_steps = steps;
     result.flow_time = double(last_pass_step) * dt();
-    result.duration = outcome == Outcome::kClogged || (outcome == Outcome::kDischarged && !unclog())
-                          ? double(last_pass_step + window_steps) * dt()
-                          : now();
+    const bool window_ran = outcome == Outcome::kClogged ||
+                            (outcome == Outcome::kDischarged && rules->discharge_waits_window());
+    result.duration = window_ran ? double(last_pass_step + window_steps) * dt() : now();
     result.size = passed_count;
     result.flow_rate = result.flow_time > 0 ? passed_count / result.flow_time : 0;
     finish_result(outcome);
@@ -328,28 +290,23 @@ struct Simulation::Impl {
             : outcome == Outcome::kTimedOut   ? Phase::kTimedOut
                                               : Phase::kUnsettled;
     if (outcome != Outcome::kUnsettled) results.push_back(result);
-    done = !unclog() || outcome != Outcome::kClogged || int(results.size()) >= config.avalanches ||
-           result.perturbation_tries >= kMaxPerturbationTries;
+    done = rules->sequence_done(state(), outcome, results.size());
   }
 
-  // --- unclog perturbation ---
-
-  void remove_line_of_sight() {
-    for (int id : line_of_sight_grains(*silo, bodies, passed))
-      Reinjector::reinject(*silo, bodies, passed, id, reinject_rng);
-    wake_all();
-  }
+  // --- the next avalanche of a fill (sequence protocols) ---
 
   void restart_window() { steps = last_pass_step = quiet_steps = 0; }
 
   void perturb() {
-    if (!unclog() || phase != Phase::kClogged || done) return;
+    if (!protocol_info(config.protocol).avalanche_sequence || phase != Phase::kClogged || done)
+      return;
     const int index = result.avalanche_index + 1;
     result = RunResult{};
     result.avalanche_index = index;
     result.first_of_fill = false;
     result.perturbation_tries = 1;
-    remove_line_of_sight();
+    SiloState st = state();
+    rules->perturb(st);
     restart_window();
     passed_count = 0;
     started = std::chrono::steady_clock::now();
@@ -404,7 +361,7 @@ void Simulation::fill() {
   s.info.fill_height = f.fill_height;
   s.info.wall_top = f.wall_top;
   s.steps = 0;
-  s.taps_done = 0;
+  s.rules->reset();
   s.results.clear();
   s.done = false;
   s.phase = Phase::kSettling;
@@ -447,7 +404,7 @@ void Simulation::step() {
       impl_->step_settling();
       break;
     case Phase::kTapping:
-      impl_->step_tapping();
+      impl_->step_protocol_phase();
       break;
     case Phase::kDischarging:
       impl_->step_discharging();
@@ -484,7 +441,7 @@ const RunResult& Simulation::result() const { return impl_->result; }
 uint64_t Simulation::state_hash() const { return impl_->hash(); }
 const std::vector<RunResult>& Simulation::results() const { return impl_->results; }
 bool Simulation::sequence_done() const { return impl_->done; }
-int Simulation::taps_done() const { return impl_->taps_done; }
+int Simulation::taps_done() const { return impl_->rules->cycles_done(); }
 void Simulation::perturb() { impl_->perturb(); }
 
 std::vector<int> Simulation::line_of_sight() const {
@@ -513,7 +470,7 @@ Frame Simulation::frame() const {
   f.aperture = s.config.aperture;
   f.aperture_open = s.silo->aperture_open();
   f.base_offset = s.silo->box()->GetPosition().y;
-  f.taps_done = s.taps_done;
+  f.taps_done = s.rules->cycles_done();
   f.avalanche_index = s.result.avalanche_index;
   f.phase = s.phase;
   f.time = s.now();
@@ -528,7 +485,7 @@ Frame Simulation::frame() const {
   if (clogged) {
     for (int id : s.result.arch.grains) in_arch[id] = 1;
     f.arch = s.result.arch.grains;
-    if (s.unclog() && !s.done)
+    if (s.rules->shows_line_of_sight() && !s.done)
       for (int id : line_of_sight()) sight[id] = 1;
   }
   for (size_t i = 0; i < s.bodies.size(); ++i) {

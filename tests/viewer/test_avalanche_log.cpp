@@ -65,7 +65,7 @@ TEST(AvalancheLog, CountsAndJamming) {
   EXPECT_EQ(g.censored, 1);
   EXPECT_EQ(g.unsettled, 1);
   EXPECT_EQ(g.samples.size(), 3u);  // unsettled runs are not avalanches
-  EXPECT_EQ(g.arch_sizes, (std::vector<int>{3, 4}));
+  EXPECT_DOUBLE_EQ(g.mean_arch, 3.5);
   EXPECT_EQ(g.last_size, 150);
   EXPECT_TRUE(g.last_censored);
   EXPECT_DOUBLE_EQ(g.mean_s, (5 + 40 + 150) / 3.0);

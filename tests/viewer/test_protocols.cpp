@@ -77,7 +77,7 @@ TEST(ProtocolParams, TapParametersSeparateStatisticsGroupsOnlyUnderTap) {
   EXPECT_NE(group_label(a).find("tap"), std::string::npos);
 }
 
-TEST(ProtocolLog, FirstAvalancheOfEachFillIsCountedButLeftOutOfTheSamples) {
+TEST(ProtocolLog, FirstAvalancheOfEachFillIsLeftOutAsSummaryCsvDoes) {
   const Config c = unclog_silo(3);
   AvalancheLog log;
   auto clog = [](int size, bool first) {
@@ -94,7 +94,8 @@ TEST(ProtocolLog, FirstAvalancheOfEachFillIsCountedButLeftOutOfTheSamples) {
   log.record(c, clog(60, true));
   const GroupStats* g = log.group(c);
   ASSERT_NE(g, nullptr);
-  EXPECT_EQ(g->runs, 4);
+  // As summary.csv counts them: the dropped first avalanches are not runs of the statistics.
+  EXPECT_EQ(g->runs, 2);
   EXPECT_EQ(g->dropped_first_of_fill, 2);
   ASSERT_EQ(g->samples.size(), 2u);
   EXPECT_EQ(g->samples[0].size, 5);
@@ -141,7 +142,9 @@ TEST(ProtocolSession, ManualPerturbStartsTheNextAvalancheOfTheSameFill) {
   EXPECT_TRUE(st.can_perturb);
   EXPECT_EQ(st.line_of_sight, flagged);
   EXPECT_EQ(st.avalanche, 1);
-  EXPECT_EQ(s.log().group(c)->runs, 1);
+  // Recorded, and (the first of its fill) left out of the runs, as summary.csv does.
+  EXPECT_EQ(s.log().group(c)->dropped_first_of_fill, 1);
+  EXPECT_EQ(s.log().group(c)->runs, 0);
 
   const uint64_t seed = s.run_seed();
   ASSERT_EQ(s.perturb(), "");
@@ -174,10 +177,11 @@ TEST(ProtocolSession, AutoPerturbsEachClogUntilTheSequenceIsDoneThenRefills) {
   ASSERT_NE(g, nullptr);
   // The first fill gave at most 3 avalanches (fewer if one discharged past N grains), each
   // recorded; only its first was dropped from the samples.
-  EXPECT_GE(first_fill_runs, 1);
-  EXPECT_LE(first_fill_runs, 3);
+  // (runs, as summary.csv counts them, leave the dropped one out).
+  EXPECT_GE(first_fill_runs, 0);
+  EXPECT_LE(first_fill_runs, 2);
   EXPECT_EQ(g->dropped_first_of_fill, 1);
-  EXPECT_EQ(static_cast<int64_t>(g->samples.size()) + g->unsettled + 1, g->runs);
+  EXPECT_EQ(static_cast<int64_t>(g->samples.size()) + g->unsettled, g->runs);
 }
 
 TEST(ProtocolStatus, TappingLabelCountsTheTapUnderWay) {
