@@ -28,7 +28,7 @@ namespace clogbox::cli {
 namespace {
 
 struct CompareOptions {
-  std::string refill_dir, unclog_dir, out, size = "2000x900";
+  std::string refill_dir, unclog_dir, out, size = "2000x900", format;
   int n = 50;
   int supersample = 3;
 };
@@ -142,23 +142,30 @@ void compare_command(const CompareOptions& o) {
   if (o.supersample < 1 || o.supersample > 4)
     throw UsageError("--supersample: must be 1 to 4, got " + std::to_string(o.supersample));
   const ImageSize size = parse_image_size(o.size, "--size");
-  if (fs::path(o.out).extension() != ".png")
-    throw UsageError("--out: expected a .png file name, got '" + o.out + "'");
+  const std::string ext = fs::path(o.out).extension().string();
+  if (ext != ".png" && ext != ".svg")
+    throw UsageError("--out: expected a .png or .svg file name, got '" + o.out + "'");
+  const PictureFormat format = picture_format(o.format, o.out, "--out");
   check_output_path(o.out, "--out");
   const std::string csv_path = fs::path(o.out).replace_extension(".csv").string();
 
   const Side refill = read_side(o.refill_dir, Protocol::kRefill, "REFILL_DIR", o.n);
   const Side unclog = read_side(o.unclog_dir, Protocol::kUnclog, "UNCLOG_DIR", o.n);
   const std::vector<const Side*> sides = {&refill, &unclog};
-  start_gl();
+  if (format == PictureFormat::kPng) start_gl();
 
   const render::FigureLayout layout =
       render::layout_figure_detailed(compare_figure(refill, unclog, o.n), size.width, size.height);
-  // Rendered before anything is written: a failing off-screen context leaves no half output.
-  const render::Image image =
-      offscreen::render_offscreen(layout.draw, size.width, size.height, o.supersample);
-  write_file_atomically(csv_path, compare_csv(sides, o.n));
-  write_image(image, o.out, "--out");
+  if (format == PictureFormat::kSvg) {
+    write_file_atomically(csv_path, compare_csv(sides, o.n));
+    write_picture(layout.draw, size.width, size.height, o.supersample, format, o.out, "--out");
+  } else {
+    // Rendered before anything is written: a failing off-screen context leaves no half output.
+    const render::Image image =
+        offscreen::render_offscreen(layout.draw, size.width, size.height, o.supersample);
+    write_file_atomically(csv_path, compare_csv(sides, o.n));
+    write_image(image, o.out, "--out");
+  }
 
   print_table(sides, o.n);
   for (const auto& panel : layout.panels)
@@ -183,9 +190,11 @@ void add_compare_command(CLI::App& app) {
                   "batch or reproduce directory of the unclog protocol")
       ->required()
       ->type_name("UNCLOG_DIR");
-  sub->add_option("--out", o->out, "the PNG to write; FILE.csv is written beside it")
+  sub->add_option("--out", o->out,
+                  "the picture to write (.png or .svg); FILE.csv is written beside it")
       ->required()
-      ->type_name("FILE.png");
+      ->type_name("FILE.png|FILE.svg");
+  add_format_flag(*sub, o->format);
   sub->add_option("--N", o->n, "the N of J_N (default 50)")->type_name("N");
   sub->add_option("--size", o->size, "picture size in pixels (default 2000x900)")->type_name("WxH");
   sub->add_option("--supersample", o->supersample, "supersampling factor, 1 to 4 (default 3)")

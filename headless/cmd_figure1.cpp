@@ -13,7 +13,6 @@
 #include "cmd_snapshot.h"
 #include "commands.h"
 #include "gl_flag.h"
-#include "offscreen/offscreen_render.h"
 
 namespace clogbox::cli {
 namespace {
@@ -24,6 +23,7 @@ struct Figure1Options {
   std::string shapes = "triangle,square,pentagon";
   std::string size = "1800x760";
   std::string color = "plain";
+  std::string format;
   int tries = 20;
   int supersample = 3;
 };
@@ -55,13 +55,14 @@ void figure1_command(const Figure1Options& o) {
   }
   if (shapes.empty()) throw UsageError("--shapes: give at least one shape");
   const ImageSize size = parse_image_size(o.size, "--size");
+  const PictureFormat format = picture_format(o.format, o.out, "--out");
   check_output_path(o.out, "--out");
   for (Shape shape : shapes) {
     Config c = base;
     c.shape = shape;
     check_config(c, shape_name(shape));
   }
-  start_gl();
+  if (format == PictureFormat::kPng) start_gl();  // an SVG needs no GL
 
   // One world per shape, in parallel (independent silos).
   std::vector<std::future<FoundClog>> jobs;
@@ -87,8 +88,7 @@ void figure1_command(const Figure1Options& o) {
   render::Style style;
   style.color = *render::parse_color_mode(o.color);
   const render::DrawList list = render::build_panels(panels, size.width, size.height, style);
-  write_image(offscreen::render_offscreen(list, size.width, size.height, o.supersample), o.out,
-              "--out");
+  write_picture(list, size.width, size.height, o.supersample, format, o.out, "--out");
   std::printf("%s: %zu panels, D = %g d\n", o.out.c_str(), panels.size(), base.aperture);
 }
 
@@ -100,7 +100,7 @@ void add_figure1_command(CLI::App& app) {
       "figure1",
       "The paper's Figure 1: one clog per shape, side by side and labelled, the region close to "
       "the aperture (D from --aperture). Drawn off-screen: no display needed.");
-  sub->add_option("--out", o->out, "the PNG file to write (atomically)")
+  sub->add_option("--out", o->out, "the picture to write (atomically): FILE.png or FILE.svg")
       ->type_name("FILE")
       ->required();
   sub->add_option("--shapes", o->shapes, "the panels' shapes, left to right")
@@ -118,6 +118,7 @@ void add_figure1_command(CLI::App& app) {
   sub->add_option("--supersample", o->supersample, "anti-aliasing: N x N samples per pixel")
       ->check(CLI::Range(1, 4))
       ->capture_default_str();
+  add_format_flag(*sub, o->format);
   add_gl_flag(*sub);
   add_config_flags(*sub, o->config);
   sub->callback([o] { figure1_command(*o); });

@@ -17,6 +17,7 @@
 #include "clogbox/batch.h"
 #include "clogbox/render/camera.h"
 #include "clogbox/render/scene.h"
+#include "clogbox/render/svg.h"
 #include "clogbox/simulation.h"
 #include "commands.h"
 #include "gl_flag.h"
@@ -76,42 +77,77 @@ std::string snapshot_file_name(Shape shape, double aperture, int64_t run) {
   return buf;
 }
 
-namespace {
+PictureFormat picture_format(const std::string& format, const std::string& path,
+                             const std::string& flag) {
+  const std::string ext = fs::path(path).extension().string();
+  const bool svg_ext = ext == ".svg" || ext == ".SVG", png_ext = ext == ".png" || ext == ".PNG";
+  if (format.empty()) return svg_ext ? PictureFormat::kSvg : PictureFormat::kPng;
+  const PictureFormat f = format == "svg" ? PictureFormat::kSvg : PictureFormat::kPng;
+  if ((f == PictureFormat::kSvg && png_ext) || (f == PictureFormat::kPng && svg_ext))
+    throw UsageError("--format " + format + ": " + flag + " " + path + " has the extension " + ext +
+                     "; give a ." + format + " file or leave --format out");
+  return f;
+}
 
-// What a picture of a silo looks like, as the flags give it.
-struct LookOptions {
-  std::string size;  // empty: the view's default
-  std::string view = "aperture";
-  std::string color = "plain";
-  double window = 0;
-  int supersample = 3;
-  std::string label;
+const char* picture_extension(PictureFormat format) {
+  return format == PictureFormat::kSvg ? "svg" : "png";
+}
 
-  render::View parsed_view() const { return *render::parse_view(view); }
-  ImageSize parsed_size(const std::string& flag) const {
-    if (!size.empty()) return parse_image_size(size, flag);
-    return parsed_view() == render::View::kSilo ? ImageSize{480, 1600} : ImageSize{1600, 1200};
+void add_format_flag(CLI::App& app, std::string& format) {
+  app.add_option("--format", format,
+                 "picture format: png (drawn off-screen through GL) or svg (vector, no GL) "
+                 "[default: from the file's extension, else png]")
+      ->check(CLI::IsMember({"png", "svg"}));
+}
+
+void write_picture(const render::DrawList& list, int width, int height, int supersample,
+                   PictureFormat format, const std::string& path, const std::string& flag) {
+  if (format == PictureFormat::kPng) {
+    write_image(offscreen::render_offscreen(list, width, height, supersample), path, flag);
+    return;
   }
-  render::Style style(ImageSize size) const {
-    render::Style s = render::default_style(size.width, size.height);
-    s.color = *render::parse_color_mode(color);
-    s.label = label;
-    return s;
+  try {
+    render::write_svg(list, width, height, path);
+  } catch (const std::runtime_error& e) {
+    throw UsageError(flag + ": " + e.what());
   }
-  render::Image draw(const Frame& frame, const std::string& size_flag) const {
-    const ImageSize sz = parsed_size(size_flag);
-    const render::Style s = style(sz);
-    if (parsed_view() == render::View::kAperture && window > 0) {
-      const render::Camera cam = render::aperture_camera(
-          frame, {0, 0, static_cast<float>(sz.width), static_cast<float>(sz.height)}, s, window);
-      render::DrawList list;
-      render::build_scene(frame, cam, s, list);
-      return offscreen::render_offscreen(list, sz.width, sz.height, supersample);
-    }
-    return offscreen::render_frame_offscreen(frame, parsed_view(), s, sz.width, sz.height,
-                                             supersample);
-  }
-};
+}
+
+render::View LookOptions::parsed_view() const { return *render::parse_view(view); }
+
+ImageSize LookOptions::parsed_size(const std::string& flag) const {
+  if (!size.empty()) return parse_image_size(size, flag);
+  return parsed_view() == render::View::kSilo ? ImageSize{480, 1600} : ImageSize{1600, 1200};
+}
+
+render::Style LookOptions::style(ImageSize size) const {
+  render::Style s = render::default_style(size.width, size.height);
+  s.color = *render::parse_color_mode(color);
+  s.label = label;
+  return s;
+}
+
+render::Camera LookOptions::camera(const Frame& frame, ImageSize size,
+                                   const render::Style& s) const {
+  const render::Viewport vp{0, 0, static_cast<float>(size.width), static_cast<float>(size.height)};
+  if (parsed_view() == render::View::kAperture && window > 0)
+    return render::aperture_camera(frame, vp, s, window);
+  return render::make_camera(parsed_view(), frame, vp, s);
+}
+
+ImageSize LookOptions::scene(const Frame& frame, const std::string& size_flag,
+                             render::DrawList& list) const {
+  const ImageSize sz = parsed_size(size_flag);
+  const render::Style s = style(sz);
+  render::build_scene(frame, camera(frame, sz, s), s, list);
+  return sz;
+}
+
+render::Image LookOptions::draw(const Frame& frame, const std::string& size_flag) const {
+  render::DrawList list;
+  const ImageSize sz = scene(frame, size_flag, list);
+  return offscreen::render_offscreen(list, sz.width, sz.height, supersample);
+}
 
 void add_look_flags(CLI::App& app, LookOptions& o, const std::string& prefix) {
   app.add_option("--" + prefix + "size", o.size,
@@ -137,24 +173,36 @@ void add_look_flags(CLI::App& app, LookOptions& o, const std::string& prefix) {
       ->capture_default_str();
 }
 
+namespace {
+
 struct SnapshotOptions {
   ConfigOptions config;
   LookOptions look;
-  std::string png;
+  std::string png, out, format;
   int64_t run_index = -1;
 };
 
 void snapshot_command(const SnapshotOptions& o) {
+  if (o.png.empty() == o.out.empty())
+    throw UsageError(
+        "snapshot: give the picture's file with --out FILE (.png or .svg) or --png FILE");
+  const std::string flag = o.out.empty() ? "--png" : "--out";
+  const std::string path = o.out.empty() ? o.png : o.out;
+  const PictureFormat format = picture_format(o.format, path, flag);
+  if (flag == "--png" && format == PictureFormat::kSvg)
+    throw UsageError("--format svg: --png writes a PNG; give --out FILE.svg");
   const Config config = resolve_config(o.config);
   o.look.parsed_size("--size");  // every usage error before the simulation
-  check_output_path(o.png, "--png");
-  start_gl();
+  check_output_path(path, flag);
+  if (format == PictureFormat::kPng) start_gl();
   const uint64_t seed =
       o.run_index >= 0 ? derive_run_seed(config.seed, config.shape, o.run_index) : config.seed;
   const Packing packing = settle_packing(config, seed);
   const Frame frame = replay_final_frame(config, packing, seed);
-  write_image(o.look.draw(frame, "--size"), o.png, "--png");
-  std::printf("%s: %s, D = %g d, seed %llu: %s, s = %d, arch of %zu grains\n", o.png.c_str(),
+  render::DrawList list;
+  const ImageSize size = o.look.scene(frame, "--size", list);
+  write_picture(list, size.width, size.height, o.look.supersample, format, path, flag);
+  std::printf("%s: %s, D = %g d, seed %llu: %s, s = %d, arch of %zu grains\n", path.c_str(),
               shape_name(config.shape).c_str(), config.aperture,
               static_cast<unsigned long long>(seed), phase_name(frame.phase), frame.passed,
               frame.arch.size());
@@ -228,11 +276,13 @@ void add_snapshot_command(CLI::App& app) {
   auto o = std::make_shared<SnapshotOptions>();
   CLI::App* sub = app.add_subcommand(
       "snapshot",
-      "Run one avalanche to its end and write a PNG of the final state (clogged, with its arch "
-      "in red, or discharged). Drawn off-screen: no display needed.");
-  sub->add_option("--png", o->png, "the PNG file to write (atomically)")
-      ->type_name("FILE")
-      ->required();
+      "Run one avalanche to its end and write a picture of the final state (clogged, with its "
+      "arch in red, or discharged): a PNG drawn off-screen (no display needed) or an SVG.");
+  sub->add_option("--out", o->out, "the picture to write (atomically): FILE.png or FILE.svg")
+      ->type_name("FILE");
+  sub->add_option("--png", o->png, "the PNG file to write (atomically); same as --out FILE.png")
+      ->type_name("FILE");
+  add_format_flag(*sub, o->format);
   add_look_flags(*sub, o->look, "");
   add_gl_flag(*sub);
   sub->add_option("--label", o->look.label, "text in the picture's top-left corner");

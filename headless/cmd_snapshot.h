@@ -7,7 +7,15 @@
 #include <string_view>
 
 #include "clogbox/config.h"
+#include "clogbox/frame.h"
+#include "clogbox/render/camera.h"
+#include "clogbox/render/draw_list.h"
 #include "clogbox/render/image.h"
+#include "clogbox/render/style.h"
+
+namespace CLI {
+class App;
+}
 
 namespace clogbox::cli {
 
@@ -24,6 +32,46 @@ void check_output_path(const std::string& path, const std::string& flag);
 
 // write_png (atomic), with failures reported as UsageError naming `flag`.
 void write_image(const render::Image& image, const std::string& path, const std::string& flag);
+
+// What a picture file is: a PNG drawn off-screen through GL, or an SVG written from the same draw
+// list with no GL at all.
+enum class PictureFormat { kPng, kSvg };
+
+// From --format ("png", "svg" or empty) and the file's extension: empty --format takes .svg as
+// SVG and anything else as PNG; a --format contradicting a .png or .svg extension is a UsageError.
+PictureFormat picture_format(const std::string& format, const std::string& path,
+                             const std::string& flag);
+const char* picture_extension(PictureFormat format);  // "png" or "svg"
+// Adds --format png|svg to a command that writes pictures.
+void add_format_flag(CLI::App& app, std::string& format);
+
+// The picture of `list` (covering width x height pixels) written atomically in `format`; PNG
+// through the off-screen context (start_gl() first), SVG without GL. Failures are UsageErrors
+// naming `flag`.
+void write_picture(const render::DrawList& list, int width, int height, int supersample,
+                   PictureFormat format, const std::string& path, const std::string& flag);
+
+// What a picture of a silo looks like, as the flags of snapshot, movie and batch --snapshots give
+// it.
+struct LookOptions {
+  std::string size;  // empty: the view's default
+  std::string view = "aperture";
+  std::string color = "plain";
+  double window = 0;
+  int supersample = 3;
+  std::string label;
+
+  render::View parsed_view() const;
+  ImageSize parsed_size(const std::string& flag) const;
+  render::Style style(ImageSize size) const;
+  // The camera of a picture of `size` showing `frame`.
+  render::Camera camera(const Frame& frame, ImageSize size, const render::Style& style) const;
+  // The scene of `frame` into `list`; returns the picture's size.
+  ImageSize scene(const Frame& frame, const std::string& size_flag, render::DrawList& list) const;
+  render::Image draw(const Frame& frame, const std::string& size_flag) const;  // off-screen GL
+};
+// --size, --view, --color, --window, --supersample, each name after "--" + prefix.
+void add_look_flags(CLI::App& app, LookOptions& o, const std::string& prefix);
 
 // The name of the PNG of one clog of a batch: snapshot_<shape>_D<D>_run<run>.png.
 std::string snapshot_file_name(Shape shape, double aperture, int64_t run);

@@ -7,6 +7,7 @@
 #include "clogbox/config_io.h"
 #include "clogbox/render/panels.h"
 #include "clogbox/render/plot.h"
+#include "clogbox/render/svg.h"
 #include "figures_data.h"
 #include "figures_montage.h"
 #include "offscreen/offscreen_render.h"
@@ -47,10 +48,19 @@ nlohmann::json layout_json(const std::vector<render::PlotLayout>& panels, int w,
   return j;
 }
 
-void save(const render::DrawList& list, int w, int h, int supersample, const std::string& path,
-          FiguresWritten& out) {
-  render::write_png(offscreen::render_offscreen(list, w, h, supersample), path);
+// `stem` + ".png" drawn off-screen, or + ".svg" from the same draw list.
+void save(const render::DrawList& list, int w, int h, const FigureSizes& sizes,
+          const std::string& stem, FiguresWritten& out) {
+  const std::string path = stem + (sizes.svg ? ".svg" : ".png");
+  if (sizes.svg)
+    render::write_svg(list, w, h, path);
+  else
+    render::write_png(offscreen::render_offscreen(list, w, h, sizes.supersample), path);
   out.files.push_back(path);
+}
+
+std::string picture_name(const FigureJob& job, const std::string& stem) {
+  return stem + (job.sizes.svg ? ".svg" : ".png");
 }
 
 void write_figure2(const FigureJob& job, FiguresWritten& out, nlohmann::json& layouts) {
@@ -68,8 +78,8 @@ void write_figure2(const FigureJob& job, FiguresWritten& out, nlohmann::json& la
   const render::PlotLayout layout = render::layout_plot_into(
       plot, render::PixelRect{0, 0, float(s.figure2_width), float(s.figure2_height)},
       render::default_plot_style(s.figure2_width, s.figure2_height), list);
-  layouts["figure2.png"] = layout_json({layout}, s.figure2_width, s.figure2_height);
-  save(list, s.figure2_width, s.figure2_height, s.supersample, job.dir + "/figure2.png", out);
+  layouts[picture_name(job, "figure2")] = layout_json({layout}, s.figure2_width, s.figure2_height);
+  save(list, s.figure2_width, s.figure2_height, s, job.dir + "/figure2", out);
 }
 
 void write_figure3(const FigureJob& job, FiguresWritten& out, nlohmann::json& layouts) {
@@ -83,9 +93,9 @@ void write_figure3(const FigureJob& job, FiguresWritten& out, nlohmann::json& la
   const auto& s = job.sizes;
   const render::FigureLayout layout =
       render::layout_figure_detailed(fig, s.figure3_width, s.figure3_height);
-  layouts["figure3.png"] = layout_json(layout.panels, s.figure3_width, s.figure3_height);
-  save(layout.draw, s.figure3_width, s.figure3_height, s.supersample, job.dir + "/figure3.png",
-       out);
+  layouts[picture_name(job, "figure3")] =
+      layout_json(layout.panels, s.figure3_width, s.figure3_height);
+  save(layout.draw, s.figure3_width, s.figure3_height, s, job.dir + "/figure3", out);
 }
 
 void write_montage(const FigureJob& job, FiguresWritten& out) {
@@ -134,14 +144,14 @@ void write_montage(const FigureJob& job, FiguresWritten& out) {
       render::build_panels(panels, s.montage_width, s.montage_height, render::Style{}, layout);
   std::string caption = "clogs of the sweep at D = " + format_double(aperture) + " d";
   for (const auto& n : figure_notes(job)) caption += "; " + n;
+  list.set_tag("caption");
   list.text({{s.montage_width / 2.0f, s.montage_height - 14.0f},
              caption,
              20,
              render::Color{0.1f, 0.1f, 0.1f, 1},
              render::TextAnchor::kCenter,
              false});
-  save(list, s.montage_width, s.montage_height, s.supersample, job.dir + "/figure1_montage.png",
-       out);
+  save(list, s.montage_width, s.montage_height, s, job.dir + "/figure1_montage", out);
 }
 
 }  // namespace

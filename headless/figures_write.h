@@ -1,4 +1,5 @@
-// Writes the reproduced figures of a sweep into a directory, from journal records alone:
+// Writes the reproduced figures of a sweep into a directory, from journal records alone (PNG, or
+// with FigureSizes::svg the same drawings as SVG: figure2.svg, figure3.svg, figure1_montage.svg):
 //   figure2.png + figure2.csv   normalised n_s at the D nearest figure2_aperture, with the tails
 //   figure3.png + figure3.csv   J_N(D) of every shape with 95% Wilson bars, one panel per N
 //   figure1_montage.png         one clog per montage shape, rebuilt from its seed (needs the
@@ -23,6 +24,7 @@ struct FigureSizes {
   int figure3_width = 2000, figure3_height = 900;  // two panels side by side
   int montage_width = 1800, montage_height = 800;
   int supersample = 3;
+  bool svg = false;  // SVG files instead of PNGs
 };
 
 struct FigureJob {

@@ -29,6 +29,10 @@ void FigureFlags::add_to(CLI::App& app) {
   app.add_option("--supersample", supersample,
                  "anti-aliasing: N x N samples per pixel [default: 3]")
       ->check(CLI::Range(1, 4));
+  app.add_option("--format", format,
+                 "the figures' format: png (drawn off-screen through GL) or svg (vector, the "
+                 "same drawing) [default: png]")
+      ->check(CLI::IsMember({"png", "svg"}));
 }
 
 void FigureFlags::apply(FigureSizes& sizes) const {
@@ -42,6 +46,7 @@ void FigureFlags::apply(FigureSizes& sizes) const {
   set(figure3_size, "--figure3-size", sizes.figure3_width, sizes.figure3_height);
   set(montage_size, "--montage-size", sizes.montage_width, sizes.montage_height);
   if (supersample > 0) sizes.supersample = supersample;
+  sizes.svg = format == "svg";
 }
 
 void FigureFlags::apply(FigureSettings& settings) const {

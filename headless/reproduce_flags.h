@@ -19,6 +19,7 @@ struct FigureFlags {
   std::vector<int> ns;
   std::string figure2_size, figure3_size, montage_size;  // "WxH"; empty: the defaults
   int supersample = 0;                                   // 0: the default
+  std::string format;                                    // "png", "svg"; empty: png
   void add_to(CLI::App& app);
   void apply(FigureSettings& settings) const;  // throws UsageError for bad values
   void apply(FigureSizes& sizes) const;        // likewise

@@ -3,6 +3,7 @@
 // be long), so outlines of any width have no gaps at the corners.
 #include "clogbox/render/draw_list.h"
 
+#include <algorithm>
 #include <cmath>
 
 namespace clogbox::render {
@@ -58,14 +59,42 @@ DrawList::Batch& DrawList::current() {
   return batches_.back();
 }
 
-void DrawList::fill_convex(const std::vector<Point>& pts, Color c) {
-  if (pts.size() < 3) return;
+DrawList::Shape& DrawList::record(ShapeKind kind, const std::vector<Point>& pts, Color c) {
+  Shape shape;
+  shape.kind = kind;
+  shape.first = static_cast<uint32_t>(shape_points_.size());
+  shape.count = static_cast<uint32_t>(pts.size());
+  shape.fill = c;
+  shape.clip = clip_index_stack_.empty() ? -1 : clip_index_stack_.back();
+  shape.tag = tag_;
+  shape_points_.insert(shape_points_.end(), pts.begin(), pts.end());
+  shapes_.push_back(shape);
+  return shapes_.back();
+}
+
+void DrawList::tessellate_convex(const std::vector<Point>& pts, Color c) {
   auto& tris = current().triangles;
   for (size_t i = 1; i + 1 < pts.size(); ++i) {
     tris.push_back({pts[0], c});
     tris.push_back({pts[i], c});
     tris.push_back({pts[i + 1], c});
   }
+}
+
+void DrawList::tessellate_ring(const std::vector<Point>& outer, const std::vector<Point>& inner,
+                               Color c) {
+  const size_t n = outer.size();
+  auto& tris = current().triangles;
+  for (size_t i = 0; i < n; ++i) {
+    const size_t j = (i + 1) % n;
+    push_quad(tris, outer[i], outer[j], inner[j], inner[i], c);
+  }
+}
+
+void DrawList::fill_convex(const std::vector<Point>& pts, Color c) {
+  if (pts.size() < 3) return;
+  tessellate_convex(pts, c);
+  record(ShapeKind::kPolygon, pts, c);
 }
 
 std::vector<Point> DrawList::circle_points(Point centre, float radius, int segments) {
@@ -81,18 +110,46 @@ std::vector<Point> DrawList::circle_points(Point centre, float radius, int segme
 
 void DrawList::fill_circle(Point centre, float radius, Color c, int segments) {
   if (radius <= 0) return;
-  fill_convex(circle_points(centre, radius, segments), c);
+  tessellate_convex(circle_points(centre, radius, segments), c);
+  Shape& s = record(ShapeKind::kCircle, {}, c);
+  s.centre = centre;
+  s.radius = radius;
 }
 
 void DrawList::fill_ring(const std::vector<Point>& outer, const std::vector<Point>& inner,
                          Color c) {
   const size_t n = outer.size();
   if (n < 3 || inner.size() != n) return;
-  auto& tris = current().triangles;
-  for (size_t i = 0; i < n; ++i) {
-    const size_t j = (i + 1) % n;
-    push_quad(tris, outer[i], outer[j], inner[j], inner[i], c);
-  }
+  tessellate_ring(outer, inner, c);
+  record(ShapeKind::kRing, outer, c);
+  shape_points_.insert(shape_points_.end(), inner.begin(), inner.end());
+}
+
+void DrawList::fill_outlined(const std::vector<Point>& outer, const std::vector<Point>& inner,
+                             float ring_px, Color fill, Color outline) {
+  const size_t n = outer.size();
+  if (n < 3 || inner.size() != n) return;
+  tessellate_ring(outer, inner, outline);
+  tessellate_convex(inner, fill);
+  Shape& s = record(ShapeKind::kOutlined, outer, fill);
+  shape_points_.insert(shape_points_.end(), inner.begin(), inner.end());
+  s.stroke = outline;
+  s.width = ring_px;
+}
+
+void DrawList::fill_outlined_circle(Point centre, float radius, float ring_px, Color fill,
+                                    Color outline, int segments) {
+  if (radius <= 0) return;
+  const std::vector<Point> outer = circle_points(centre, radius, segments);
+  const std::vector<Point> inner =
+      circle_points(centre, std::max(0.0f, radius - ring_px), segments);
+  tessellate_ring(outer, inner, outline);
+  tessellate_convex(inner, fill);
+  Shape& s = record(ShapeKind::kOutlinedCircle, {}, fill);
+  s.stroke = outline;
+  s.centre = centre;
+  s.radius = radius;
+  s.width = std::min(ring_px, radius);
 }
 
 void DrawList::stroke_closed(const std::vector<Point>& pts, float width, Color c) {
@@ -102,6 +159,7 @@ void DrawList::stroke_closed(const std::vector<Point>& pts, float width, Color c
     line(pts[0], pts[1], width, c);
     return;
   }
+  record(ShapeKind::kStrokeClosed, pts, c).width = width;
   const float half = width / 2;
   auto& tris = current().triangles;
   // Offset points at every vertex; a bevelled vertex gets separate points for its two edges.
@@ -136,6 +194,7 @@ void DrawList::stroke_closed(const std::vector<Point>& pts, float width, Color c
 void DrawList::stroke_polyline(const std::vector<Point>& pts, float width, Color c) {
   const size_t n = pts.size();
   if (n < 2 || width <= 0) return;
+  record(ShapeKind::kPolyline, pts, c).width = width;
   const float half = width / 2;
   auto& tris = current().triangles;
   std::vector<Point> in_l(n), in_r(n), out_l(n), out_r(n);
@@ -172,27 +231,52 @@ void DrawList::line(Point a, Point b, float width, Color c) {
   if (width <= 0) return;
   const Point n = mul(unit_normal(a, b), width / 2);
   push_quad(current().triangles, add(a, n), add(b, n), sub(b, n), sub(a, n), c);
+  record(ShapeKind::kPolyline, {a, b}, c).width = width;
 }
 
 void DrawList::fill_rect(Point top_left, Point bottom_right, Color c) {
-  push_quad(current().triangles, top_left, {bottom_right.x, top_left.y}, bottom_right,
-            {top_left.x, bottom_right.y}, c);
+  const Point tr{bottom_right.x, top_left.y}, bl{top_left.x, bottom_right.y};
+  push_quad(current().triangles, top_left, tr, bottom_right, bl, c);
+  record(ShapeKind::kPolygon, {top_left, tr, bottom_right, bl}, c);
 }
 
-void DrawList::text(TextItem item) { texts_.push_back(std::move(item)); }
+void DrawList::text(TextItem item) {
+  texts_.push_back(std::move(item));
+  text_tags_.push_back(tag_);
+}
 
 void DrawList::push_clip(Point top_left, Point bottom_right) {
   clip_stack_.emplace_back(top_left, bottom_right);
+  clip_index_stack_.push_back(static_cast<int>(clips_.size()));
+  clips_.emplace_back(top_left, bottom_right);
 }
 
 void DrawList::pop_clip() {
   if (!clip_stack_.empty()) clip_stack_.pop_back();
+  if (!clip_index_stack_.empty()) clip_index_stack_.pop_back();
+}
+
+void DrawList::set_tag(const std::string& tag) {
+  for (size_t i = 0; i < tags_.size(); ++i)
+    if (tags_[i] == tag) {
+      tag_ = static_cast<int>(i);
+      return;
+    }
+  tag_ = static_cast<int>(tags_.size());
+  tags_.push_back(tag);
 }
 
 void DrawList::clear() {
   batches_.clear();
   texts_.clear();
   clip_stack_.clear();
+  shapes_.clear();
+  shape_points_.clear();
+  clips_.clear();
+  clip_index_stack_.clear();
+  tags_.assign(1, std::string());
+  text_tags_.clear();
+  tag_ = 0;
 }
 
 }  // namespace clogbox::render

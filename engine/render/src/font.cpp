@@ -99,6 +99,11 @@ float Font::width(std::string_view text, float size_px) const {
   return w;
 }
 
+float Font::em_px(float size_px) const {
+  return stbtt_ScaleForPixelHeight(&impl_->info, size_px) /
+         stbtt_ScaleForMappingEmToPixels(&impl_->info, 1);
+}
+
 const GlyphAtlas& Font::atlas(int size_px, int page) {
   std::lock_guard<std::mutex> lock(mutex_);
   if (size_px < 1) size_px = 1;
@@ -146,5 +151,7 @@ const GlyphAtlas& Font::atlas(int size_px, int page) {
 float text_width(const std::string& text, float size_px) {
   return Font::shared().width(text, size_px);
 }
+
+float font_em_px(float size_px) { return Font::shared().em_px(size_px); }
 
 }  // namespace clogbox::render

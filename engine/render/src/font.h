@@ -39,6 +39,8 @@ class Font {
 
   // Horizontal advance of `text` (UTF-8) at `size_px` (ascender-to-descender height).
   float width(std::string_view text, float size_px) const;
+  // The em size in pixels of text `size_px` high (ascender to descender).
+  float em_px(float size_px) const;
   // Glyphs come in two pages: 0 holds printable ASCII (nearly all text, so its atlas is small
   // and quick to upload), 1 the rest of the supported ranges. page_of() says which.
   static int page_of(uint32_t codepoint) { return codepoint >= 0x20 && codepoint <= 0x7E ? 0 : 1; }

@@ -27,6 +27,7 @@ std::vector<Viewport> panel_viewports(int count, int width, int height, const Pa
 DrawList build_panels(const std::vector<Panel>& panels, int width, int height, const Style& style,
                       const PanelLayout& layout) {
   DrawList list;
+  list.set_tag("background");
   list.fill_rect({0, 0}, {static_cast<float>(width), static_cast<float>(height)}, style.background);
   const std::vector<Viewport> vps =
       panel_viewports(static_cast<int>(panels.size()), width, height, layout);
@@ -34,6 +35,7 @@ DrawList build_panels(const std::vector<Panel>& panels, int width, int height, c
     const Viewport& vp = vps[i];
     build_scene(panels[i].frame, make_camera(layout.view, panels[i].frame, vp, style), style, list);
     const float x0 = vp.x, y0 = vp.y, x1 = vp.x + vp.width, y1 = vp.y + vp.height;
+    list.set_tag("panel");
     list.stroke_closed({{x0, y0}, {x1, y0}, {x1, y1}, {x0, y1}}, 1.5f, layout.border);
     list.text({{vp.x + vp.width / 2, vp.y - layout.label_px * 0.5f},
                panels[i].label,
@@ -42,6 +44,7 @@ DrawList build_panels(const std::vector<Panel>& panels, int width, int height, c
                TextAnchor::kCenter,
                false});
   }
+  list.set_tag("");
   return list;
 }
 

@@ -9,6 +9,7 @@ FigureLayout layout_figure_detailed(const Figure& figure, int width_px, int heig
   FigureLayout result;
   const float w = static_cast<float>(width_px), h = static_cast<float>(height_px);
   const PlotStyle style = default_plot_style(width_px, height_px);
+  result.draw.set_tag("background");
   result.draw.fill_rect({0, 0}, {w, h}, style.background);
   const int n = static_cast<int>(figure.panels.size());
   if (n == 0) return result;

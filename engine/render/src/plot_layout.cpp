@@ -44,6 +44,7 @@ void draw_series(DrawList& out, const Series& s, const AxisMap& xm, const AxisMa
     info.warnings.push_back("series '" + s.label + "': x and y differ in length; extra ignored");
   std::vector<Point> run;  // a polyline broken wherever a point cannot be drawn
   const auto flush = [&] {
+    out.set_tag("curve");
     if (s.line && run.size() >= 2)
       out.stroke_polyline(run, s.line_px > 0 ? s.line_px : style.line_px, s.color);
     run.clear();
@@ -63,6 +64,7 @@ void draw_series(DrawList& out, const Series& s, const AxisMap& xm, const AxisMa
 
   // Error bars: a bar end that cannot be drawn (<= 0 on a log axis) runs to the axis' bottom.
   const float cap = 0.8f * (s.marker.radius_px > 0 ? s.marker.radius_px : style.marker_radius_px);
+  out.set_tag("errorbar");
   for (size_t i = 0; i < n; ++i) {
     if (i >= s.y_low.size() || i >= s.y_high.size()) break;
     if (!xm.valid(s.x[i]) || !ym.valid(s.y[i])) continue;
@@ -73,6 +75,7 @@ void draw_series(DrawList& out, const Series& s, const AxisMap& xm, const AxisMa
     out.line({x - cap, y0}, {x + cap, y0}, style.errorbar_px, s.color);
     out.line({x - cap, y1}, {x + cap, y1}, style.errorbar_px, s.color);
   }
+  out.set_tag("marker");
   for (const Point& p : pts) draw_marker(out, p, s.marker, s.color, style);  // over its bars
 }
 
@@ -88,6 +91,7 @@ float widest(const std::vector<Tick>& ticks, float size_px) {
 PlotLayout layout_plot_into(const Plot& plot, PixelRect area, const PlotStyle& st, DrawList& out) {
   PlotLayout info;
   info.area = area;
+  out.set_tag("background");
   out.fill_rect({area.x0, area.y0}, {area.x1, area.y1}, st.background);
 
   // One warning per series and kind is enough for a reader; the count is in skipped_points.
@@ -117,6 +121,7 @@ PlotLayout layout_plot_into(const Plot& plot, PixelRect area, const PlotStyle& s
   // Vertical stack from the top: title, annotation lines, then the axes.
   const float pad = st.padding_px;
   float top = area.y0 + pad;
+  out.set_tag("title");
   if (!plot.title.empty()) {
     out.text(TextItem{{0.5f * (area.x0 + area.x1), top + ascent(st.title_px)},
                       plot.title,
@@ -152,6 +157,7 @@ PlotLayout layout_plot_into(const Plot& plot, PixelRect area, const PlotStyle& s
     return info;
   }
 
+  out.set_tag("grid");
   if (st.grid_lines) {
     for (const auto& t : info.x_ticks)
       if (t.major)
@@ -168,6 +174,7 @@ PlotLayout layout_plot_into(const Plot& plot, PixelRect area, const PlotStyle& s
   out.pop_clip();
 
   // Frame and inward ticks.
+  out.set_tag("frame");
   out.stroke_closed({{left, top}, {right, top}, {right, bottom}, {left, bottom}}, st.frame_px,
                     st.frame);
   for (const auto& t : info.x_ticks) {
@@ -194,6 +201,7 @@ PlotLayout layout_plot_into(const Plot& plot, PixelRect area, const PlotStyle& s
   }
 
   // Axis titles: x under its labels, y rotated left of its labels (its ascent faces left).
+  out.set_tag("axis-title");
   if (!plot.x.title.empty())
     out.text(TextItem{{0.5f * (left + right), area.y1 - pad - descent(st.axis_title_px)},
                       plot.x.title,
@@ -209,7 +217,9 @@ PlotLayout layout_plot_into(const Plot& plot, PixelRect area, const PlotStyle& s
                       TextAnchor::kCenter,
                       true});
 
+  out.set_tag("legend");
   info.legend = draw_legend(out, plot, info, st);
+  out.set_tag("");
   return info;
 }
 

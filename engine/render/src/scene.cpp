@@ -84,23 +84,23 @@ void draw_grains(const Frame& frame, const Camera& cam, const Style& style, Draw
     const Color fill = grain_color(g, in_arch, style, speed_max);
     const float ring = sight ? sight_ring : outline;
     const double k = sight ? sight_inset : inset;
-    outer.clear();
-    inner.clear();
-    if (geo.vertices == 0) {
-      outer = DrawList::circle_points(c, r_px, segments);
-      inner = DrawList::circle_points(c, std::max(0.0f, r_px - ring), segments);
-    } else {
-      const double ca = std::cos(g.angle), sa = std::sin(g.angle);
-      for (const Vec2& v : geo.local_vertices) {
-        const double x = ca * v.x - sa * v.y, y = sa * v.x + ca * v.y;
-        outer.push_back(cam.to_pixels(g.x + x, g.y + y));
-        inner.push_back(cam.to_pixels(g.x + x * k, g.y + y * k));
-      }
-    }
+    const Color band = sight ? style.line_of_sight : style.outline;
+    list.set_tag(in_arch ? "grain arch" : sight ? "grain line-of-sight" : "grain");
     // The outline is the band between the shape and its inset copy, so no pixel is drawn twice
     // (big grains in the aperture view are mostly fill).
-    list.fill_ring(outer, inner, sight ? style.line_of_sight : style.outline);
-    list.fill_convex(inner, fill);
+    if (geo.vertices == 0) {
+      list.fill_outlined_circle(c, r_px, ring, fill, band, segments);
+      continue;
+    }
+    outer.clear();
+    inner.clear();
+    const double ca = std::cos(g.angle), sa = std::sin(g.angle);
+    for (const Vec2& v : geo.local_vertices) {
+      const double x = ca * v.x - sa * v.y, y = sa * v.x + ca * v.y;
+      outer.push_back(cam.to_pixels(g.x + x, g.y + y));
+      inner.push_back(cam.to_pixels(g.x + x * k, g.y + y * k));
+    }
+    list.fill_outlined(outer, inner, ring, fill, band);
   }
 }
 
@@ -219,7 +219,12 @@ std::string tap_text(const Frame& frame, const Style& style) {
 // The label, then what the protocol is doing: "tap k of K", the line-of-sight legend.
 void draw_notes(const Frame& frame, const Camera& cam, const Style& style, DrawList& list) {
   float top = cam.viewport.y + kPadPx;
-  if (!style.label.empty()) draw_note(cam, style, list, top, style.label);
+  // One box per line of the label (a movie's caption has several).
+  for (size_t start = 0; start < style.label.size();) {
+    const size_t end = std::min(style.label.find('\n', start), style.label.size());
+    if (end > start) draw_note(cam, style, list, top, style.label.substr(start, end - start));
+    start = end + 1;
+  }
   if (frame.phase == Phase::kTapping || (frame.phase == Phase::kSettling && frame.taps_done > 0))
     draw_note(cam, style, list, top, tap_text(frame, style));
   if (!style.highlight_line_of_sight) return;
@@ -288,16 +293,24 @@ Color grain_color(const GrainState& g, bool in_arch, const Style& style, double 
 void build_scene(const Frame& frame, const Camera& cam, const Style& style, DrawList& list) {
   const Viewport& vp = cam.viewport;
   list.push_clip({vp.x, vp.y}, {vp.x + vp.width, vp.y + vp.height});
+  list.set_tag("background");
   list.fill_rect({vp.x, vp.y}, {vp.x + vp.width, vp.y + vp.height}, style.background);
   // Frame.walls already carry the box's displacement (base_offset); the annotations are placed
   // in pixels, so they stay put while the box moves.
+  list.set_tag("rest-base");
   if (frame.base_offset != 0) draw_rest_base(frame, cam, style, list);
+  list.set_tag("wall");
   draw_walls(frame, cam, style, list);
   draw_grains(frame, cam, style, list);
+  list.set_tag("scale-bar");
   if (style.scale_bar) draw_scale_bar(cam, style, list);
+  list.set_tag("aperture-label");
   if (style.aperture_label) draw_aperture_label(frame, cam, style, list);
+  list.set_tag("legend");
   if (style.legend && style.color != ColorMode::kPlain) draw_legend(frame, cam, style, list);
+  list.set_tag("note");
   draw_notes(frame, cam, style, list);
+  list.set_tag("");
   list.pop_clip();
 }
 
