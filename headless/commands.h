@@ -81,6 +81,7 @@ void add_validate_command(CLI::App& app);  // the paper's shape claims (cmd_vali
 // them when CMake found the files: CLOGBOX_HAS_SNAPSHOT / CLOGBOX_HAS_FIGURE1.
 void add_snapshot_command(CLI::App& app);
 void add_figure1_command(CLI::App& app);
+void add_movie_command(CLI::App& app);  // cmd_movie.cpp (with the snapshot command)
 // `batch --snapshots K` (defined with the snapshot command, CLOGBOX_HAS_SNAPSHOT).
 std::shared_ptr<BatchPlugin> make_snapshot_batch_plugin();
 

@@ -46,6 +46,7 @@ int main(int argc, char** argv) {
   add_validate_command(app);
 #ifdef CLOGBOX_HAS_SNAPSHOT
   add_snapshot_command(app);
+  add_movie_command(app);
 #endif
 #ifdef CLOGBOX_HAS_FIGURE1
   add_figure1_command(app);

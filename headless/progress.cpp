@@ -13,9 +13,11 @@ constexpr double kPlainInterval = 60.0;  // s
 constexpr double kBarInterval = 0.2;     // s between redraws of the bar
 }  // namespace
 
-Progress::Progress(int64_t already, int64_t total, bool quiet, std::FILE* out, std::string label)
+Progress::Progress(int64_t already, int64_t total, bool quiet, std::FILE* out, std::string label,
+                   std::string unit)
     : out_(out),
       label_(std::move(label)),
+      unit_(std::move(unit)),
       quiet_(quiet),
       tty_(::isatty(::fileno(out)) == 1),
       already_(already),
@@ -24,9 +26,9 @@ Progress::Progress(int64_t already, int64_t total, bool quiet, std::FILE* out, s
       start_(std::chrono::steady_clock::now()),
       last_draw_(start_) {
   if (!quiet_ && !tty_)
-    std::fprintf(out_, "%s: %lld of %lld runs to do (%lld already done)\n", label_.c_str(),
+    std::fprintf(out_, "%s: %lld of %lld %s to do (%lld already done)\n", label_.c_str(),
                  static_cast<long long>(total_ - already_), static_cast<long long>(total_),
-                 static_cast<long long>(already_));
+                 unit_.c_str(), static_cast<long long>(already_));
 }
 
 std::string Progress::format_duration(double s) {
@@ -44,7 +46,8 @@ std::string Progress::format_duration(double s) {
   return buf;
 }
 
-std::string Progress::line(int64_t done, int64_t total, double rate, double elapsed, int width) {
+std::string Progress::line(int64_t done, int64_t total, double rate, double elapsed, int width,
+                           const std::string& unit) {
   const double frac = total > 0 ? static_cast<double>(done) / static_cast<double>(total) : 1.0;
   std::string bar;
   if (width > 0) {
@@ -57,8 +60,9 @@ std::string Progress::line(int64_t done, int64_t total, double rate, double elap
   }
   char buf[160];
   const double eta = rate > 0 ? static_cast<double>(total - done) / rate : NAN;
-  std::snprintf(buf, sizeof buf, "%lld/%lld runs (%.0f%%), %.2f runs/s, elapsed %s, ETA %s",
-                static_cast<long long>(done), static_cast<long long>(total), 100 * frac, rate,
+  const char* u = unit.c_str();
+  std::snprintf(buf, sizeof buf, "%lld/%lld %s (%.0f%%), %.2f %s/s, elapsed %s, ETA %s",
+                static_cast<long long>(done), static_cast<long long>(total), u, 100 * frac, rate, u,
                 format_duration(elapsed).c_str(),
                 done >= total ? "0 s" : format_duration(eta).c_str());
   bar += buf;
@@ -73,13 +77,14 @@ void Progress::draw(bool force) {
   if (tty_) {
     if (!force && since_draw < kBarInterval) return;
     // \r and erase-to-end-of-line: the bar is redrawn in place.
-    std::fprintf(out_, "\r%s\033[K", line(done_, total_, rate, elapsed, 30).c_str());
+    std::fprintf(out_, "\r%s\033[K", line(done_, total_, rate, elapsed, 30, unit_).c_str());
   } else {
     const int64_t todo = total_ - already_;
     const int64_t decile = todo > 0 ? (done_ - already_) * 10 / todo : 10;
     if (!force && decile == last_plain_decile_ && since_draw < kPlainInterval) return;
     last_plain_decile_ = decile;
-    std::fprintf(out_, "%s: %s\n", label_.c_str(), line(done_, total_, rate, elapsed, 0).c_str());
+    std::fprintf(out_, "%s: %s\n", label_.c_str(),
+                 line(done_, total_, rate, elapsed, 0, unit_).c_str());
   }
   std::fflush(out_);
   last_draw_ = now;

@@ -15,7 +15,7 @@ class Progress {
   // `already` runs were done before this session (--resume); `total` counts them too. `label`
   // starts every plain line, so a log says which command is speaking.
   Progress(int64_t already, int64_t total, bool quiet, std::FILE* out = stderr,
-           std::string label = "clogbox batch");
+           std::string label = "clogbox batch", std::string unit = "runs");
   // One more run finished. Thread-safe.
   void tick();
   // The total changed (--precision: the pilots fixed the points' final sizes). Thread-safe.
@@ -26,13 +26,15 @@ class Progress {
   // "1.2 s", "3 min 20 s", "2 h 05 min": for ETAs and elapsed times.
   static std::string format_duration(double seconds);
   // The bar line, without redraw codes, for a given state (exposed for tests).
-  static std::string line(int64_t done, int64_t total, double rate, double elapsed, int width);
+  // `unit` names what is counted ("runs", or "frames" for a movie).
+  static std::string line(int64_t done, int64_t total, double rate, double elapsed, int width,
+                          const std::string& unit = "runs");
 
  private:
   void draw(bool force);
   std::mutex mutex_;
   std::FILE* out_;
-  std::string label_;
+  std::string label_, unit_;
   bool quiet_;
   bool tty_;
   int64_t already_, total_, done_;

@@ -11,6 +11,7 @@ packages=(
   libosmesa6-dev libstb-dev          # off-screen GL through OSMesa, PNG encode/decode, font rasteriser
   fonts-dejavu-core                  # the font used for labels in figures
   libxml2-dev                        # the SVG tests parse the files back with a real XML parser
+  ffmpeg                             # clogbox movie encodes through the ffmpeg program; its tests use ffprobe
   libimgui-dev libglfw3-dev libgl-dev  # the viewer
   xvfb xauth                         # the viewer's screenshot test in CI
   slurmctld slurmd slurm-client munge  # scripts/test-cluster.sh: a single-node Slurm in CI
