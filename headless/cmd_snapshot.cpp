@@ -11,6 +11,7 @@
 #include <map>
 #include <memory>
 #include <mutex>
+#include <optional>
 #include <set>
 
 #include "batch_plugin.h"
@@ -22,6 +23,7 @@
 #include "commands.h"
 #include "gl_flag.h"
 #include "offscreen/offscreen_render.h"
+#include "replay_from.h"
 
 namespace clogbox::cli {
 
@@ -180,6 +182,7 @@ struct SnapshotOptions {
   LookOptions look;
   std::string png, out, format;
   int64_t run_index = -1;
+  FromOptions from;
 };
 
 void snapshot_command(const SnapshotOptions& o) {
@@ -191,14 +194,17 @@ void snapshot_command(const SnapshotOptions& o) {
   const PictureFormat format = picture_format(o.format, path, flag);
   if (flag == "--png" && format == PictureFormat::kSvg)
     throw UsageError("--format svg: --png writes a PNG; give --out FILE.svg");
-  const Config config = resolve_config(o.config);
+  std::optional<ReplayTarget> target;
+  if (!o.from.dir.empty()) target = resolve_from(o.from, o.config);
+  const Config config = target ? target->config : resolve_config(o.config);
   o.look.parsed_size("--size");  // every usage error before the simulation
   check_output_path(path, flag);
   if (format == PictureFormat::kPng) start_gl();
-  const uint64_t seed =
-      o.run_index >= 0 ? derive_run_seed(config.seed, config.shape, o.run_index) : config.seed;
-  const Packing packing = settle_packing(config, seed);
-  const Frame frame = replay_final_frame(config, packing, seed);
+  const uint64_t seed = target             ? target->seed
+                        : o.run_index >= 0 ? derive_run_seed(config.seed, config.shape, o.run_index)
+                                           : config.seed;
+  const Replayed replayed = replay_avalanche(config, seed, target ? target->avalanche : 0);
+  const Frame& frame = replayed.final_frame;
   render::DrawList list;
   const ImageSize size = o.look.scene(frame, "--size", list);
   write_picture(list, size.width, size.height, o.look.supersample, format, path, flag);
@@ -206,6 +212,7 @@ void snapshot_command(const SnapshotOptions& o) {
               shape_name(config.shape).c_str(), config.aperture,
               static_cast<unsigned long long>(seed), phase_name(frame.phase), frame.passed,
               frame.arch.size());
+  if (target && !report_replay(*target, replayed.result, stdout)) throw ExitStatus{1};
 }
 
 // `batch --snapshots K`. The first K clogs are those with the K lowest run indices: runs finish
@@ -290,6 +297,7 @@ void add_snapshot_command(CLI::App& app) {
                   "use the seed a batch gives run R: derive_run_seed(--seed, --shape, R)")
       ->type_name("R")
       ->check(integer_in(0, INT64_MAX));
+  add_from_flags(*sub, o->from);
   add_config_flags(*sub, o->config);
   sub->callback([o] { snapshot_command(*o); });
 }
