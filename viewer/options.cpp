@@ -108,6 +108,8 @@ ParseResult parse_options_or_throw(int argc, const char* const* argv, ViewerOpti
   app.add_flag("--auto-open", options.auto_open, "open the aperture as soon as the silo settles");
   app.add_flag("--auto", options.auto_mode,
                "start in Auto: refill, settle, open, clog, record, repeat");
+  app.add_flag("--advanced", options.advanced_open,
+               "start with the advanced settings (time step, solver, the modelling knobs) open");
   app.add_option("--screenshot", options.screenshot, "save the whole window as PNG")
       ->type_name("FILE");
   app.add_option("--save-view", options.save_view,
@@ -149,6 +151,12 @@ ParseResult parse_options_or_throw(int argc, const char* const* argv, ViewerOpti
   }
   options.screenshot_when = kShotWhen.at(shot_when);
   options.colour = colour;
+  // Checked now, as clogbox checks its output paths: a typo is not found after the whole run.
+  for (const auto& [flag, path] :
+       {std::pair<const char*, const std::string&>{"--screenshot", options.screenshot},
+        {"--save-view", options.save_view}})
+    if (!path.empty())
+      if (auto error = check_output_file(path)) return usage_error(flag + (" " + *error));
 
   Config config;
   try {
@@ -159,8 +167,15 @@ ParseResult parse_options_or_throw(int argc, const char* const* argv, ViewerOpti
   for (const auto& [name, text] : overrides)
     if (auto error = set_config_field(config, name, text))
       return usage_error("--" + name + ": " + *error);
-  // One line, as clogbox says it.
-  if (auto errors = validate(config); !errors.empty()) return usage_error(format_errors(errors));
+  // One line, as clogbox says it (a bad value the config file set names the file and key).
+  if (auto errors = validate(config); !errors.empty()) {
+    if (!config_file.empty()) {
+      std::vector<std::string> flags;
+      for (const auto& [name, text] : overrides) flags.push_back(name);
+      name_config_file(errors, config_file, load_config_file(config_file), flags);
+    }
+    return usage_error(format_errors(errors));
+  }
   options.config = config;
   if (options.exit_after_clog && !options.auto_mode) options.auto_open = true;
   return {};

@@ -28,6 +28,7 @@ struct ViewerOptions {
   int screenshot_runs = 1;       // with kEnd: once this many runs have a verdict (Auto)
   bool exit_after_clog = false;  // exit once the run has a verdict (and the screenshot is saved)
   bool exit_after_screenshot = false;
+  bool advanced_open = false;   // start with the advanced settings (the modelling knobs) open
   std::string save_view;        // also save the view alone (the S key's PNG) at that moment
   bool zoom_aperture = false;   // start with the camera on the aperture
   std::string colour = "arch";  // grain colouring: arch, speed, contacts

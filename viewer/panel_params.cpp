@@ -176,6 +176,7 @@ void draw_params_panel(App& app, const Snapshot& snap) {
         [&] { ImGui::InputDouble("clog timeout (s)", &c.clog_timeout, 0.5, 1, "%.3g"); });
   protocol_fields(app, c, changed);
 
+  ImGui::SetNextItemOpen(app.options.advanced_open, ImGuiCond_Once);
   if (ImGui::TreeNode("advanced")) {
     field(app, "grain-size", changed,
           [&] { ImGui::InputDouble("grain size d (m)", &c.grain_size, 0.001, 0.01, "%.4g"); });
