@@ -1,4 +1,4 @@
-// The blocking arch (README, physics: "The arch", after the follow-up paper's section 3), on a
+// The blocking arch (docs/physics.md, "The arch", after the follow-up paper's section 3), on a
 // plain contact graph so it can be tested on hand-built configurations.
 #pragma once
 

@@ -1,4 +1,4 @@
-// Random placement of the grains without overlaps (README, physics: "One avalanche", step 1).
+// Random placement of the grains without overlaps (docs/physics.md, "One avalanche", step 1).
 #pragma once
 
 #include <box2d/box2d.h>

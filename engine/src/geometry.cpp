@@ -1,4 +1,4 @@
-// Grain sizes by criterion (README, physics: "Grains"): R_n from the disk's area, diameter or
+// Grain sizes by criterion (docs/physics.md, "Grains"): R_n from the disk's area, diameter or
 // perimeter.
 #include "clogbox/geometry.h"
 

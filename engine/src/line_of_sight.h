@@ -1,4 +1,4 @@
-// The unclog protocol's perturbation (README, physics: "Other protocols"): the grains that can
+// The unclog protocol's perturbation (docs/physics.md, "Other protocols"): the grains that can
 // "see" the aperture's centre, i.e. the segment from the grain's centre to it crosses no other
 // grain.
 #pragma once

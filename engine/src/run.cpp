@@ -1,4 +1,4 @@
-// The one-call avalanche for batches: settle a packing, then discharge it (README, physics: "One
+// The one-call avalanche for batches: settle a packing, then discharge it (docs/physics.md, "One
 // avalanche"). A discharge always starts from a stored packing, fresh or reused, so both agree.
 #include "clogbox/simulation.h"
 

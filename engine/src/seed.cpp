@@ -1,4 +1,4 @@
-// Run seeds: a function of (base seed, shape, run index), never of the aperture (README, physics:
+// Run seeds: a function of (base seed, shape, run index), never of the aperture (docs/physics.md,
 // "Seeds").
 #include <cstdint>
 

@@ -13,7 +13,7 @@ SiloWorld::SiloWorld(const Config& config, double wall_top)
       wall_top_(wall_top),
       dt_(static_cast<float>(config.dt())) {
   apply_default_memory_policy();  // Box2D's per-step arrays stay with the process (memory.h)
-  // One Box2D length unit is one grain diameter (README, physics: "Units"), so gravity is g/d.
+  // One Box2D length unit is one grain diameter (docs/physics.md, "Units"), so gravity is g/d.
   world_ = std::make_unique<b2World>(b2Vec2(0.0f, -static_cast<float>(config.gravity_units())));
   // Continuous collision keeps fast grains from tunnelling through the walls; off only as a knob.
   world_->SetContinuousPhysics(config.continuous);

@@ -1,4 +1,4 @@
-// The steppable silo: phases and the protocol's rules on top of SiloWorld (README, physics: "One
+// The steppable silo: phases and the protocol's rules on top of SiloWorld (docs/physics.md, "One
 // avalanche" and "Other protocols"). Batches and the viewer both go through this class, so they
 // cannot disagree.
 #include "clogbox/simulation.h"

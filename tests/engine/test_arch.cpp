@@ -1,4 +1,4 @@
-// The arch algorithm on hand-built contact graphs (README, physics: "The arch").
+// The arch algorithm on hand-built contact graphs (docs/physics.md, "The arch").
 #include <gtest/gtest.h>
 
 #include "arch.h"

@@ -28,7 +28,7 @@ TEST(Config, DefaultsAreThePapersAndValid) {
   EXPECT_DOUBLE_EQ(c.clog_timeout, 5.0);
   EXPECT_EQ(c.velocity_iterations, 20);
   EXPECT_EQ(c.position_iterations, 20);
-  // dt = 0.025 sqrt(d/g) = 0.000799 s at d = 1 cm (README, physics: "Integrator").
+  // dt = 0.025 sqrt(d/g) = 0.000799 s at d = 1 cm (docs/physics.md, "Integrator").
   EXPECT_NEAR(c.dt(), 0.000799, 1e-6);
   EXPECT_NEAR(c.gravity_units(), 980.0, 1e-9);
 }

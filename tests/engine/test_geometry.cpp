@@ -1,4 +1,4 @@
-// Equal-area (and equal circumdiameter / perimeter) grains: README, physics: "Grains".
+// Equal-area (and equal circumdiameter / perimeter) grains: docs/physics.md, "Grains".
 #include <gtest/gtest.h>
 
 #include <cmath>

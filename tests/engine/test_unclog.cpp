@@ -1,4 +1,4 @@
-// The unclog protocol (README, physics: "Other protocols"): line of sight, reinjection, sequences.
+// The unclog protocol (docs/physics.md, "Other protocols"): line of sight, reinjection, sequences.
 #include <gtest/gtest.h>
 
 #include "clogbox/simulation.h"
