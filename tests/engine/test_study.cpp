@@ -1,6 +1,8 @@
 // Study files: what is accepted, what is refused (naming file and key), and the arm settings.
 #include <gtest/gtest.h>
 
+#include <filesystem>
+
 #include "clogbox/study.h"
 
 using namespace clogbox;
@@ -68,8 +70,13 @@ TEST(Study, RefusesBadFilesNamingTheKey) {
 }
 
 TEST(Study, TheShippedStudiesParse) {
-  for (const char* f : {"fidelity-screen.json", "fidelity-confirm.json"}) {
-    const std::string path = std::string(CLOGBOX_SOURCE_DIR) + "/assets/studies/" + f;
-    EXPECT_NO_THROW(load_study_file(path)) << path;
+  // Every study file shipped in assets/studies/, whatever its name.
+  int files = 0;
+  for (const auto& entry :
+       std::filesystem::directory_iterator(std::string(CLOGBOX_SOURCE_DIR) + "/assets/studies")) {
+    if (entry.path().extension() != ".json") continue;
+    EXPECT_NO_THROW(load_study_file(entry.path().string())) << entry.path();
+    ++files;
   }
+  EXPECT_GE(files, 3);
 }
