@@ -54,10 +54,11 @@ Sweep make_sweep(const BatchOptions& o, const Config& base) {
   return sweep;
 }
 
-void check_sweep(const Config& base, const Sweep& sweep) {
+void check_sweep(const Config& base, const Sweep& sweep, const ConfigOptions& origin) {
   for (Shape shape : sweep.shapes)
     for (double d : sweep.apertures)
-      check_config(run_config(base, shape, d), shape_name(shape) + " at D = " + format_double(d));
+      check_config(run_config(base, shape, d), shape_name(shape) + " at D = " + format_double(d),
+                   &origin);
 }
 
 // The runs (avalanche 0 keys) that are done: for unclog, only those whose whole sequence of
@@ -104,7 +105,7 @@ void batch_command(const BatchOptions& o) {
   // Everything the user typed is checked before anything is written.
   const Config base = resolve_config(o.config, /*check=*/false);
   const Sweep sweep = make_sweep(o, base);
-  check_sweep(base, sweep);
+  check_sweep(base, sweep, o.config);
   ShardSpec shard;
   try {
     shard = parse_shard(o.shard);
@@ -264,11 +265,13 @@ void add_batch_command(CLI::App& app, std::vector<std::shared_ptr<BatchPlugin>> 
   sub->add_option("--shapes", o->shapes,
                   "comma-separated shapes (" + shape_names_joined() + ") or all [default: --shape]")
       ->type_name("LIST")
+      ->check(non_empty_list("shape names, comma-separated, or all"))
       ->multi_option_policy(CLI::MultiOptionPolicy::TakeLast);
   sub->add_option("--apertures", o->apertures,
                   "comma-separated apertures in d, each a number or start:stop:step (inclusive) "
                   "[default: --aperture]")
       ->type_name("LIST")
+      ->check(non_empty_list("apertures in d, comma-separated, each a number or start:stop:step"))
       ->multi_option_policy(CLI::MultiOptionPolicy::TakeLast);
   sub->add_option("--runs", o->runs, "runs per shape and aperture")
       ->capture_default_str()

@@ -35,6 +35,11 @@ std::string slurp(const std::string& path) {
 
 void plot_command(const PlotOptions& o) {
   namespace fs = std::filesystem;
+  // Said here rather than by CLI11, whose words for a missing positional are "inputs is required".
+  if (o.inputs.empty())
+    throw UsageError(
+        "plot needs a batch or reproduce directory to draw, or several shards to merge into "
+        "--out: clogbox plot DIR... [--out DIR]");
   for (const auto& dir : o.inputs)
     if (!fs::is_directory(dir) || !fs::exists(BatchPaths(dir).journal))
       throw UsageError(dir + ": not a batch directory (no runs.csv)");
@@ -80,8 +85,7 @@ void add_plot_command(CLI::App& app) {
       "plot",
       "Re-make the figures of clogbox reproduce (figure2, figure3, figure1_montage: PNG + CSV) "
       "from the run journals alone. Several directories (shards) are merged into --out first.");
-  sub->add_option("inputs", o->inputs, "batch or reproduce directories")
-      ->required()
+  sub->add_option("inputs", o->inputs, "batch or reproduce directories; at least one")
       ->type_name("DIR...");
   sub->add_option("--out", o->out,
                   "merge the inputs into this new directory (runs.csv, batch.json, summaries) "

@@ -82,10 +82,28 @@ std::string sweep_text(const ReproduceOptions& o, const Preset& preset) {
          "; " + item("runs per point", runs, std::to_string(preset.runs));
 }
 
+// The note on every figure (and in reproduce.json) states the configuration that ran: the
+// preset's own note when its configuration ran unchanged, else the preset's name and every field
+// changed from the paper's defaults, with the paper's values, so a figure of an overridden run
+// never carries the preset's nominal silo.
+std::string figure_note(const Preset& preset, const Config& ran) {
+  if (config_differences(preset_config(preset), ran).empty()) return preset.figures.note;
+  const Config paper;
+  std::string values, papers;
+  for (const auto& f : config_differences(paper, ran)) {
+    if (f == "shape" || f == "aperture") continue;  // the sweep's, shown on the figures
+    values += (values.empty() ? "" : ", ") + f + " = " + get_config_field(ran, f);
+    papers += (papers.empty() ? "" : ", ") + get_config_field(paper, f);
+  }
+  if (values.empty()) return preset.name + " preset with overrides: the paper's configuration";
+  return preset.name + " preset with overrides: " + values + " (paper: " + papers + ")";
+}
+
 void reproduce_command(const ReproduceOptions& o) {
   const Preset preset = load_preset(o.preset);
   const Config config = resolve_over_preset(o, preset);
   FigureSettings settings = preset.figures;
+  settings.note = figure_note(preset, config);
   o.figures.apply(settings);
   FigureSizes sizes;
   o.figures.apply(sizes);
@@ -141,10 +159,13 @@ void add_reproduce_command(CLI::App& app) {
   sub->add_option("--out", o->out, "output directory (created if needed)")
       ->required()
       ->type_name("DIR");
-  sub->add_option("--shapes", o->shapes, "override the preset's shapes")->type_name("LIST");
+  sub->add_option("--shapes", o->shapes, "override the preset's shapes")
+      ->type_name("LIST")
+      ->check(non_empty_list("shape names, comma-separated, or all"));
   sub->add_option("--apertures", o->apertures,
                   "override the preset's apertures (numbers or start:stop:step)")
-      ->type_name("LIST");
+      ->type_name("LIST")
+      ->check(non_empty_list("apertures in d, comma-separated, each a number or start:stop:step"));
   sub->add_option("--runs", o->runs, "override the preset's runs per shape and aperture")
       ->check(CLI::Range(int64_t{1}, int64_t{100000000}));
   sub->add_option("--threads", o->threads, "worker threads [default: all cores]")

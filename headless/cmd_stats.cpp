@@ -35,6 +35,11 @@ std::string describe(const RunKey& k) {
 
 void stats_command(const StatsOptions& o) {
   namespace fs = std::filesystem;
+  // Said here rather than by CLI11, whose words for a missing positional are "inputs is required".
+  if (o.inputs.empty())
+    throw UsageError(
+        "stats needs a batch directory (or a runs.csv file) to read, or several to merge: "
+        "clogbox stats DIR... [--out DIR]");
   for (int n : o.ns)
     if (n < 1) throw UsageError("--N: " + std::to_string(n) + "; allowed: integers >= 1");
   // Where the outputs go: --out, or the one batch directory given; several without --out only
@@ -146,8 +151,7 @@ void add_stats_command(CLI::App& app) {
       "Recompute summary.csv, distribution.csv and metadata.json from run journals. With one "
       "batch directory the files are rewritten there; several (the shards of one sweep) are "
       "merged, into --out if given.");
-  sub->add_option("inputs", o->inputs, "batch directories (or runs.csv files)")
-      ->required()
+  sub->add_option("inputs", o->inputs, "batch directories (or runs.csv files); at least one")
       ->type_name("DIR...");
   sub->add_option("--N", o->ns, "the N of the J_N columns")
       ->delimiter(',')

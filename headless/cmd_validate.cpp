@@ -80,7 +80,8 @@ void add_validate_command(CLI::App& app) {
   sub->add_option("--apertures", o->apertures,
                   "apertures in d [default: 3.5,4.5]; claims at small D use "
                   "the smallest")
-      ->type_name("LIST");
+      ->type_name("LIST")
+      ->check(non_empty_list("apertures in d, comma-separated, each a number or start:stop:step"));
   sub->add_option("--runs", o->runs, "runs per shape and aperture [default: 100; --quick: 8]")
       ->check(CLI::Range(int64_t{1}, int64_t{100000000}));
   sub->add_option("--out", o->batch.out,

@@ -47,6 +47,8 @@ void add_config_flags(CLI::App& app, ConfigOptions& options);
 // clogbox/config_io.h): strict parsing (no clamping, no trailing characters) and a short range.
 CLI::Validator integer_in(int64_t lo, int64_t hi);
 CLI::Validator real_in(double lo, double hi);
+// A list flag given an empty value (`--apertures ""`) is refused, not read as "not given".
+CLI::Validator non_empty_list(const std::string& allowed);
 
 // --N 15,15,50 -> 15,50: each J_N once, in the order given.
 inline void drop_duplicates(std::vector<int>& ns) {
@@ -61,8 +63,9 @@ inline void drop_duplicates(std::vector<int>& ns) {
 Config resolve_config(const ConfigOptions& options, bool check = true);
 
 // Throws UsageError if validate(config) finds anything; `context` prefixes the message
-// (e.g. "square at D = 9").
-void check_config(const Config& config, const std::string& context = "");
+// (e.g. "square at D = 9"). With `origin`, a bad value its --config file set names the file.
+void check_config(const Config& config, const std::string& context = "",
+                  const ConfigOptions* origin = nullptr);
 
 class BatchPlugin;  // batch_plugin.h
 

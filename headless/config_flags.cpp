@@ -22,6 +22,17 @@ CLI::Validator real_in(double lo, double hi) {
       [lo, hi](std::string& text) { return check_real_text(text, lo, hi).value_or(""); }, "");
 }
 
+CLI::Validator non_empty_list(const std::string& allowed) {
+  return CLI::Validator(
+      [allowed](std::string& text) {
+        return text.find_first_not_of(" \t") == std::string::npos
+                   ? "'" + text + "' is an empty list; allowed: " + allowed +
+                         " (leave the flag out for its default)"
+                   : std::string();
+      },
+      "");
+}
+
 namespace {
 std::string choices_text(const std::vector<std::string>& choices) {  // "edge|box"
   std::string out;
@@ -87,10 +98,15 @@ void add_config_flags(CLI::App& app, ConfigOptions& options) {
   }
 }
 
-void check_config(const Config& config, const std::string& context) {
-  const auto errors = validate(config);
-  if (!errors.empty())
-    throw UsageError((context.empty() ? "" : context + ": ") + format_errors(errors));
+void check_config(const Config& config, const std::string& context, const ConfigOptions* origin) {
+  auto errors = validate(config);
+  if (errors.empty()) return;
+  if (origin && !origin->config_file.empty()) {
+    std::vector<std::string> flags;
+    for (const auto& [field, text] : origin->overrides) flags.push_back(field);
+    name_config_file(errors, origin->config_file, load_config_file(origin->config_file), flags);
+  }
+  throw UsageError((context.empty() ? "" : context + ": ") + format_errors(errors));
 }
 
 Config resolve_config(const ConfigOptions& options, bool check) {
@@ -99,7 +115,7 @@ Config resolve_config(const ConfigOptions& options, bool check) {
   for (const auto& [name, text] : options.overrides)
     if (auto err = set_config_field(config, name, text))
       throw UsageError("--" + name + ": " + *err);
-  if (check) check_config(config);
+  if (check) check_config(config, "", &options);
   return config;
 }
 

@@ -39,23 +39,56 @@ std::vector<std::string> presets_in(const std::string& dir) {
   return names;
 }
 
+// A key's value of the type it must have, or a UsageError naming the file, the key and the type
+// (nlohmann's own "type_error.302: type must be string" names neither).
+std::string shown(const json& v) {
+  std::string text = v.is_array() ? "an array" : v.is_object() ? "an object" : v.dump();
+  return text.size() > 40 ? text.substr(0, 37) + "..." : text;
+}
+[[noreturn]] void wrong_type(const std::string& source, const std::string& key, const char* wanted,
+                             const json& v) {
+  throw UsageError(source + ": key '" + key + "' must be " + wanted + ", not " + shown(v));
+}
+std::string string_at(const json& v, const std::string& source, const std::string& key) {
+  if (!v.is_string()) wrong_type(source, key, "a string", v);
+  return v.get<std::string>();
+}
+double number_at(const json& v, const std::string& source, const std::string& key) {
+  if (!v.is_number()) wrong_type(source, key, "a number", v);
+  return v.get<double>();
+}
+int64_t integer_at(const json& v, const std::string& source, const std::string& key, int64_t lo,
+                   int64_t hi) {
+  if (!v.is_number_integer()) wrong_type(source, key, "an integer", v);
+  // Unsigned first: a value above INT64_MAX must not wrap into range.
+  const bool above = v.is_number_unsigned() && v.get<uint64_t>() > uint64_t(hi);
+  if (above || v.get<int64_t>() < lo || v.get<int64_t>() > hi)
+    throw UsageError(source + ": key '" + key + "': " + v.dump() +
+                     "; allowed: " + std::to_string(lo) + " to " + std::to_string(hi));
+  return v.get<int64_t>();
+}
+
 FigureSettings figures_from(const json& j, const std::string& source) {
   FigureSettings f;
   if (!j.is_object()) throw UsageError(source + ": \"figures\" must be an object");
   for (const auto& [key, v] : j.items()) {
-    if (key == "figure2_aperture")
-      f.figure2_aperture = v.get<double>();
-    else if (key == "montage_aperture")
-      f.montage_aperture = v.get<double>();
-    else if (key == "montage_shapes")
-      f.montage_shapes = v.get<std::string>();
-    else if (key == "ns")
-      f.ns = v.get<std::vector<int>>();
-    else if (key == "note")
-      f.note = v.get<std::string>();
-    else
+    const std::string name = "figures." + key;
+    if (key == "figure2_aperture") {
+      f.figure2_aperture = number_at(v, source, name);
+    } else if (key == "montage_aperture") {
+      f.montage_aperture = number_at(v, source, name);
+    } else if (key == "montage_shapes") {
+      f.montage_shapes = string_at(v, source, name);
+    } else if (key == "ns") {
+      if (!v.is_array()) wrong_type(source, name, "an array of integers", v);
+      f.ns.clear();
+      for (const auto& n : v) f.ns.push_back(int(integer_at(n, source, name, 1, 1000000000)));
+    } else if (key == "note") {
+      f.note = string_at(v, source, name);
+    } else {
       throw UsageError(source + ": unknown key figures." + key +
                        "; allowed: figure2_aperture, montage_aperture, montage_shapes, ns, note");
+    }
   }
   for (int n : f.ns)
     if (n < 1) throw UsageError(source + ": figures.ns: " + std::to_string(n) + " is not >= 1");
@@ -98,15 +131,16 @@ Preset parse_preset(const std::string& text, const std::string& source) {
     if (!j.is_object()) throw UsageError(source + ": a preset is a JSON object");
     for (const auto& [key, v] : j.items()) {
       if (key == "description") {
-        p.description = v.get<std::string>();
+        p.description = string_at(v, source, key);
       } else if (key == "sweep") {
+        if (!v.is_object()) wrong_type(source, key, "an object", v);
         for (const auto& [k, s] : v.items()) {
           if (k == "shapes")
-            p.shapes = s.get<std::string>();
+            p.shapes = string_at(s, source, "sweep." + k);
           else if (k == "apertures")
-            p.apertures = s.get<std::string>();
+            p.apertures = string_at(s, source, "sweep." + k);
           else if (k == "runs")
-            p.runs = s.get<int64_t>();
+            p.runs = integer_at(s, source, "sweep." + k, 1, 100000000);
           else
             throw UsageError(source + ": unknown key sweep." + k +
                              "; allowed: shapes, apertures, runs");

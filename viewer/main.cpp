@@ -10,6 +10,7 @@
 #include <thread>
 
 #include "app.h"
+#include "clogbox/config_io.h"
 #include "clogbox/render/render.h"
 #include "clogbox/render/scene.h"
 #include "gl_callback.h"
@@ -293,7 +294,8 @@ int main(int argc, char** argv) {
   try {
     return run(options);
   } catch (const std::exception& e) {
-    std::cerr << "clogbox-viewer: failed: " << e.what() << '\n';
+    // One line whatever the cause says (a GLFW or driver message may hold newlines).
+    std::cerr << "clogbox-viewer: failed: " << escape_control(e.what()) << '\n';
     return 1;
   } catch (...) {  // the last guard: nothing ends the viewer with an uncaught exception
     std::cerr << "clogbox-viewer: failed: an unexpected error\n";

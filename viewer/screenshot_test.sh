@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # The viewer's windowed checks, under a virtual X server (xvfb-run, Mesa llvmpipe):
-#  1. a bad command-line value: a clear error naming the flag, exit status 2, no window;
+#  1. a bad command-line value, an unwritable screenshot path: one clear line, exit 2, no window;
 #  2. a small silo of squares run to its clog: the whole window saved as PNG, exit 0;
 #  3. the PNG decoded: not blank, the panels are there, grains and the arch colour in the view;
 #  4. the unclog protocol's clog: the line-of-sight grains ringed in their own colour.
@@ -26,6 +26,18 @@ if [[ $status -ne 2 ]] || ! grep -q -- "aperture: -1" "$out/bad.err"; then
   exit 1
 fi
 echo "ok: bad value -> exit 2: $(head -n 2 "$out/bad.err" | tr '\n' ' ')"
+
+# 1b. A screenshot path that cannot be written: refused at start (no window, no run), exit 2.
+set +e
+"$viewer" --screenshot /missing/dir/v.png --exit-after-clog >"$out/path.out" 2>"$out/path.err"
+status=$?
+set -e
+if [[ $status -ne 2 ]] || [[ $(wc -l <"$out/path.err") -ne 1 ]] ||
+  ! grep -q -- "--screenshot /missing/dir/v.png: directory /missing/dir does not exist" "$out/path.err"; then
+  echo "FAIL: --screenshot /missing/dir/v.png gave status $status, stderr: $(cat "$out/path.err")" >&2
+  exit 1
+fi
+echo "ok: unwritable screenshot path -> exit 2: $(cat "$out/path.err")"
 
 # 2. Run to the clog. A narrow aperture (1.6 d) so a 150-grain silo clogs quickly and surely.
 png="$out/clogged.png"

@@ -1,8 +1,10 @@
 // The field table behind every config flag and config-file key, and JSON config files.
 #include "clogbox/config_io.h"
 
+#include <algorithm>
 #include <charconv>
 #include <cstdint>
+#include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <sstream>
@@ -351,11 +353,25 @@ Config config_from_json(std::string_view text, const std::string& source, const 
 }
 
 Config load_config_file(const std::string& path, const Config& base) {
+  // A directory opens as a stream that reads nothing: said so, not "not valid JSON".
+  if (std::error_code ec; std::filesystem::is_directory(path, ec))
+    throw ConfigFileError(path + ": is a directory; a config file is a JSON object of settings");
   std::ifstream in(path, std::ios::binary);
   if (!in) throw ConfigFileError(path + ": cannot read the config file");
   std::ostringstream ss;
   ss << in.rdbuf();
   return config_from_json(ss.str(), path, base);
+}
+
+void name_config_file(std::vector<ConfigError>& errors, const std::string& path,
+                      const Config& from_file, const std::vector<std::string>& flag_fields) {
+  const auto in_file = config_differences(Config{}, from_file);
+  const auto has = [](const std::vector<std::string>& v, const std::string& f) {
+    return std::find(v.begin(), v.end(), f) != v.end();
+  };
+  for (auto& e : errors)
+    if (has(in_file, e.field) && !has(flag_fields, e.field))
+      e.field = path + ": key '" + e.field + "'";
 }
 
 std::vector<std::string> config_differences(const Config& a, const Config& b) {

@@ -1,6 +1,9 @@
 // Range checks of command-line values, with short readable ranges: one wording for both programs.
+#include <unistd.h>
+
 #include <cmath>
 #include <cstdint>
+#include <filesystem>
 #include <limits>
 #include <string>
 
@@ -81,6 +84,21 @@ std::string escape_control(std::string_view text) {
     }
   }
   return out;
+}
+
+std::optional<std::string> check_output_file(const std::string& path) {
+  namespace fs = std::filesystem;
+  if (path.empty()) return std::string("the output path is empty");
+  std::error_code ec;
+  const std::string shown = escape_control(path);
+  if (fs::is_directory(path, ec)) return shown + ": is a directory";
+  fs::path dir = fs::path(path).parent_path();
+  if (dir.empty()) dir = ".";
+  if (!fs::is_directory(dir, ec))
+    return shown + ": directory " + escape_control(dir.string()) + " does not exist";
+  if (access(dir.c_str(), W_OK) != 0)
+    return shown + ": directory " + escape_control(dir.string()) + " is not writable";
+  return std::nullopt;
 }
 
 std::optional<std::string> check_config_text(std::string_view name, std::string_view text) {

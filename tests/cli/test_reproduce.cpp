@@ -338,6 +338,27 @@ TEST(ReproduceLog, NamesTheSweepAndItsOverrides) {
   EXPECT_NE(o.err.find("clogbox reproduce: 1 point (shape, D), 1 run, 0 already done"),
             std::string::npos)
       << o.err;
+  // The preset's configuration ran unchanged (only the sweep was trimmed): the preset's caption.
+  const json info = json::parse(slurp(dir / "r/reproduce.json"));
+  EXPECT_EQ(info.at("figures").at("note"),
+            "quick preset: 600 grains, 20 x 60 d silo, 1 s clog window (paper: 2000, 20 x 180 d, "
+            "5 s)");
+}
+
+TEST(ReproduceLog, FiguresStateTheConfigurationThatRan) {
+  // Issue 13, row 5: an overridden silo is not captioned as the preset's nominal one.
+  TempDir dir("note");
+  const Output o =
+      run(concat({"reproduce",   "--preset", "quick",   "--out", dir / "r",   "--shapes", "disk",
+                  "--apertures", "3",        "--runs",  "1",     "--threads", "1",        "--quiet",
+                  "--grains",    "150",      "--width", "10",    "--height",  "25"},
+                 small_figures()));
+  ASSERT_EQ(o.code, 0) << o.err;
+  const std::string note =
+      json::parse(slurp(dir / "r/reproduce.json")).at("figures").at("note").get<std::string>();
+  EXPECT_EQ(note,
+            "quick preset with overrides: grains = 150, width = 10, height = 25, clog-timeout = 1 "
+            "(paper: 2000, 20, 180, 5)");
 }
 
 TEST(ReproducePresets, ThePaperPresetIsTheSeedsStudy) {

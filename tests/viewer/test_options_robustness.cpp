@@ -66,3 +66,15 @@ TEST(OptionsRobustness, RangesAreShortAndReadable) {
   // A configuration error is one line, as clogbox prints it.
   expect_one_line_error({"--aperture", "30", "--friction", "-1"}, "aperture: 30 d is too wide");
 }
+
+TEST(OptionsRobustness, OutputPathsAreCheckedAtStart) {
+  // Found before the window opens and the run is simulated (issue 13, row 13), in clogbox's words.
+  expect_one_line_error({"--screenshot", "/missing/dir/v.png", "--exit-after-clog"},
+                        "--screenshot /missing/dir/v.png: directory /missing/dir does not exist");
+  expect_one_line_error({"--screenshot", "v.png", "--save-view", "/missing/dir/s.png"},
+                        "--save-view /missing/dir/s.png: directory /missing/dir does not exist");
+  const std::string dir = std::filesystem::temp_directory_path().string();
+  expect_one_line_error({"--screenshot", dir}, "--screenshot " + dir + ": is a directory");
+  ViewerOptions o;
+  EXPECT_FALSE(parse({"--screenshot", dir + "/v.png"}, o).exit);
+}

@@ -49,6 +49,12 @@ Config config_from_json(std::string_view text, const std::string& source, const 
 // config_from_json of a file's contents; a missing or unreadable file throws ConfigFileError too.
 Config load_config_file(const std::string& path, const Config& base = {});
 
+// validate()'s errors of the fields whose value came from config file `path` (the ones
+// `from_file`, the file read over the defaults, changes, unless a flag in `flag_fields` set them
+// again) name the file and key as the file's own errors do: "f.json: key 'friction': -1; ...".
+void name_config_file(std::vector<ConfigError>& errors, const std::string& path,
+                      const Config& from_file, const std::vector<std::string>& flag_fields);
+
 // The fields whose values differ between a and b (by their text), in field order.
 std::vector<std::string> config_differences(const Config& a, const Config& b);
 
@@ -67,6 +73,10 @@ std::optional<uint64_t> parse_uint(std::string_view text);
 std::optional<std::string> check_integer_text(std::string_view text, int64_t lo, int64_t hi);
 std::optional<std::string> check_real_text(std::string_view text, double lo, double hi);
 std::optional<std::string> check_config_text(std::string_view name, std::string_view text);
+// Nothing when a file can be created at `path` (its directory exists and is writable, the path
+// is not a directory), else why not: "/x/v.png: directory /x does not exist". Output paths are
+// checked before the work that ends in writing them, so a typo costs nothing.
+std::optional<std::string> check_output_file(const std::string& path);
 // `text` with control characters written as \n, \t, \xNN: a value quoted in a message (or a
 // whole message) keeps the message on one line.
 std::string escape_control(std::string_view text);
