@@ -78,8 +78,10 @@ void movie_command(MovieOptions o) {
   if (!std::isfinite(o.speed) || o.speed <= 0)
     throw UsageError("--speed " + format_double(o.speed) + ": must be a positive number");
   const MovieFormat format = movie_format(o.format, o.out);
+  // 1152 x 648 (16:9) at 2 x 2 supersampling is one tile of the off-screen buffer (2400 x 1800):
+  // 1280 x 720 would need two passes per frame.
   if (o.look.size.empty())
-    o.look.size = o.look.parsed_view() == render::View::kSilo ? "480x1440" : "1280x720";
+    o.look.size = o.look.parsed_view() == render::View::kSilo ? "480x1440" : "1152x648";
   const ImageSize size = o.look.parsed_size("--size");
   if (format == MovieFormat::kMp4 && (size.width % 2 || size.height % 2))
     throw UsageError("--size " + o.look.size + ": H.264 in yuv420p needs an even width and height");
@@ -104,6 +106,9 @@ void movie_command(MovieOptions o) {
   const std::unordered_set<int> arch(result.arch.grains.begin(), result.arch.grains.end());
   const bool clogged = result.outcome == Outcome::kClogged;
 
+  // One camera for the whole film, framed on the final state (the aperture view keeps the arch
+  // in view): a camera per frame would jump as the pile moves.
+  const render::Camera camera = o.look.camera(film.frames.back(), size, o.look.style(size));
   MovieWriter writer(format, o.out, size.width, size.height, o.fps);
   Progress progress(0, static_cast<int64_t>(film.frames.size()), o.quiet, stderr, "clogbox movie",
                     "frames");
@@ -114,10 +119,10 @@ void movie_command(MovieOptions o) {
       f.arch = result.arch.grains;
       for (GrainState& g : f.grains) g.in_arch = arch.count(g.id) > 0;
     }
-    LookOptions look = o.look;
-    look.label = caption(config, f, holds, result.arch.grains.size());
+    render::Style style = o.look.style(size);
+    style.label = caption(config, f, holds, result.arch.grains.size());
     render::DrawList list;
-    look.scene(f, "--size", list);
+    render::build_scene(f, camera, style, list);
     writer.add(offscreen::render_offscreen(list, size.width, size.height, o.look.supersample));
     f = Frame{};  // drawn: its memory is not needed any more
     progress.tick();
