@@ -118,6 +118,33 @@ TEST_F(SvgCli, Figure1SvgHasThreeLabelledPanels) {
     EXPECT_TRUE(texts.count(label)) << label;
 }
 
+TEST_F(SvgCli, PlotFormatSvgWritesTheFiguresAsVectors) {
+  const std::string dir = path("batch");
+  CliResult r =
+      run_clogbox(std::string("batch --shapes square,triangle --apertures 3,4 --runs 2 ") +
+                  "--grains 150 --width 10 --height 25 --clog-timeout 1 --threads 2 "
+                  "--quiet --out " +
+                  dir);
+  ASSERT_EQ(r.code, 0) << r.output;
+  r = run_clogbox("plot " + dir + " --format svg --montage-aperture 3");
+  ASSERT_EQ(r.code, 0) << r.output;
+  EXPECT_FALSE(fs::exists(dir + "/figure3.png"));
+  const test::SvgDocument fig3 = test::parse_svg(slurp(dir + "/figure3.svg"));
+  ASSERT_TRUE(fig3.ok) << fig3.error;
+  // J_15(D) and J_50(D) of two shapes: a curve per shape and panel, a marker and three bar lines
+  // per point.
+  EXPECT_EQ(fig3.find("", "curve").size(), 4u);  // two points each: <line>s
+  EXPECT_EQ(fig3.find("line", "errorbar").size(), 2u * 2u * 2u * 3u);
+  std::set<std::string> texts;
+  for (const auto* t : fig3.find("text")) texts.insert(t->text);
+  EXPECT_TRUE(texts.count("square") && texts.count("triangle"));
+  const test::SvgDocument fig2 = test::parse_svg(slurp(dir + "/figure2.svg"));
+  EXPECT_TRUE(fig2.ok) << fig2.error;
+  const test::SvgDocument montage = test::parse_svg(slurp(dir + "/figure1_montage.svg"));
+  ASSERT_TRUE(montage.ok) << montage.error;
+  EXPECT_FALSE(montage.find("polygon", "arch").empty());
+}
+
 }  // namespace
 }  // namespace clogbox::render
 
