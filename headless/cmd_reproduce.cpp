@@ -27,6 +27,9 @@ struct ReproduceOptions {
   int64_t runs = 0;  // 0: the preset's
   int threads = 0;
   bool resume = false, quiet = false;
+  // --precision, --min-runs, --max-runs as typed: the batch checks them (max-runs defaults to
+  // the preset's runs, the batch's --runs).
+  std::string precision, min_runs, max_runs;
   ConfigOptions config;
   FigureFlags figures;
 };
@@ -128,6 +131,10 @@ void reproduce_command(const ReproduceOptions& o) {
       "--N",         ns_text(settings.ns),
       "--quiet"};  // the batch's bar is replaced by ReproduceProgress
   if (o.resume) args.push_back("--resume");
+  for (const auto& [flag, value] :
+       {std::pair{"--precision", &o.precision}, std::pair{"--min-runs", &o.min_runs},
+        std::pair{"--max-runs", &o.max_runs}})
+    if (!value->empty()) args.insert(args.end(), {flag, *value});
   for (auto& flag : config_as_flags(config)) args.push_back(std::move(flag));
   // DIR stays locked from the batch's start to the last figure: an existing directory from now
   // on, a new one from the moment the batch has created and locked it.
@@ -175,6 +182,15 @@ void add_reproduce_command(CLI::App& app) {
       ->capture_default_str()
       ->type_name("i/n");
   sub->add_flag("--resume", o->resume, "finish a killed or stopped reproduce in --out");
+  sub->add_option("--precision", o->precision,
+                  "each (shape, D) point runs until its J_N intervals are about +-H (as for batch; "
+                  "the preset's runs are the most per point)")
+      ->type_name("H");
+  sub->add_option("--min-runs", o->min_runs, "with --precision: the pilot's runs per point")
+      ->type_name("M");
+  sub->add_option("--max-runs", o->max_runs,
+                  "with --precision: the most runs per point [default: the preset's runs]")
+      ->type_name("M");
   sub->add_flag("--quiet", o->quiet, "no progress on stderr");
   o->figures.add_to(*sub);
   add_gl_flag(*sub);

@@ -164,5 +164,11 @@ TEST(CliPrecisionErrors, BadValuesExit2WithOneLineAndCreateNothing) {
     EXPECT_NE(o.err.find(says), std::string::npos) << o.err;
     EXPECT_EQ(std::count(o.err.begin(), o.err.end(), '\n'), 1) << o.err;
     EXPECT_FALSE(exists(dir / "never")) << says;
-  }
+  }  // reproduce hands the flags to its batch, which checks them the same way.
+  const Output o =
+      run({"reproduce", "--preset", "quick", "--out", dir / "never", "--precision", "0.7"});
+  EXPECT_EQ(o.code, 2) << o.err;
+  EXPECT_NE(o.err.find("--precision: 0.7; allowed: a half-width in (0, 0.5]"), std::string::npos)
+      << o.err;
+  EXPECT_FALSE(exists(dir / "never"));
 }
