@@ -27,6 +27,13 @@ CLI::Validator real_in(double lo, double hi) {
       [lo, hi](std::string& text) { return check_real_text(text, lo, hi).value_or(""); }, "");
 }
 
+// "edge|box": a choice's names as its type in --help, as clogbox lists them.
+std::string choices_text(const std::vector<std::string>& choices) {
+  std::string text;
+  for (const auto& c : choices) text += (text.empty() ? "" : "|") + c;
+  return text;
+}
+
 ParseResult usage_error(const std::string& message) {
   return {true, 2, "clogbox-viewer: error: " + escape_control(message)};  // one line
 }
@@ -98,7 +105,8 @@ ParseResult parse_options_or_throw(int argc, const char* const* argv, ViewerOpti
           ->type_name(field.type == FieldType::kReal ? "REAL"
                       : field.type == FieldType::kInteger || field.type == FieldType::kUnsigned
                           ? "INT"
-                          : "NAME")
+                      : field.type == FieldType::kChoice ? choices_text(field.choices)
+                                                         : "NAME")
           ->group("Configuration");
     }
   }

@@ -78,3 +78,17 @@ TEST(OptionsRobustness, OutputPathsAreCheckedAtStart) {
   ViewerOptions o;
   EXPECT_FALSE(parse({"--screenshot", dir + "/v.png"}, o).exit);
 }
+
+TEST(OptionsRobustness, HelpGivesEveryConfigFlagItsTypeAndDefault) {
+  ViewerOptions o;
+  const ParseResult r = parse({"--help"}, o);
+  ASSERT_TRUE(r.exit);
+  EXPECT_EQ(r.code, 0);
+  for (const char* piece : {"--grains INT", "--aperture REAL", "[default: 3.5]", "--walls edge|box",
+                            "[default: edge]", "--settle-rule speed|energy|asleep"})
+    EXPECT_NE(r.message.find(piece), std::string::npos) << piece << "\n" << r.message;
+  // No configuration flag is an untyped TEXT, as CLI11 would list it.
+  const auto config = r.message.find("Configuration:");
+  ASSERT_NE(config, std::string::npos) << r.message;
+  EXPECT_EQ(r.message.find("TEXT", config), std::string::npos) << r.message.substr(config);
+}
