@@ -19,12 +19,14 @@ std::string runs_note(const GroupStats& g) {
   return note;
 }
 
-// A vertical guide at x spanning [y0, y1] that does not stretch the axes.
+// A vertical guide at x spanning [y0, y1] that does not stretch the axes. Its ends carry the
+// latest-s marker: with a single bin the guide has no length, and the marker is what shows.
 render::Series guide(const std::string& label, double x, double y0, double y1) {
   render::Series s;
   s.label = label;
   s.color = latest_color();
-  s.marker.visible = false;
+  s.marker.visible = true;
+  s.marker.radius_px = 4.5f;
   s.line = true;
   s.affects_range = false;
   s.x = {x, x};
@@ -68,8 +70,10 @@ render::Plot jamming_plot(const GroupStats& g) {
   render::Plot plot;
   plot.title = "J_N, " + g.label;
   plot.annotations = {runs_note(g) + "; band: 95% Wilson"};
-  plot.x = {"N", render::AxisScale::kLog, 1.0, std::nullopt};
-  plot.y = {"J_N", render::AxisScale::kLinear, 0.0, 1.0};
+  // Padded past N = 1 and past 0 and 1: the first avalanches give steps at J = 0 and 1 from
+  // N = 1 on, which must lie inside the frame, not on it.
+  plot.x = {"N", render::AxisScale::kLog, kJammingAxisN[0], std::nullopt};
+  plot.y = {"J_N", render::AxisScale::kLinear, kJammingAxisJ[0], kJammingAxisJ[1]};
   render::Series j, low, high;
   j.label = "J_N";
   j.color = kSeriesColor;

@@ -10,6 +10,9 @@ namespace clogbox::viewer {
 
 render::Plot histogram_plot(const GroupStats& stats);
 render::Plot jamming_plot(const GroupStats& stats);
+// The J_N axes' fixed ends: N from just below 1, J from just below 0 to just above 1.
+inline constexpr double kJammingAxisN[1] = {0.8};
+inline constexpr double kJammingAxisJ[2] = {-0.05, 1.05};
 
 // Colours shared by both plots (the arch red marks the latest avalanche, as on the silo).
 inline constexpr render::Color kSeriesColor{0.13f, 0.35f, 0.70f, 1};
