@@ -7,6 +7,7 @@ add_library(clogbox_viewer_core STATIC
   layout.cpp
   options.cpp
   params.cpp
+  replay_table.cpp
   session.cpp
   sim_runner.cpp
   stats_plots.cpp
@@ -27,6 +28,7 @@ add_executable(clogbox-viewer
   gl_callback.cpp
   panel_controls.cpp
   panel_params.cpp
+  panel_replay.cpp
   panel_status.cpp
   window.cpp)
 target_link_libraries(clogbox-viewer PRIVATE clogbox_viewer_core clogbox_render PkgConfig::IMGUI

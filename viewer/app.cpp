@@ -77,4 +77,29 @@ void App::set_open_when_settled(bool on) {
   });
 }
 
+void App::replay(size_t record) {
+  if (!replay_table) return;
+  const ReplayTarget target =
+      replay_target(replay_table->directory(), replay_table->directory().records.at(record));
+  replay_record = record;
+  scroll_to_replay = true;
+  params_locked = true;
+  editor = ParamEditor(target.config);
+  ui_message.clear();
+  // Rebuilding the avalanche settles the fill first: the UI says "filling" meanwhile.
+  runner.post([target](Session& s) { return s.start_replay(target); }, /*fills=*/true);
+  running = true;
+  runner.set_running(true);
+}
+
+void App::replay_next(int delta) {
+  if (!replay_table) return;
+  if (auto next = replay_table->neighbour(replay_record, delta)) replay(*next);
+}
+
+void App::copy_into_new_silo() {
+  params_locked = false;
+  ui_message = "the replayed run's configuration is now an editable draft: New fill starts it";
+}
+
 }  // namespace clogbox::viewer

@@ -8,6 +8,7 @@
 #include "clogbox/render/style.h"
 #include "options.h"
 #include "params.h"
+#include "replay_table.h"
 #include "sim_runner.h"
 #include "view_control.h"
 
@@ -17,7 +18,9 @@ enum class SpeedMode { kStepsPerFrame, kRealTime, kMax };
 
 struct App {
   explicit App(const ViewerOptions& opts)
-      : options(opts), editor(opts.config), runner(opts.config) {}
+      : options(opts), editor(opts.config), runner(opts.config) {
+    if (opts.replay) replay_table = std::make_unique<ReplayTable>(opts.replay);
+  }
 
   ViewerOptions options;
   ParamEditor editor;
@@ -37,6 +40,13 @@ struct App {
   std::string save_view_path;  // where Save PNG writes; empty: a name from shape, D, run, phase
   std::string ui_message;      // what the UI itself refused or did ("saved view.png")
 
+  // --replay: the directory's runs, the journal line on screen, and whether the parameter panel
+  // is locked to its configuration (until "copy into a new silo").
+  std::unique_ptr<ReplayTable> replay_table;
+  std::optional<size_t> replay_record;
+  bool params_locked = false;
+  bool scroll_to_replay = true;  // bring the replayed row into the table's view once
+
   // Commands, shared by buttons and keys.
   void new_fill();
   void open_aperture();
@@ -46,6 +56,11 @@ struct App {
   void reset();
   void toggle_auto(bool currently_on);
   void set_open_when_settled(bool on);
+  // Replays journal line `record` of the table's directory; next/previous row of the table.
+  void replay(size_t record);
+  void replay_next(int delta);
+  // The replayed run's configuration becomes an editable draft (New fill starts a silo of it).
+  void copy_into_new_silo();
 };
 
 }  // namespace clogbox::viewer

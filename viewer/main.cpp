@@ -58,6 +58,13 @@ void handle_keys(App& app, const Snapshot& snap) {
   if (ImGui::IsKeyPressed(GLFW_KEY_S, false) && snap.has_frame) app.save_view_requested = true;
   if (ImGui::IsKeyPressed(GLFW_KEY_A, false)) app.toggle_auto(snap.status.auto_mode);
   if (ImGui::IsKeyPressed(GLFW_KEY_R, false)) app.view.show_silo();
+  // --replay: the next / previous run of the table.
+  if (ImGui::IsKeyPressed(GLFW_KEY_RIGHT_BRACKET, false) ||
+      ImGui::IsKeyPressed(GLFW_KEY_PAGE_DOWN, false))
+    app.replay_next(+1);
+  if (ImGui::IsKeyPressed(GLFW_KEY_LEFT_BRACKET, false) ||
+      ImGui::IsKeyPressed(GLFW_KEY_PAGE_UP, false))
+    app.replay_next(-1);
 }
 
 // Wheel zoom and drag pan over the silo view (framebuffer pixels).
@@ -145,7 +152,9 @@ int run(const ViewerOptions& options) {
   if (options.zoom_aperture) app.view.show_aperture();
   app.runner.set_auto_hold(app.auto_hold);
   app.set_open_when_settled(options.auto_open);
-  if (options.auto_mode)
+  if (options.replay)
+    app.replay(options.replay_record);
+  else if (options.auto_mode)
     app.toggle_auto(false);
   else
     app.new_fill();
@@ -173,6 +182,8 @@ int run(const ViewerOptions& options) {
     gl.begin_frame(window.framebuffer_width(), window.framebuffer_height(), fbs);
 
     begin_panel("silo: controls and parameters", layout.left);
+    if (app.replay_table && ImGui::CollapsingHeader("replay", ImGuiTreeNodeFlags_DefaultOpen))
+      draw_replay_panel(app);
     draw_controls_panel(app, *snap);
     if (ImGui::CollapsingHeader("parameters", ImGuiTreeNodeFlags_DefaultOpen))
       draw_params_panel(app, *snap);
@@ -256,6 +267,11 @@ int run(const ViewerOptions& options) {
         snap->total_runs >= options.screenshot_runs && (options.screenshot.empty() || shot_taken)) {
       std::cout << "verdict: " << snap->status.verdict << '\n';
       exit_code = snap->status.phase == Phase::kClogged ? 0 : 1;
+    }
+    if (options.exit_after_replay && !view_pending && snap->status.replay_exact >= 0 &&
+        (options.screenshot.empty() || shot_taken)) {
+      std::cout << snap->status.replay_text << '\n';
+      exit_code = snap->status.replay_exact ? 0 : 1;
     }
     if (options.timeout > 0 &&
         std::chrono::duration<double>(Clock::now() - start).count() > options.timeout) {

@@ -6,6 +6,7 @@
 #include <utility>
 
 #include "clogbox/config_io.h"
+#include "replay_table.h"
 
 namespace clogbox::viewer {
 
@@ -39,6 +40,36 @@ ParseResult usage_error(const std::string& message) {
 }
 
 ParseResult parse_options_or_throw(int argc, const char* const* argv, ViewerOptions& options);
+
+// --replay DIR [--shape S --aperture D --run K --avalanche A]: the configuration is the
+// directory's, so only --shape and --aperture may join it (they choose the run).
+ParseResult resolve_replay_options(
+    ReplayRequest request, const std::string& config_file,
+    const std::vector<std::pair<std::string, std::string>>& overrides, ViewerOptions& options) {
+  if (!config_file.empty())
+    return usage_error("--config: with --replay the configuration is " + request.dir +
+                       "/batch.json's; leave it out");
+  for (const auto& [name, text] : overrides) {
+    if (auto error = check_config_text(name, text)) return usage_error("--" + name + ": " + *error);
+    if (name == "shape")
+      request.shape = parse_shape(text);
+    else if (name == "aperture")
+      request.aperture = std::stod(text);
+    else
+      return usage_error("--" + name + ": with --replay the configuration is " + request.dir +
+                         "/batch.json's; only --shape and --aperture choose the run");
+  }
+  try {
+    const ReplayChoice choice = resolve_replay(request);
+    options.replay = choice.directory;
+    options.replay_record = choice.record;
+    options.config =
+        replay_target(*choice.directory, choice.directory->records[choice.record]).config;
+  } catch (const ReplayError& e) {
+    return usage_error(e.what());
+  }
+  return {};
+}
 
 }  // namespace
 
@@ -147,6 +178,24 @@ ParseResult parse_options_or_throw(int argc, const char* const* argv, ViewerOpti
   app.add_flag("--profile", options.profile,
                "print UI frame rate, drawing and simulation timings once a second");
   app.add_flag("--paused", options.start_paused, "start paused (the fill is placed, not stepped)");
+  ReplayRequest replay;
+  app.add_option("--replay", replay.dir,
+                 "open a batch or reproduce directory (batch.json, runs.csv): its runs in a table, "
+                 "the chosen one replayed from its seed and checked against its journal line")
+      ->type_name("DIR")
+      ->group("Replay");
+  app.add_option("--run", replay.run, "with --replay: the run index K to replay first")
+      ->type_name("K")
+      ->check(integer_in(0, INT64_MAX))
+      ->group("Replay");
+  app.add_option("--avalanche", replay.avalanche,
+                 "with --replay, under --protocol unclog: the avalanche of the run's fill")
+      ->type_name("A")
+      ->check(integer_in(0, 1000000))
+      ->group("Replay");
+  app.add_flag("--exit-after-replay", options.exit_after_replay,
+               "print the replay's verdict as one line and exit: 0 if exact, 1 if not")
+      ->group("Replay");
 
   try {
     app.parse(argc, argv);
@@ -165,6 +214,10 @@ ParseResult parse_options_or_throw(int argc, const char* const* argv, ViewerOpti
         {"--save-view", options.save_view}})
     if (!path.empty())
       if (auto error = check_output_file(path)) return usage_error(flag + (" " + *error));
+
+  if (!replay.dir.empty()) return resolve_replay_options(replay, config_file, overrides, options);
+  if (options.exit_after_replay || replay.run >= 0 || replay.avalanche > 0)
+    return usage_error("--run, --avalanche and --exit-after-replay need --replay DIR");
 
   Config config;
   try {

@@ -3,10 +3,12 @@
 // Parsing is separate from the window so a bad value is reported (exit 2) before any GL exists.
 #pragma once
 
+#include <memory>
 #include <string>
 #include <vector>
 
 #include "clogbox/config.h"
+#include "clogbox/replay.h"
 
 namespace clogbox::viewer {
 
@@ -36,6 +38,11 @@ struct ViewerOptions {
   double timeout = 0;  // wall seconds before giving up (0 = never), for CI
   bool start_paused = false;
   bool profile = false;  // print frame and simulation timings once a second
+  // --replay DIR: the directory's runs (read at parse time, so a bad one is exit 2) and the
+  // journal line to replay first; --exit-after-replay prints the verdict and exits 0 / 1.
+  std::shared_ptr<const ReplayDirectory> replay;
+  size_t replay_record = 0;
+  bool exit_after_replay = false;
 };
 
 struct ParseResult {

@@ -153,6 +153,14 @@ void draw_params_panel(App& app, const Snapshot& snap) {
   Config& c = app.editor.draft();
   const auto changed_list = app.editor.pending(snap.running);
   const std::set<std::string> changed(changed_list.begin(), changed_list.end());
+  // --replay: the run's own configuration, read-only until it is copied into a new silo.
+  if (app.params_locked) {
+    ImGui::TextWrapped("the replayed run's configuration (%s/batch.json), read-only",
+                       app.replay_table ? app.replay_table->directory().dir.c_str() : "");
+    if (ImGui::Button("copy into a new silo")) app.copy_into_new_silo();
+  }
+  const bool locked = app.params_locked;
+  if (locked) ImGui::BeginDisabled();
   ImGui::PushItemWidth(ImGui::GetContentRegionAvail().x * 0.5f);
 
   field(app, "shape", changed, [&] { combo_shape(c.shape); });
@@ -210,6 +218,7 @@ void draw_params_panel(App& app, const Snapshot& snap) {
   }
   if (!app.editor.valid()) ImGui::TextColored(error_colour(), "values in red are not applied");
   if (ImGui::Button("revert to the silo's values")) app.editor.draft() = snap.running;
+  if (locked) ImGui::EndDisabled();
 }
 
 }  // namespace clogbox::viewer

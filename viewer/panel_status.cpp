@@ -90,6 +90,20 @@ void status_section(App& app, const Snapshot& snap) {
     }
   }
   protocol_lines(app, s);
+  if (!s.replay_run.empty()) {
+    ImGui::PushTextWrapPos(0);
+    if (s.replay_exact < 0)
+      ImGui::Text("replaying %s (journal: s = %d)", s.replay_run.c_str(),
+                  app.replay_record && app.replay_table
+                      ? app.replay_table->directory().records[*app.replay_record].s
+                      : 0);
+    else
+      ImGui::TextColored(
+          s.replay_exact ? ImVec4(kReplayExactColor.r, kReplayExactColor.g, kReplayExactColor.b, 1)
+                         : error_colour(),
+          "%s", s.replay_text.c_str());
+    ImGui::PopTextWrapPos();
+  }
   if (!s.verdict.empty()) {
     ImGui::PushTextWrapPos(0);
     ImGui::TextColored(arch_colour(app), "%s", s.verdict.c_str());

@@ -19,6 +19,9 @@ void draw_params_panel(App& app, const Snapshot& snap);
 // `ui_scale`: the window's UI scale (HiDPI), for the plots' text.
 void draw_status_panel(App& app, const Snapshot& snap, GlCallbacks& gl, float ui_scale);
 
+// --replay: the directory's runs (sortable by a header click, filtered by words); a row replays.
+void draw_replay_panel(App& app);
+
 // The red of invalid values and of the arch (the snapshots' arch colour).
 ImVec4 error_colour();
 ImVec4 arch_colour(const App& app);

@@ -22,6 +22,7 @@ std::string Session::fill_key(const Config& c) const {
 
 std::string Session::new_fill(const Config& config) {
   if (auto errors = validate(config); !errors.empty()) return format_errors(errors);
+  replay_.reset();
   config_ = config;
   run_index_ = next_index_[fill_key(config)]++;
   // The same seed a batch gives run `run_index_`, so a viewer avalanche can be found again there.
@@ -61,6 +62,27 @@ std::string Session::open_aperture(const Config& draft) {
   return "";
 }
 
+std::string Session::start_replay(const ReplayTarget& target) {
+  if (auto errors = validate(target.config); !errors.empty()) return format_errors(errors);
+  auto_ = false;
+  config_ = target.config;
+  run_index_ = target.record.run;
+  run_seed_ = target.seed;
+  sim_ = begin_replay(target.config, target.seed, target.avalanche).sim;
+  replay_ = target;
+  // The batch recorded this avalanche, so the viewer does too (its statistics show it).
+  opened_settled_ = true;
+  recorded_ = false;
+  passes_.clear();
+  passes_.emplace_back(sim_->time(), sim_->passed());
+  return "";
+}
+
+std::optional<ReplayVerdict> Session::replay_verdict() const {
+  if (!replay_ || !sim_ || !phase_is_final(sim_->phase())) return std::nullopt;
+  return compare_replay(*replay_, replay_result(*sim_));
+}
+
 bool Session::can_perturb() const {
   return sim_ && config_.protocol == Protocol::kUnclog && sim_->phase() == Phase::kClogged &&
          !sim_->sequence_done();
@@ -76,6 +98,7 @@ std::string Session::perturb() {
            " avalanches is done: press New fill";
   // Record the clog first (a no-op when advance() already did), so no avalanche is lost.
   record_if_final();
+  replay_.reset();  // the next avalanche is the viewer's own, not the journal's
   sim_->perturb();
   recorded_ = false;  // the next avalanche gets its own verdict
   passes_.clear();
@@ -85,6 +108,7 @@ std::string Session::perturb() {
 
 void Session::reset() {
   sim_.reset();
+  replay_.reset();
   auto_ = false;
   run_index_ = -1;
   run_seed_ = 0;

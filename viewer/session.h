@@ -12,6 +12,7 @@
 
 #include "avalanche_log.h"
 #include "clogbox/config.h"
+#include "clogbox/replay.h"
 #include "clogbox/simulation.h"
 
 namespace clogbox::viewer {
@@ -34,6 +35,13 @@ class Session {
   // them at the top and starts the next avalanche of the same fill (Simulation::perturb()).
   // Refused unless the silo is clogged under the unclog protocol with its sequence not done.
   std::string perturb();
+  // --replay: the silo of `target` at the start of its avalanche (rebuilt from its seed, through
+  // the fill's earlier avalanches), to be stepped like any other; once it ends, replay_verdict()
+  // compares it with the journal line. Auto is switched off. Any other silo ends the replay.
+  std::string start_replay(const ReplayTarget& target);
+  const std::optional<ReplayTarget>& replay() const { return replay_; }
+  // The comparison with the journal line, once the replayed avalanche has ended.
+  std::optional<ReplayVerdict> replay_verdict() const;
   // Whether perturb() would be accepted now (the P key and the button).
   bool can_perturb() const;
   // Drops the silo and the recorded avalanches; the run index starts again at 0.
@@ -88,6 +96,7 @@ class Session {
   AvalancheLog log_;
   std::deque<std::pair<double, int>> passes_;
   std::optional<RunResult> last_result_;
+  std::optional<ReplayTarget> replay_;
   Config last_config_;  // (time, passed) at each change of `passed`
 };
 

@@ -2,6 +2,7 @@
 
 #include <sstream>
 
+#include "clogbox/config_io.h"
 #include "session.h"
 
 namespace clogbox::viewer {
@@ -62,6 +63,16 @@ Status make_status(const Session& session) {
   s.seed = session.run_seed();
   s.clog_timeout = session.running_config().clog_timeout;
   if (session.last_result()) s.last_verdict = verdict_line(*session.last_result());
+  if (const auto& replay = session.replay()) {
+    const JournalRecord& r = replay->record;
+    s.replay_run = shape_name(r.shape) + " D = " + format_double(r.aperture) + " run " +
+                   std::to_string(r.run) +
+                   (r.avalanche ? " avalanche " + std::to_string(r.avalanche) : "");
+    if (const auto verdict = session.replay_verdict()) {
+      s.replay_text = verdict->line;
+      s.replay_exact = verdict->exact ? 1 : 0;
+    }
+  }
   const Simulation* sim = session.simulation();
   if (!sim) {
     s.phase_text = "no silo: press New fill";

@@ -50,6 +50,10 @@ struct Status {
   double packing_fraction_before_tap = 0, packing_fraction = 0;
   std::string verdict;       // this silo's verdict, once final
   std::string last_verdict;  // the most recent verdict of any silo (Auto keeps showing it)
+  // --replay: which journal line is on screen ("square D = 3 run 2"), and once it has ended,
+  // "replayed exactly: ..." or what differs and why (replay_exact 1 / 0; -1 while it runs).
+  std::string replay_run, replay_text;
+  int replay_exact = -1;
 };
 
 Status make_status(const Session& session);

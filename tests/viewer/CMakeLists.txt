@@ -19,4 +19,8 @@ if(XVFB_RUN AND CLOGBOX_VIEWER AND TARGET clogbox-viewer)
                    $<TARGET_FILE:clogbox_viewer_png_check>)
   # Labelled gui: the sanitizer build skips it (Mesa and X libraries are not instrumented).
   set_tests_properties(viewer_screenshot PROPERTIES TIMEOUT 300 LABELS gui)
+  # Its --replay check makes a small batch with the clogbox program.
+  if(TARGET clogbox)
+    set_tests_properties(viewer_screenshot PROPERTIES ENVIRONMENT "CLOGBOX=$<TARGET_FILE:clogbox>")
+  endif()
 endif()

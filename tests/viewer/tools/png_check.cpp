@@ -1,7 +1,8 @@
 // Checks a clogbox-viewer window screenshot: not blank, the panels are there (dark ImGui windows
 // with text at the sides), the silo view shows grains, and (with --arch) the arch colour of the
 // snapshots appears in the silo view, not just in the status text; with --line-of-sight, the unclog
-// protocol's line-of-sight ring colour too. Used by screenshot_test.sh.
+// protocol's line-of-sight ring colour too; with --replayed, the green "replayed exactly" line in
+// the status panel (--replay). Used by screenshot_test.sh.
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -11,6 +12,7 @@
 #include "clogbox/render/image.h"
 #include "clogbox/render/style.h"
 #include "layout.h"
+#include "replay_table.h"
 
 using clogbox::render::Color;
 using clogbox::render::Image;
@@ -24,7 +26,7 @@ bool near(const uint8_t* p, Color c, int tolerance) {
 }
 
 struct Counts {
-  long total = 0, dark = 0, bright = 0, grain = 0, arch = 0, sight = 0;
+  long total = 0, dark = 0, bright = 0, grain = 0, arch = 0, sight = 0, replayed = 0;
 };
 
 Counts count(const Image& img, const clogbox::viewer::Rect& r) {
@@ -40,6 +42,7 @@ Counts count(const Image& img, const clogbox::viewer::Rect& r) {
       c.grain += near(p, style.grain, 24);
       c.arch += near(p, style.arch, 30);
       c.sight += near(p, style.line_of_sight, 30);
+      c.replayed += near(p, clogbox::viewer::kReplayExactColor, 20);
     }
   return c;
 }
@@ -53,13 +56,14 @@ int fail(const std::string& why) {
 
 int main(int argc, char** argv) {
   if (argc < 2) {
-    std::fprintf(stderr, "usage: png_check FILE.png [--arch] [--line-of-sight]\n");
+    std::fprintf(stderr, "usage: png_check FILE.png [--arch] [--line-of-sight] [--replayed]\n");
     return 2;
   }
-  bool want_arch = false, want_sight = false;
+  bool want_arch = false, want_sight = false, want_replayed = false;
   for (int i = 2; i < argc; ++i) {
     want_arch = want_arch || std::string(argv[i]) == "--arch";
     want_sight = want_sight || std::string(argv[i]) == "--line-of-sight";
+    want_replayed = want_replayed || std::string(argv[i]) == "--replayed";
   }
   Image img;
   try {
@@ -80,11 +84,12 @@ int main(int argc, char** argv) {
   status.h *= 0.2f;
   const Counts left = count(img, layout.left), right = count(img, status);
   const Counts scene = count(img, layout.scene);
+  const long replayed = count(img, layout.right).replayed;  // the plots have no such green
   std::printf(
       "png_check: %dx%d, %zu colours; left panel dark %.0f%% text %.1f%%; scene grains %ld "
-      "px, arch %ld px, line of sight %ld px\n",
+      "px, arch %ld px, line of sight %ld px; status replay-green %ld px\n",
       img.width, img.height, colours.size(), 100.0 * left.dark / left.total,
-      100.0 * left.bright / left.total, scene.grain, scene.arch, scene.sight);
+      100.0 * left.bright / left.total, scene.grain, scene.arch, scene.sight, replayed);
   if (colours.size() < 20) return fail("the picture is (nearly) blank");
   for (const auto* panel : {&left, &right}) {
     if (panel->dark < panel->total / 2) return fail("no ImGui panel at the side of the window");
@@ -94,6 +99,8 @@ int main(int argc, char** argv) {
   if (want_arch && scene.arch < 100) return fail("no arch highlighted in the silo view");
   if (want_sight && scene.sight < 100)
     return fail("no line-of-sight grains highlighted in the silo view");
+  if (want_replayed && replayed < 20)
+    return fail("no green \"replayed exactly\" line in the status panel");
   std::printf("png_check: OK\n");
   return 0;
 }
