@@ -10,6 +10,8 @@
 #include <sstream>
 #include <variant>
 
+#include "clogbox/protocol.h"
+
 namespace clogbox {
 
 namespace {
@@ -239,7 +241,7 @@ std::optional<std::string> set_config_field(Config& config, std::string_view nam
     }
     std::optional<std::string> operator()(Protocol Config::*m) const {
       auto x = parse_protocol(text);
-      if (!x) return "unknown protocol " + v + "; allowed: refill, unclog, tap";
+      if (!x) return "unknown protocol " + v + "; allowed: " + protocol_names_joined();
       c.*m = *x;
       return std::nullopt;
     }
