@@ -71,7 +71,6 @@ std::set<RunKey> keys_of(const std::vector<JournalRecord>& records) {
   return keys;
 }
 
-
 // The --precision rule of the flags (off without --precision), checked.
 PrecisionRule precision_rule(const BatchOptions& o, const Sweep& sweep, ShardSpec shard) {
   PrecisionRule rule;
