@@ -125,7 +125,7 @@ TEST(StatsPlots, JammingCurveWithBandAndCurrentValue) {
   const auto& latest = plot.series[3];
   ASSERT_EQ(latest.x.size(), 1u);
   EXPECT_EQ(latest.x[0], 27);
-  EXPECT_DOUBLE_EQ(latest.y[0], 2.0 / 3);  // J_27: the 3 and the 9
+  EXPECT_DOUBLE_EQ(latest.y[0], 2.0 / 3);   // J_27: the 3 and the 9
   EXPECT_EQ(plot.y.min, kJammingAxisJ[0]);  // padded: steps at 0 and 1 are inside the frame
   EXPECT_EQ(plot.y.max, kJammingAxisJ[1]);
 }
