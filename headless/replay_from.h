@@ -5,11 +5,9 @@
 #pragma once
 
 #include <cstdio>
-#include <functional>
 #include <string>
 
-#include "clogbox/journal.h"
-#include "clogbox/simulation.h"
+#include "clogbox/replay.h"
 #include "commands.h"
 
 namespace clogbox::cli {
@@ -23,31 +21,15 @@ struct FromOptions {
 // --from, --run, --avalanche (the run's shape and aperture are the usual --shape / --aperture).
 void add_from_flags(CLI::App& app, FromOptions& from);
 
-struct ReplayTarget {
-  Config config;  // the directory's configuration with the run's shape and aperture
-  uint64_t seed = 0;
-  int avalanche = 0;
-  JournalRecord record;  // the run's journal line
-  std::string dir;
-};
-
-// Reads DIR's batch.json and journal and finds the run. Throws UsageError (one line, naming the
-// value and what is there) for a directory without them, a config flag other than --shape and
-// --aperture (the configuration is the directory's), or a run the journal does not hold.
+// Reads DIR's batch.json and journal and finds the run (clogbox/replay.h). Throws UsageError (one
+// line, naming the value and what is there) for a directory without them, a config flag other
+// than --shape and --aperture (the configuration is the directory's), or a run the journal does
+// not hold.
 ReplayTarget resolve_from(const FromOptions& from, const ConfigOptions& flags);
 
-// One avalanche replayed from its seed: settle, open, discharge (unclog: through the earlier
-// avalanches of the fill, perturbing after each clog, to avalanche `avalanche`). `on_step`, if
-// set, sees the simulation at the avalanche's start and after each of its steps, with the time
-// since that avalanche began.
-struct Replayed {
-  RunResult result;  // of that avalanche
-  Frame final_frame;
-};
-Replayed replay_avalanche(const Config& config, uint64_t seed, int avalanche,
-                          const std::function<void(const Simulation&, double)>& on_step = {});
-
-// Prints "replayed exactly: ..." or what differs on `out`; returns whether it was exact.
+// The replay itself is the engine's: replay_avalanche() and compare_replay() (clogbox/replay.h).
+// Prints compare_replay()'s line ("replayed exactly: ..." or what differs) on `out`; returns
+// whether it was exact.
 bool report_replay(const ReplayTarget& target, const RunResult& replayed, std::FILE* out);
 
 }  // namespace clogbox::cli
