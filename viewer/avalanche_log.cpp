@@ -73,6 +73,12 @@ const GroupStats* AvalancheLog::group(const Config& config) const {
   return it == groups_.end() ? nullptr : &it->second;
 }
 
+int64_t AvalancheLog::total_recorded() const {
+  int64_t n = 0;
+  for (const auto& [key, g] : groups_) n += static_cast<int64_t>(g.records.size());
+  return n;
+}
+
 int64_t AvalancheLog::total_runs() const {
   int64_t n = 0;
   for (const auto& [key, g] : groups_) n += g.runs;

@@ -52,7 +52,8 @@ class AvalancheLog {
   void record(const Config& config, const RunResult& result);
   const GroupStats* group(const Config& config) const;
   size_t group_count() const { return groups_.size(); }
-  int64_t total_runs() const;
+  int64_t total_runs() const;      // as summary.csv counts runs (unclog: first avalanches left out)
+  int64_t total_recorded() const;  // every run recorded, whatever the statistics count
   void clear() { groups_.clear(); }
 
  private:

@@ -98,7 +98,7 @@ void SimRunner::publish(bool filling, const std::string* message) {
     stats_runs_ = runs;
   }
   snap->stats = stats_;
-  snap->total_runs = session_.log().total_runs();
+  snap->total_runs = session_.log().total_recorded();
   snap->filling = filling;
   snap->steps_per_second = step_seconds_ > 0 ? 1.0 / step_seconds_ : 0;
   const double cost = std::chrono::duration<double>(Clock::now() - start).count();

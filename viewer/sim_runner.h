@@ -30,7 +30,7 @@ struct Snapshot {
   Config running;  // the configuration of the silo on screen
   // The statistics of the group being recorded (Auto's configuration, else the silo's).
   std::shared_ptr<const GroupStats> stats;
-  int64_t total_runs = 0;
+  int64_t total_runs = 0;       // runs recorded (with verdicts), dropped first avalanches included
   std::string message;          // why the last command was refused ("" when it was done)
   bool filling = false;         // a fill is being placed right now
   double steps_per_second = 0;  // measured simulation throughput

@@ -290,10 +290,13 @@ TEST(CliRobustness, DuplicateJNAreDropped) {
   ASSERT_EQ(o.code, 0) << o.err;
   const std::string header =
       slurp(dir / "b/summary.csv").substr(0, slurp(dir / "b/summary.csv").find('\n'));
-  EXPECT_EQ(header.find("J_15,"), header.rfind("J_15,")) << header;
-  EXPECT_NE(header.find("J_50,"), std::string::npos) << header;
+  // Each N once: one J_15 column (and one halfwidth_J_15, which the ',' before J_ tells apart).
+  EXPECT_EQ(header.find(",J_15,"), header.rfind(",J_15,")) << header;
+  EXPECT_EQ(header.find("halfwidth_J_15"), header.rfind("halfwidth_J_15")) << header;
+  EXPECT_NE(header.find(",J_50,"), std::string::npos) << header;
   const Output s = run({"stats", dir / "b", "--N", "10,10"});
   ASSERT_EQ(s.code, 0) << s.err;
   const std::string again = slurp(dir / "b/summary.csv");
-  EXPECT_EQ(again.find("J_10,"), again.rfind("J_10,")) << again;
+  const std::string again_header = again.substr(0, again.find('\n'));
+  EXPECT_EQ(again_header.find(",J_10,"), again_header.rfind(",J_10,")) << again_header;
 }

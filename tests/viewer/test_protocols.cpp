@@ -97,6 +97,8 @@ TEST(ProtocolLog, FirstAvalancheOfEachFillIsLeftOutAsSummaryCsvDoes) {
   // As summary.csv counts them: the dropped first avalanches are not runs of the statistics.
   EXPECT_EQ(g->runs, 2);
   EXPECT_EQ(g->dropped_first_of_fill, 2);
+  EXPECT_EQ(log.total_runs(), 2);
+  EXPECT_EQ(log.total_recorded(), 4);  // what --screenshot-runs counts: every verdict
   ASSERT_EQ(g->samples.size(), 2u);
   EXPECT_EQ(g->samples[0].size, 5);
   EXPECT_EQ(g->clogs, 2);
