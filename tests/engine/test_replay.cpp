@@ -1,6 +1,7 @@
 // A batch directory's runs replayed from its batch.json and their seeds: each ends exactly as its
 // journal line says; a missing run, a foreign directory or a changed state is said clearly.
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <filesystem>
 #include <fstream>
@@ -13,7 +14,10 @@ using namespace clogbox;
 namespace {
 
 std::string temp_dir(const std::string& name) {
-  return (std::filesystem::temp_directory_path() / ("clogbox-replay-" + name)).string();
+  // Per process as well as per test: test runners may run tests (and builds) side by side.
+  return (std::filesystem::temp_directory_path() /
+          ("clogbox-replay-" + name + "-" + std::to_string(::getpid())))
+      .string();
 }
 
 template <typename F>

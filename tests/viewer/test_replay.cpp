@@ -2,8 +2,10 @@
 // window), end exactly as their journal lines say; the table sorts, filters and walks its rows;
 // a foreign directory or a run the journal lacks is refused at the command line.
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <filesystem>
+#include <string>
 
 #include "options.h"
 #include "replay_batch.h"
@@ -18,8 +20,10 @@ namespace {
 
 std::string batch_dir() {
   static const std::string dir = [] {
-    const std::string d =
-        (std::filesystem::temp_directory_path() / "clogbox-viewer-replay").string();
+    // One directory per process: ctest runs these tests in parallel, each in its own process.
+    const std::string d = (std::filesystem::temp_directory_path() /
+                           ("clogbox-viewer-replay-" + std::to_string(::getpid())))
+                              .string();
     write_replay_batch(d, {{Shape::kDisk, Shape::kSquare}, {2.5}, 2},
                        small_silo(Shape::kDisk, 2.5));
     return d;
