@@ -15,27 +15,14 @@
 #include <string>
 #include <vector>
 
+#include "cli_run.h"
+
 namespace clogbox::render {
 namespace {
 
 namespace fs = std::filesystem;
 
-struct CliResult {
-  int code = -1;
-  std::string output;
-};
-
-CliResult clogbox(const std::string& args) {
-  const std::string cmd = "env -u DISPLAY " + std::string(CLOGBOX_EXE) + " " + args + " 2>&1";
-  CliResult r;
-  FILE* p = popen(cmd.c_str(), "r");
-  if (!p) return r;
-  char buf[512];
-  while (fgets(buf, sizeof buf, p)) r.output += buf;
-  const int status = pclose(p);
-  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return r;
-}
+CliResult clogbox(const std::string& args) { return run_clogbox(args); }
 
 // The state_hash column of the journal line (shape, aperture, run).
 std::string journal_hash(const std::string& journal, const std::string& shape,

@@ -15,6 +15,7 @@
 #include <regex>
 #include <string>
 
+#include "cli_run.h"
 #include "clogbox/render/image.h"
 #include "clogbox/render/style.h"
 #include "pixels.h"
@@ -24,24 +25,8 @@ namespace {
 
 namespace fs = std::filesystem;
 
-struct CliResult {
-  int code = -1;
-  std::string output;
-};
-
-CliResult shell(const std::string& cmd) {
-  CliResult r;
-  FILE* p = popen((cmd + " 2>&1").c_str(), "r");
-  if (!p) return r;
-  char buf[512];
-  while (fgets(buf, sizeof buf, p)) r.output += buf;
-  const int status = pclose(p);
-  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return r;
-}
-
 CliResult clogbox(const std::string& args, const std::string& env = "") {
-  return shell("env -u DISPLAY " + env + " " + std::string(CLOGBOX_EXE) + " " + args);
+  return run_clogbox(args, env);
 }
 
 class MovieCli : public ::testing::Test {

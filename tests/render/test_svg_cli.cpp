@@ -14,29 +14,13 @@
 #include <set>
 #include <string>
 
+#include "cli_run.h"
 #include "svg_reader.h"
 
 namespace clogbox::render {
 namespace {
 
 namespace fs = std::filesystem;
-
-struct CliResult {
-  int code = -1;
-  std::string output;
-};
-
-CliResult run_clogbox(const std::string& args) {
-  const std::string cmd = "env -u DISPLAY " + std::string(CLOGBOX_EXE) + " " + args + " 2>&1";
-  CliResult r;
-  FILE* p = popen(cmd.c_str(), "r");
-  if (!p) return r;
-  char buf[512];
-  while (fgets(buf, sizeof buf, p)) r.output += buf;
-  const int status = pclose(p);
-  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return r;
-}
 
 std::string slurp(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
