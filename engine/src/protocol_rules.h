@@ -64,7 +64,8 @@ class ProtocolRules {
   }
   // Starts the next avalanche of the fill from the held clog (sequence protocols only).
   virtual void perturb(SiloState&) {}
-  // The grains the next perturbation would move, for drawing (empty when there is none).
+  // Whether a held clog shows the grains the next perturbation would move (the frame's
+  // line-of-sight flags), while the fill still has an avalanche to come.
   virtual bool shows_line_of_sight() const { return false; }
 };
 
