@@ -6,17 +6,19 @@
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 cd "$root"
+# Each stage's start is printed with the seconds since this script began, so a slow stage shows.
+stage() { echo "== $1 (at ${SECONDS} s)"; }
 scripts/install-deps.sh
 
-echo "== Formatting (clang-format, .clang-format at the top)"
+stage "Formatting (clang-format, .clang-format at the top)"
 git ls-files 'engine/*.cpp' 'engine/*.h' 'headless/*.cpp' 'headless/*.h' 'viewer/*.cpp' 'viewer/*.h' \
   'tests/*.cpp' 'tests/*.h' 'bench/*.cpp' | xargs clang-format --dry-run --Werror
 
-echo "== Release build and tests"
+stage "Release build and tests"
 scripts/build.sh build
 (cd build && ctest --output-on-failure -j"$(nproc)")
 
-echo "== ASan/UBSan build and tests"
+stage "ASan/UBSan build and tests"
 # The viewer's window and the benchmarks stay out of this build (the window is tested under
 # Xvfb above; Mesa's own allocations are not ours to check); everything else is built with -O2.
 scripts/build.sh build-asan -DCMAKE_BUILD_TYPE=Release -DCMAKE_CXX_FLAGS_RELEASE=-O2 \
@@ -25,7 +27,7 @@ scripts/build.sh build-asan -DCMAKE_BUILD_TYPE=Release -DCMAKE_CXX_FLAGS_RELEASE
   LSAN_OPTIONS="suppressions=$root/scripts/lsan.supp:print_suppressions=0" \
   ctest --output-on-failure -j"$(nproc)" -LE gui)
 
-echo "== Smoke test: a trimmed reproduce --preset quick (small silo, two apertures, two runs)"
+stage "Smoke test: a trimmed reproduce --preset quick (small silo, two apertures, two runs)"
 out=$(mktemp -d)
 build/headless/clogbox reproduce --preset quick --runs 2 --apertures 3,3.5 \
   --grains 150 --width 10 --height 25 --out "$out/quick"
@@ -34,7 +36,7 @@ for f in runs.csv summary.csv distribution.csv metadata.json figure2.png figure3
   test -s "$out/quick/$f" || { echo "smoke reproduce did not write $f"; exit 1; }
 done
 
-echo "== Smoke test: a two-arm study on a small silo, then its report"
+stage "Smoke test: a two-arm study on a small silo, then its report"
 cat >"$out/study.json" <<'JSON'
 {"runs": 2, "set": {"grains": 150, "width": 10, "height": 25, "clog-timeout": 1},
  "sweeps": [{"name": "sq", "shapes": "square", "apertures": "3"}],
@@ -46,7 +48,7 @@ for arm in default walls-box; do
   grep -q "^$arm,square,3,2," "$out/study/study.csv" || { echo "study.csv lacks arm $arm"; exit 1; }
 done
 
-echo "== clogbox validate --quick: the paper's claims on a small silo (a failing claim is shown)"
+stage "clogbox validate --quick: the paper's claims on a small silo (a failing claim is shown)"
 status=0
 build/headless/clogbox validate --quick --quiet --threads 2 | tee "$out/validate.txt" || status=$?
 [ "$status" -le 1 ] || { echo "validate --quick exited $status"; exit 1; }
@@ -56,6 +58,6 @@ done
 [ "$status" -eq 0 ] || echo "note: a claim of the paper FAILS at this sample size (above)"
 rm -rf "$out"
 
-echo "== Cluster test: the Slurm scripts of assets/cluster on a single-node Slurm started here"
+stage "Cluster test: the Slurm scripts of assets/cluster on a single-node Slurm started here"
 scripts/test-cluster.sh build/headless/clogbox
-echo "all tests passed"
+echo "all tests passed (${SECONDS} s)"

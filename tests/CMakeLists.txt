@@ -1,6 +1,11 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
+# Test sources are compiled at -O1 whatever the build type: they are scaffolding around the
+# engine, which keeps the build's own optimisation, and GoogleTest's macros make -O3 code
+# generation the larger part of the build's time (8.6 s against 6.0 s for one test file here).
+add_compile_options(-O1)
+
 # One test program per front of the code; one file per engine module inside it.
 file(GLOB CLOGBOX_ENGINE_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/engine/*.cpp)
 add_executable(clogbox_engine_tests ${CLOGBOX_ENGINE_TESTS})

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <cstdlib>
 #include <filesystem>
 #include <string>
 
@@ -18,12 +19,24 @@ using namespace clogbox::viewer;
 
 namespace {
 
+// One directory per process: ctest runs these tests in parallel, each in its own process. It is
+// removed when the process exits, so repeated runs leave nothing in the temporary directory.
+const std::string& replay_dir_path() {
+  static const std::string d = (std::filesystem::temp_directory_path() /
+                                ("clogbox-viewer-replay-" + std::to_string(::getpid())))
+                                   .string();
+  return d;
+}
+
+void remove_replay_dir() {
+  std::error_code ignored;
+  std::filesystem::remove_all(replay_dir_path(), ignored);
+}
+
 std::string batch_dir() {
   static const std::string dir = [] {
-    // One directory per process: ctest runs these tests in parallel, each in its own process.
-    const std::string d = (std::filesystem::temp_directory_path() /
-                           ("clogbox-viewer-replay-" + std::to_string(::getpid())))
-                              .string();
+    const std::string& d = replay_dir_path();
+    std::atexit(remove_replay_dir);
     write_replay_batch(d, {{Shape::kDisk, Shape::kSquare}, {2.5}, 2},
                        small_silo(Shape::kDisk, 2.5));
     return d;
