@@ -3,8 +3,6 @@
 // clogs of every (shape, D), beside the journal.
 #include "cmd_snapshot.h"
 
-#include <unistd.h>
-
 #include <charconv>
 #include <cstdio>
 #include <filesystem>
@@ -16,6 +14,7 @@
 
 #include "batch_plugin.h"
 #include "clogbox/batch.h"
+#include "clogbox/config_io.h"
 #include "clogbox/render/camera.h"
 #include "clogbox/render/scene.h"
 #include "clogbox/render/svg.h"
@@ -53,15 +52,7 @@ ImageSize parse_image_size(std::string_view text, const std::string& flag) {
 }
 
 void check_output_path(const std::string& path, const std::string& flag) {
-  if (path.empty()) throw UsageError(flag + ": the output path is empty");
-  std::error_code ec;
-  if (fs::is_directory(path, ec)) throw UsageError(flag + " " + path + ": is a directory");
-  fs::path dir = fs::path(path).parent_path();
-  if (dir.empty()) dir = ".";
-  if (!fs::is_directory(dir, ec))
-    throw UsageError(flag + " " + path + ": directory " + dir.string() + " does not exist");
-  if (access(dir.c_str(), W_OK) != 0)
-    throw UsageError(flag + " " + path + ": directory " + dir.string() + " is not writable");
+  if (auto error = check_output_file(path)) throw UsageError(flag + " " + *error);
 }
 
 void write_image(const render::Image& image, const std::string& path, const std::string& flag) {

@@ -5,7 +5,6 @@
 #ifdef CLOGBOX_EXE
 
 #include <gtest/gtest.h>
-#include <sys/wait.h>
 #include <unistd.h>
 
 #include <cstdio>
@@ -15,31 +14,13 @@
 #include <iterator>
 #include <string>
 
+#include "cli_run.h"
 #include "clogbox/render/image.h"
 
 namespace clogbox::render {
 namespace {
 
 namespace fs = std::filesystem;
-
-struct CliRun {
-  int code = -1;
-  std::string output;  // stdout and stderr
-};
-
-// `env` is put before the program: VAR=value settings for this run.
-CliRun run_clogbox(const std::string& args, const std::string& env = "") {
-  const std::string cmd =
-      "env -u DISPLAY " + env + " " + std::string(CLOGBOX_EXE) + " " + args + " 2>&1";
-  CliRun r;
-  FILE* p = popen(cmd.c_str(), "r");
-  if (!p) return r;
-  char buf[512];
-  while (fgets(buf, sizeof buf, p)) r.output += buf;
-  const int status = pclose(p);
-  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return r;
-}
 
 std::string slurp(const fs::path& path) {
   std::ifstream in(path, std::ios::binary);
@@ -110,7 +91,7 @@ void expect_same_picture(const fs::path& egl, const fs::path& osmesa, const char
 
 TEST_F(GlBackends, SnapshotIsTheSameWithEglAndOsmesa) {
   for (const char* gl : {"egl", "osmesa"}) {
-    const CliRun r =
+    const CliResult r =
         run_clogbox(std::string("snapshot --shape triangle --aperture 3 --seed 5 ") + kSmall +
                     " --size 800x600 --color contacts --label snapshot --gl " + gl + " --png " +
                     (dir_ / (std::string(gl) + ".png")).string());
@@ -121,7 +102,7 @@ TEST_F(GlBackends, SnapshotIsTheSameWithEglAndOsmesa) {
 
 TEST_F(GlBackends, Figure1IsTheSameWithEglAndOsmesa) {
   for (const char* gl : {"egl", "osmesa"}) {
-    const CliRun r =
+    const CliResult r =
         run_clogbox(std::string("figure1 --aperture 3 --size 900x400 ") + kSmall + " --gl " + gl +
                     " --out " + (dir_ / (std::string(gl) + ".png")).string());
     ASSERT_EQ(r.code, 0) << r.output;
@@ -130,7 +111,7 @@ TEST_F(GlBackends, Figure1IsTheSameWithEglAndOsmesa) {
 }
 
 TEST_F(GlBackends, VersionNamesTheBackends) {
-  const CliRun r = run_clogbox("--version");
+  const CliResult r = run_clogbox("--version");
   ASSERT_EQ(r.code, 0) << r.output;
   EXPECT_NE(r.output.find("off-screen GL backends built: egl, osmesa"), std::string::npos)
       << r.output;
@@ -141,9 +122,9 @@ TEST_F(GlBackends, VersionNamesTheBackends) {
 TEST_F(GlBackends, MetadataRecordsTheBackendOfABatchThatDraws) {
   for (const char* gl : {"egl", "osmesa"}) {
     const fs::path out = dir_ / gl;
-    const CliRun r = run_clogbox(std::string("batch --shapes triangle --apertures 3 --runs 1 ") +
-                                 kSmall + " --snapshots 1 --snapshot-size 200x150 --quiet --gl " +
-                                 gl + " --out " + out.string());
+    const CliResult r = run_clogbox(
+        std::string("batch --shapes triangle --apertures 3 --runs 1 ") + kSmall +
+        " --snapshots 1 --snapshot-size 200x150 --quiet --gl " + gl + " --out " + out.string());
     ASSERT_EQ(r.code, 0) << r.output;
     const std::string meta = slurp(out / "metadata.json");
     EXPECT_NE(meta.find(std::string("\"backend\": \"") + gl + "\""), std::string::npos) << meta;
@@ -151,8 +132,8 @@ TEST_F(GlBackends, MetadataRecordsTheBackendOfABatchThatDraws) {
   }
   // A batch that draws nothing says nothing about GL.
   const fs::path plain = dir_ / "plain";
-  const CliRun r = run_clogbox(std::string("batch --shapes triangle --apertures 3 --runs 1 ") +
-                               kSmall + " --quiet --out " + plain.string());
+  const CliResult r = run_clogbox(std::string("batch --shapes triangle --apertures 3 --runs 1 ") +
+                                  kSmall + " --quiet --out " + plain.string());
   ASSERT_EQ(r.code, 0) << r.output;
   EXPECT_EQ(slurp(plain / "metadata.json").find("\"gl\""), std::string::npos);
 }
@@ -161,16 +142,16 @@ TEST_F(GlBackends, MetadataRecordsTheBackendOfABatchThatDraws) {
 // why, and an explicit --gl egl fails at once with the reason, writing nothing.
 TEST_F(GlBackends, AutoFallsBackToOsmesaWhenEglCannotStart) {
   const std::string no_egl = "__EGL_VENDOR_LIBRARY_FILENAMES=/nonexistent/vendor.json";
-  const CliRun version = run_clogbox("--version", no_egl);
+  const CliResult version = run_clogbox("--version", no_egl);
   ASSERT_EQ(version.code, 0) << version.output;
   EXPECT_NE(version.output.find("(--gl auto): osmesa (OSMesa; "), std::string::npos)
       << version.output;
   EXPECT_NE(version.output.find("; not egl: "), std::string::npos) << version.output;
 
   const fs::path png = dir_ / "auto.png";
-  CliRun r = run_clogbox(std::string("snapshot --shape square --aperture 3 --seed 2 ") + kSmall +
-                             " --size 200x150 --png " + png.string(),
-                         no_egl);
+  CliResult r = run_clogbox(std::string("snapshot --shape square --aperture 3 --seed 2 ") + kSmall +
+                                " --size 200x150 --png " + png.string(),
+                            no_egl);
   EXPECT_EQ(r.code, 0) << r.output;
   EXPECT_TRUE(fs::exists(png));
 
@@ -183,7 +164,7 @@ TEST_F(GlBackends, AutoFallsBackToOsmesaWhenEglCannotStart) {
 
 TEST_F(GlBackends, BadGlValueIsOneLineAndExitCode2) {
   const fs::path png = dir_ / "never.png";
-  const CliRun r = run_clogbox("snapshot --gl vulkan --png " + png.string());
+  const CliResult r = run_clogbox("snapshot --gl vulkan --png " + png.string());
   EXPECT_EQ(r.code, 2) << r.output;
   EXPECT_NE(r.output.find("--gl: unknown GL backend 'vulkan'; allowed: auto, egl, osmesa"),
             std::string::npos)

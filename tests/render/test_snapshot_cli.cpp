@@ -3,7 +3,6 @@
 #ifdef CLOGBOX_EXE
 
 #include <gtest/gtest.h>
-#include <sys/wait.h>
 
 #include <algorithm>
 #include <cstdio>
@@ -15,6 +14,7 @@
 #include <string>
 #include <vector>
 
+#include "cli_run.h"
 #include "clogbox/render/camera.h"
 #include "clogbox/render/image.h"
 #include "clogbox/render/style.h"
@@ -26,23 +26,6 @@ namespace {
 
 namespace fs = std::filesystem;
 using test::near_color;
-
-struct CliRun {
-  int code = -1;
-  std::string output;  // stdout and stderr
-};
-
-CliRun run_clogbox(const std::string& args) {
-  const std::string cmd = "env -u DISPLAY " + std::string(CLOGBOX_EXE) + " " + args + " 2>&1";
-  CliRun r;
-  FILE* p = popen(cmd.c_str(), "r");
-  if (!p) return r;
-  char buf[512];
-  while (fgets(buf, sizeof buf, p)) r.output += buf;
-  const int status = pclose(p);
-  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return r;
-}
 
 std::string bytes(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
@@ -86,7 +69,7 @@ Camera aperture_view_camera(double aperture) {
 
 TEST_F(SnapshotCli, ClogSnapshotShowsPileWallsGapAndArch) {
   const std::string png = path("clog.png");
-  const CliRun r =
+  const CliResult r =
       run_clogbox(std::string("snapshot ") + kClog + " " + kSmall + " --size 400x400 --png " + png);
   ASSERT_EQ(r.code, 0) << r.output;
   ASSERT_NE(r.output.find("clogged"), std::string::npos) << r.output;
@@ -133,8 +116,8 @@ TEST_F(SnapshotCli, SameStateRenderedTwiceGivesIdenticalPixels) {
 
 TEST_F(SnapshotCli, DischargedSnapshotHasNoArch) {
   const std::string png = path("discharged.png");
-  const CliRun r = run_clogbox(std::string("snapshot ") + kDischarge + " " + kSmall +
-                               " --size 400x400 --png " + png);
+  const CliResult r = run_clogbox(std::string("snapshot ") + kDischarge + " " + kSmall +
+                                  " --size 400x400 --png " + png);
   ASSERT_EQ(r.code, 0) << r.output;
   ASSERT_NE(r.output.find("discharged"), std::string::npos) << r.output;
   const Image img = read_png(png);
@@ -151,8 +134,8 @@ TEST_F(SnapshotCli, DischargedSnapshotHasNoArch) {
 
 TEST_F(SnapshotCli, WholeSiloIsMostlyBackgroundAwayFromIt) {
   const std::string png = path("silo.png");
-  const CliRun r = run_clogbox(std::string("snapshot ") + kClog + " " + kSmall +
-                               " --view silo --size 300x600 --png " + png);
+  const CliResult r = run_clogbox(std::string("snapshot ") + kClog + " " + kSmall +
+                                  " --view silo --size 300x600 --png " + png);
   ASSERT_EQ(r.code, 0) << r.output;
   const Image img = read_png(png);
   ASSERT_EQ(img.width, 300);
@@ -184,8 +167,8 @@ int panel_count(const Image& img, Color background) {
 
 TEST_F(SnapshotCli, Figure1HasThreeLabelledPanels) {
   const std::string png = path("fig1.png");
-  const CliRun r = run_clogbox(std::string("figure1 --aperture 3 --seed 5 ") + kSmall +
-                               " --size 900x400 --out " + png);
+  const CliResult r = run_clogbox(std::string("figure1 --aperture 3 --seed 5 ") + kSmall +
+                                  " --size 900x400 --out " + png);
   ASSERT_EQ(r.code, 0) << r.output;
   for (const char* label : {"(a) triangles", "(b) squares", "(c) pentagons"})
     EXPECT_NE(r.output.find(label), std::string::npos) << r.output;
@@ -204,7 +187,7 @@ TEST_F(SnapshotCli, Figure1HasThreeLabelledPanels) {
 
 TEST_F(SnapshotCli, BatchWritesTheFirstKClogsBesideTheJournal) {
   const fs::path out = *dir_ / "batch";
-  const CliRun r = run_clogbox(
+  const CliResult r = run_clogbox(
       std::string("batch --shapes triangle --apertures 3 --runs 4 --seed 5 ") + kSmall +
       " --threads 2 --quiet --snapshots 2 --snapshot-size 160x120 --out " + out.string());
   ASSERT_EQ(r.code, 0) << r.output;
@@ -248,7 +231,7 @@ TEST_F(SnapshotCli, BatchWritesTheFirstKClogsBesideTheJournal) {
 TEST_F(SnapshotCli, BadSizeIsAUsageErrorAndWritesNothing) {
   const std::string png = path("bad_size.png");
   for (const char* size : {"10x10", "1600", "axb", "0x100", "20000x100"}) {
-    const CliRun r =
+    const CliResult r =
         run_clogbox(std::string("snapshot ") + kSmall + " --size " + size + " --png " + png);
     EXPECT_EQ(r.code, 2) << size << ": " << r.output;
     EXPECT_NE(r.output.find("--size"), std::string::npos) << r.output;
@@ -258,7 +241,7 @@ TEST_F(SnapshotCli, BadSizeIsAUsageErrorAndWritesNothing) {
 
 TEST_F(SnapshotCli, UnwritablePathIsAUsageErrorAndLeavesNothing) {
   const std::string missing = path("no_such_dir/out.png");
-  CliRun r = run_clogbox(std::string("snapshot ") + kSmall + " --png " + missing);
+  CliResult r = run_clogbox(std::string("snapshot ") + kSmall + " --png " + missing);
   EXPECT_EQ(r.code, 2) << r.output;
   EXPECT_NE(r.output.find("does not exist"), std::string::npos) << r.output;
   EXPECT_FALSE(fs::exists(missing));
@@ -274,7 +257,8 @@ TEST_F(SnapshotCli, UnwritablePathIsAUsageErrorAndLeavesNothing) {
 
 TEST_F(SnapshotCli, UnknownViewIsAUsageError) {
   const std::string png = path("bad_view.png");
-  const CliRun r = run_clogbox(std::string("snapshot ") + kSmall + " --view sideways --png " + png);
+  const CliResult r =
+      run_clogbox(std::string("snapshot ") + kSmall + " --view sideways --png " + png);
   EXPECT_EQ(r.code, 2) << r.output;
   EXPECT_NE(r.output.find("--view"), std::string::npos) << r.output;
   EXPECT_FALSE(fs::exists(png));
