@@ -31,6 +31,7 @@ add_compile_definitions(CLOGBOX_VERSION="${PROJECT_VERSION}"
 
 add_subdirectory(engine)         # the simulation library: no windows, no GL
 add_subdirectory(engine/render)  # drawing shared by the viewer and the headless program
+add_subdirectory(engine/flags)   # the configuration flags shared by the viewer and the headless program
 add_subdirectory(headless)       # the clogbox command-line program (EGL and/or OSMesa)
 if(CLOGBOX_VIEWER)
   add_subdirectory(viewer)

@@ -57,7 +57,7 @@ endif()
 file(GLOB CLOGBOX_HEADLESS_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_executable(clogbox ${CLOGBOX_HEADLESS_SOURCES})
 target_include_directories(clogbox PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(clogbox PRIVATE clogbox_engine CLI11::CLI11 nlohmann_json::nlohmann_json
+target_link_libraries(clogbox PRIVATE clogbox_engine clogbox_flags CLI11::CLI11 nlohmann_json::nlohmann_json
                                       Threads::Threads)
 if(TARGET clogbox_render)
   target_link_libraries(clogbox PRIVATE clogbox_render)

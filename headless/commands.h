@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "clogbox/config.h"
+#include "clogbox/flags/config_flags.h"
 
 namespace clogbox::cli {
 
@@ -31,24 +32,12 @@ struct ExitStatus {
   int code = 0;
 };
 
-// --config FILE plus one flag per Config field (--shape, --aperture, --grain-size, ...), named as
-// the config file's keys and validate()'s fields. Flags override the file, which overrides the
-// defaults (the paper's).
-struct ConfigOptions {
-  std::string config_file;
-  // (field, text) of the flags given, applied over the config file.
-  std::vector<std::pair<std::string, std::string>> overrides;
-  bool was_set(std::string_view field) const;
-};
-
-void add_config_flags(CLI::App& app, ConfigOptions& options);
-
-// Validators of flag values through the engine's checks (check_integer_text, check_real_text in
-// clogbox/config_io.h): strict parsing (no clamping, no trailing characters) and a short range.
-CLI::Validator integer_in(int64_t lo, int64_t hi);
-CLI::Validator real_in(double lo, double hi);
-// A list flag given an empty value (`--apertures ""`) is refused, not read as "not given".
-CLI::Validator non_empty_list(const std::string& allowed);
+// --config FILE plus one flag per Config field, shared with the viewer (clogbox_flags).
+using flags::add_config_flags;
+using flags::ConfigOptions;
+using flags::integer_in;
+using flags::non_empty_list;
+using flags::real_in;
 
 // --N 15,15,50 -> 15,50: each J_N once, in the order given.
 inline void drop_duplicates(std::vector<int>& ns) {

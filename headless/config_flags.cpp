@@ -1,122 +1,18 @@
-// The shared configuration flags: one per Config field, generated from the field table so a new
-// field gets its flag, its config-file key and its help line in one place (config_io.cpp).
-#include <algorithm>
-
-#include "clogbox/config_io.h"
+// The configuration flags come from clogbox_flags (engine/flags), shared with the viewer; here
+// they become the program's UsageError (one line on stderr, exit code 2).
 #include "commands.h"
 
 namespace clogbox::cli {
 
-bool ConfigOptions::was_set(std::string_view field) const {
-  return std::any_of(overrides.begin(), overrides.end(),
-                     [&](const auto& o) { return o.first == field; });
-}
-
-CLI::Validator integer_in(int64_t lo, int64_t hi) {
-  return CLI::Validator(
-      [lo, hi](std::string& text) { return check_integer_text(text, lo, hi).value_or(""); }, "");
-}
-
-CLI::Validator real_in(double lo, double hi) {
-  return CLI::Validator(
-      [lo, hi](std::string& text) { return check_real_text(text, lo, hi).value_or(""); }, "");
-}
-
-CLI::Validator non_empty_list(const std::string& allowed) {
-  return CLI::Validator(
-      [allowed](std::string& text) {
-        return text.find_first_not_of(" \t") == std::string::npos
-                   ? "'" + text + "' is an empty list; allowed: " + allowed +
-                         " (leave the flag out for its default)"
-                   : std::string();
-      },
-      "");
-}
-
-namespace {
-std::string choices_text(const std::vector<std::string>& choices) {  // "edge|box"
-  std::string out;
-  for (const auto& c : choices) out += (out.empty() ? "" : "|") + c;
-  return out;
-}
-}  // namespace
-
-void add_config_flags(CLI::App& app, ConfigOptions& options) {
-  app.add_option("--config", options.config_file,
-                 "JSON configuration file (keys as the flags below); flags override it")
-      ->type_name("FILE")
-      ->multi_option_policy(CLI::MultiOptionPolicy::TakeLast)
-      ->group("Configuration");
-  const Config defaults;
-  for (const auto& field : config_fields()) {
-    const std::string flag = "--" + field.name;
-    const std::string help =
-        field.help + " [default: " + get_config_field(defaults, field.name) + "]";
-    // Values are kept as text and parsed by set_config_field() after the config file is read,
-    // so flags and file share one parser and one set of error messages.
-    if (field.type == FieldType::kBool) {
-      // --flag[=VALUE] and --no-flag[=VALUE], VALUE read as a config file's (true, false, ...),
-      // applied in the order given. Two flags, not CLI11's "--flag,!--no-flag": that one converts
-      // --no-flag=VALUE with std::stoll and throws on a bad VALUE.
-      for (const bool negated : {false, true}) {
-        app.add_option((negated ? "--no-" : "--") + field.name,
-                       [&options, name = field.name, negated](const CLI::results_t& results) {
-                         for (const auto& text : results) {
-                           Config scratch;  // the text is valid: the check below ran first
-                           set_config_field(scratch, name, text);
-                           const bool on = get_config_field(scratch, name) == "true";
-                           options.overrides.emplace_back(name, on != negated ? "true" : "false");
-                         }
-                         return true;
-                       },
-                       negated ? "the opposite of --" + field.name : help)
-            ->expected(0)
-            ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll)
-            ->trigger_on_parse()
-            ->check(CLI::Validator(
-                [name = field.name](std::string& text) {
-                  return check_config_text(name, text).value_or("");
-                },
-                ""))
-            ->group("Configuration");
-      }
-    } else {
-      app.add_option_function<std::string>(
-             flag,
-             [&options, name = field.name](const std::string& text) {
-               options.overrides.emplace_back(name, text);
-             },
-             help)
-          ->multi_option_policy(CLI::MultiOptionPolicy::TakeLast)  // the last one given wins
-          ->type_name(field.type == FieldType::kReal ? "REAL"
-                      : field.type == FieldType::kInteger || field.type == FieldType::kUnsigned
-                          ? "INT"
-                      : field.type == FieldType::kChoice ? choices_text(field.choices)
-                                                         : "NAME")
-          ->group("Configuration");
-    }
-  }
-}
-
 void check_config(const Config& config, const std::string& context, const ConfigOptions* origin) {
-  auto errors = validate(config);
-  if (errors.empty()) return;
-  if (origin && !origin->config_file.empty()) {
-    std::vector<std::string> flags;
-    for (const auto& [field, text] : origin->overrides) flags.push_back(field);
-    name_config_file(errors, origin->config_file, load_config_file(origin->config_file), flags);
-  }
-  throw UsageError((context.empty() ? "" : context + ": ") + format_errors(errors));
+  const std::string errors = flags::config_errors_text(config, origin);
+  if (!errors.empty()) throw UsageError((context.empty() ? "" : context + ": ") + errors);
 }
 
 Config resolve_config(const ConfigOptions& options, bool check) {
-  Config config;
-  if (!options.config_file.empty()) config = load_config_file(options.config_file, config);
-  for (const auto& [name, text] : options.overrides)
-    if (auto err = set_config_field(config, name, text))
-      throw UsageError("--" + name + ": " + *err);
-  if (check) check_config(config, "", &options);
-  return config;
+  flags::ResolvedConfig resolved = flags::resolve_config_options(options, check);
+  if (!resolved.error.empty()) throw UsageError(resolved.error);
+  return resolved.config;
 }
 
 }  // namespace clogbox::cli

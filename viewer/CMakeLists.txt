@@ -14,7 +14,7 @@ add_library(clogbox_viewer_core STATIC
   status.cpp
   view_control.cpp)
 target_include_directories(clogbox_viewer_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(clogbox_viewer_core PUBLIC clogbox_engine clogbox_render CLI11::CLI11 Threads::Threads)
+target_link_libraries(clogbox_viewer_core PUBLIC clogbox_engine clogbox_flags clogbox_render CLI11::CLI11 Threads::Threads)
 
 # Debian's libimgui.a holds every backend; only the GLFW and OpenGL2 objects get linked, and its
 # font code calls the stb_truetype / stb_rect_pack of libstb (pkg-config imgui -> -lstb).

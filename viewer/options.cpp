@@ -6,34 +6,21 @@
 #include <utility>
 
 #include "clogbox/config_io.h"
+#include "clogbox/flags/config_flags.h"
 #include "replay_table.h"
 
 namespace clogbox::viewer {
 
 namespace {
 
+using flags::integer_in;
+using flags::real_in;
+
 const std::map<std::string, ShotWhen> kShotWhen = {{"settling", ShotWhen::kSettling},
                                                    {"settled", ShotWhen::kSettled},
                                                    {"tapping", ShotWhen::kTapping},
                                                    {"discharging", ShotWhen::kDischarging},
                                                    {"end", ShotWhen::kEnd}};
-
-// The engine's value checks as CLI11 validators: the same wording as clogbox's flags.
-CLI::Validator integer_in(int64_t lo, int64_t hi) {
-  return CLI::Validator(
-      [lo, hi](std::string& text) { return check_integer_text(text, lo, hi).value_or(""); }, "");
-}
-CLI::Validator real_in(double lo, double hi) {
-  return CLI::Validator(
-      [lo, hi](std::string& text) { return check_real_text(text, lo, hi).value_or(""); }, "");
-}
-
-// "edge|box": a choice's names as its type in --help, as clogbox lists them.
-std::string choices_text(const std::vector<std::string>& choices) {
-  std::string text;
-  for (const auto& c : choices) text += (text.empty() ? "" : "|") + c;
-  return text;
-}
 
 ParseResult usage_error(const std::string& message) {
   return {true, 2, "clogbox-viewer: error: " + escape_control(message)};  // one line
@@ -89,58 +76,12 @@ ParseResult parse_options_or_throw(int argc, const char* const* argv, ViewerOpti
   CLI::App app{"clogbox-viewer: watch grains clog a 2D silo (Box2D), one avalanche at a time"};
   app.set_version_flag("--version", CLOGBOX_VERSION);
 
-  // The configuration flags are the engine's field table, so they match clogbox's own flags and
-  // config-file keys; values stay text until set_config_field() parses them (one error wording).
-  std::string config_file;
-  std::vector<std::pair<std::string, std::string>> overrides;
-  app.add_option("--config", config_file, "JSON configuration file; flags override it")
-      ->type_name("FILE")
-      ->group("Configuration");
-  const Config defaults;
-  for (const auto& field : config_fields()) {
-    const std::string flag = "--" + field.name;
-    const std::string help =
-        field.help + " [default: " + get_config_field(defaults, field.name) + "]";
-    if (field.type == FieldType::kBool) {
-      // --flag[=VALUE] and --no-flag[=VALUE], as clogbox takes them (headless/config_flags.cpp):
-      // two flags, since CLI11's "--flag,!--no-flag" throws from std::stoll on a bad VALUE.
-      for (const bool negated : {false, true}) {
-        app.add_option((negated ? "--no-" : "--") + field.name,
-                       [&overrides, name = field.name, negated](const CLI::results_t& results) {
-                         for (const auto& text : results) {
-                           Config scratch;  // the text is valid: the check below ran first
-                           set_config_field(scratch, name, text);
-                           const bool on = get_config_field(scratch, name) == "true";
-                           overrides.emplace_back(name, on != negated ? "true" : "false");
-                         }
-                         return true;
-                       },
-                       negated ? "the opposite of --" + field.name : help)
-            ->expected(0)
-            ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll)
-            ->trigger_on_parse()
-            ->check(CLI::Validator(
-                [name = field.name](std::string& text) {
-                  return check_config_text(name, text).value_or("");
-                },
-                ""))
-            ->group("Configuration");
-      }
-    } else {
-      app.add_option_function<std::string>(
-             flag,
-             [&overrides, name = field.name](const std::string& text) {
-               overrides.emplace_back(name, text);
-             },
-             help)
-          ->type_name(field.type == FieldType::kReal ? "REAL"
-                      : field.type == FieldType::kInteger || field.type == FieldType::kUnsigned
-                          ? "INT"
-                      : field.type == FieldType::kChoice ? choices_text(field.choices)
-                                                         : "NAME")
-          ->group("Configuration");
-    }
-  }
+  // The configuration flags are clogbox's own (clogbox_flags): the engine's field table, so they
+  // match clogbox's flags and config-file keys, with the same parsing and error wording.
+  flags::ConfigOptions config_options;
+  flags::add_config_flags(app, config_options);
+  const std::string& config_file = config_options.config_file;
+  const auto& overrides = config_options.overrides;
 
   std::string shot_when = "end";
   std::string colour = options.colour;
@@ -219,25 +160,14 @@ ParseResult parse_options_or_throw(int argc, const char* const* argv, ViewerOpti
   if (options.exit_after_replay || replay.run >= 0 || replay.avalanche > 0)
     return usage_error("--run, --avalanche and --exit-after-replay need --replay DIR");
 
-  Config config;
   try {
-    if (!config_file.empty()) config = load_config_file(config_file, config);
+    const flags::ResolvedConfig resolved = flags::resolve_config_options(config_options);
+    if (!resolved.error.empty())
+      return usage_error(resolved.error);  // one line, as clogbox says it
+    options.config = resolved.config;
   } catch (const ConfigFileError& e) {
     return usage_error(e.what());
   }
-  for (const auto& [name, text] : overrides)
-    if (auto error = set_config_field(config, name, text))
-      return usage_error("--" + name + ": " + *error);
-  // One line, as clogbox says it (a bad value the config file set names the file and key).
-  if (auto errors = validate(config); !errors.empty()) {
-    if (!config_file.empty()) {
-      std::vector<std::string> flags;
-      for (const auto& [name, text] : overrides) flags.push_back(name);
-      name_config_file(errors, config_file, load_config_file(config_file), flags);
-    }
-    return usage_error(format_errors(errors));
-  }
-  options.config = config;
   if (options.exit_after_clog && !options.auto_mode) options.auto_open = true;
   return {};
 }
