@@ -127,6 +127,7 @@ void batch_command(const BatchOptions& o) {
   const bool has_journal = fs::exists(paths.journal, ec);
   std::vector<JournalRecord> done;
   uint64_t keep_bytes = 0;
+  size_t old_columns = 0;  // the header's columns when the journal is of an earlier version
   bool resumed = false, grow_runs = false;
   if (has_manifest || has_journal) {
     if (!o.resume)
@@ -157,6 +158,7 @@ void batch_command(const BatchOptions& o) {
         JournalContents contents = read_journal(paths.journal, &base);
         done = std::move(contents.records);
         keep_bytes = contents.complete_bytes;
+        old_columns = contents.columns < journal_columns().size() ? contents.columns : 0;
       } catch (const JournalError& e) {
         throw UsageError(std::string("--resume: ") + e.what());
       }
@@ -189,6 +191,16 @@ void batch_command(const BatchOptions& o) {
                        " meanwhile; add --resume to finish it, or choose another directory");
   }
   if (!has_manifest || grow_runs) write_file_atomically(paths.manifest, manifest_to_json(manifest));
+  if (old_columns > 0) {
+    // New lines must match the header: the journal gets the current one first (docs/cli.md).
+    keep_bytes = upgrade_journal(paths.journal, done);
+    if (!o.quiet)
+      std::fprintf(stderr,
+                   "clogbox batch: %s had the header of an earlier version (%zu columns): "
+                   "rewritten with the current one (%zu), the new columns of its %zu runs empty "
+                   "(unknown)\n",
+                   paths.journal.c_str(), old_columns, journal_columns().size(), done.size());
+  }
   JournalWriter journal(paths.journal, !has_journal, keep_bytes);
   for (const auto& p : o.plugins) p->start(info);
 

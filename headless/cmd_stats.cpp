@@ -22,10 +22,13 @@ struct StatsOptions {
   std::string out;
 };
 
-// Journal lines equal but for the wall-clock columns: the same run computed twice.
+// Journal lines equal but for the wall-clock columns and unknown values: the same run computed
+// twice.
 bool same_run(const JournalRecord& a, const JournalRecord& b) {
   JournalRecord x = a, y = b;
   x.wall_s = y.wall_s = 0;
+  // A journal of an earlier version does not know the later columns: they cannot differ.
+  if (!x.transient_arches || !y.transient_arches) x.transient_arches = y.transient_arches = {};
   return format_journal_record(x) == format_journal_record(y);
 }
 

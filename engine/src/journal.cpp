@@ -80,18 +80,40 @@ std::string format_journal_record(const JournalRecord& r) {
 }
 
 JournalRecord parse_journal_record(std::string_view line) {
+  return parse_journal_record(line, journal_table().size());
+}
+
+JournalRecord parse_journal_record(std::string_view line, size_t columns) {
   if (!line.empty() && line.back() == '\r') line.remove_suffix(1);
   auto fields = split(line, ',');
   const auto& table = journal_table();
-  if (fields.size() != table.size())
+  if (fields.size() != columns)
     throw JournalError(std::to_string(fields.size()) + " columns; expected " +
-                       std::to_string(table.size()));
+                       std::to_string(columns));
   FieldReader in(std::move(fields));
   JournalRecord r;
-  for (const JournalColumn& c : table) c.parse(in, r);
+  for (size_t i = 0; i < columns && i < table.size(); ++i) table[i].parse(in, r);
   check_journal_record(r);
   return r;
 }
+
+namespace {
+
+// The columns of a journal's header: all of the current ones, or those of an earlier version
+// (a prefix that stops at a column older journals lack; columns are only ever appended). 0 when
+// the header is neither.
+size_t header_columns(std::string_view line) {
+  if (!line.empty() && line.back() == '\r') line.remove_suffix(1);
+  const auto names = split(line, ',');
+  const auto& table = journal_table();
+  if (names.size() > table.size()) return 0;
+  for (size_t i = 0; i < names.size(); ++i)
+    if (names[i] != table[i].name) return 0;
+  if (names.size() < table.size() && !table[names.size()].may_be_unknown) return 0;
+  return names.size();
+}
+
+}  // namespace
 
 JournalContents read_journal(const std::string& path, const Config* config) {
   std::ifstream in(path, std::ios::binary);
@@ -101,16 +123,20 @@ JournalContents read_journal(const std::string& path, const Config* config) {
   const std::string text = ss.str();
   JournalContents out;
   const std::string header = journal_header();
-  if (text.compare(0, header.size(), header) != 0) {
-    // A journal killed before its header was complete holds nothing yet.
-    if (header.compare(0, text.size(), text) == 0) {
-      out.torn_tail = !text.empty();
-      return out;
-    }
-    throw JournalError(path + ": line 1 is not the journal header (" +
-                       header.substr(0, header.size() - 1) + ")");
+  const size_t header_end = text.find('\n');
+  // A journal killed before its header was complete holds nothing yet.
+  if (header_end == std::string::npos && header.compare(0, text.size(), text) == 0) {
+    out.torn_tail = !text.empty();
+    out.columns = journal_table().size();
+    return out;
   }
-  size_t pos = header.size();
+  out.columns = header_end == std::string::npos
+                    ? 0
+                    : header_columns(std::string_view(text).substr(0, header_end));
+  if (out.columns == 0)
+    throw JournalError(path + ": line 1 is not the journal header (" +
+                       header.substr(0, header.size() - 1) + ") nor an earlier version of it");
+  size_t pos = header_end + 1;
   out.complete_bytes = pos;
   int line_no = 1;
   std::set<RunKey> seen;
@@ -122,7 +148,8 @@ JournalContents read_journal(const std::string& path, const Config* config) {
       break;
     }
     try {
-      JournalRecord r = parse_journal_record(std::string_view(text).substr(pos, end - pos));
+      JournalRecord r =
+          parse_journal_record(std::string_view(text).substr(pos, end - pos), out.columns);
       if (config) check_journal_record(r, config);
       if (!seen.insert(r.key()).second)
         throw JournalError("run " + shape_name(r.shape) + " D=" + format_double(r.aperture) + " #" +
@@ -136,6 +163,13 @@ JournalContents read_journal(const std::string& path, const Config* config) {
     out.complete_bytes = pos;
   }
   return out;
+}
+
+uint64_t upgrade_journal(const std::string& path, const std::vector<JournalRecord>& records) {
+  std::string text = journal_header();
+  for (const JournalRecord& r : records) text += format_journal_record(r);
+  write_file_atomically(path, text);
+  return text.size();
 }
 
 JournalWriter::JournalWriter(const std::string& path, bool create, uint64_t keep_bytes)

@@ -8,6 +8,7 @@
 #include <cmath>
 #include <cstdio>
 #include <functional>
+#include <optional>
 #include <type_traits>
 
 #include "clogbox/config_io.h"
@@ -66,6 +67,11 @@ void check_value(const char* column, Range range, double v) {
 template <typename T>
 void check_value(const char*, Range, const T&) {}  // shapes, outcomes, flags, hashes: parsed
 
+template <typename T>
+void check_value(const char* column, Range range, const std::optional<T>& v) {
+  if (v) check_value(column, range, static_cast<int64_t>(*v));  // unknown: nothing to check
+}
+
 // Codecs: how a member's type is written and read, and what the docs call it.
 template <typename T>
 struct Codec;
@@ -119,6 +125,22 @@ struct Codec<Outcome> {
   static Outcome read(FieldReader& in) { return in.outcome(); }
 };
 
+// A count that journals of an earlier version do not have: empty when unknown.
+template <>
+struct Codec<std::optional<int>> {
+  static constexpr const char* kType = "integer or empty";
+  static void write(const std::optional<int>& v, std::string& out) {
+    if (v) out += std::to_string(*v);
+  }
+  static std::optional<int> read(FieldReader& in) {
+    if (in.peek().empty()) {
+      in.text();
+      return std::nullopt;
+    }
+    return in.int32();
+  }
+};
+
 // The state hash is written in hex, so that it reads as the hash it is (and sorts by digits).
 struct Hex64 {
   static constexpr const char* kType = "16 hex digits";
@@ -133,6 +155,11 @@ struct Hex64 {
 template <auto M>
 using MemberType = std::remove_cvref_t<decltype(std::declval<JournalRecord&>().*M)>;
 
+template <typename T>
+constexpr bool kUnknowable = false;
+template <typename T>
+constexpr bool kUnknowable<std::optional<T>> = true;
+
 // One row: column<&JournalRecord::member>(name, range, doc, where the value comes from).
 template <auto M, typename C = Codec<MemberType<M>>>
 JournalColumn column(const char* name, Range range, const char* doc,
@@ -140,7 +167,9 @@ JournalColumn column(const char* name, Range range, const char* doc,
   JournalColumn c;
   c.name = name;
   c.type = C::kType;
-  c.allowed = allowed_text(range, std::is_integral_v<MemberType<M>>);
+  c.may_be_unknown = kUnknowable<MemberType<M>>;
+  c.allowed = c.may_be_unknown ? "integers >= 0, or empty: unknown"
+                               : allowed_text(range, std::is_integral_v<MemberType<M>>);
   c.doc = doc;
   c.format = [](const JournalRecord& r, std::string& out) { C::write(r.*M, out); };
   c.parse = [](FieldReader& in, JournalRecord& r) { r.*M = C::read(in); };
@@ -229,6 +258,9 @@ std::vector<JournalColumn> make_table() {
         [](K, R r) { return r.state_hash; }),
     column<&J::wall_s>("wall_s", kZero, "real seconds (a packing's first discharge includes its settling): the only column that differs between identical runs",
         [](K, R r) { return r.wall_seconds; }),
+    // Appended: a journal of an earlier version ends before these and reads them as unknown.
+    column<&J::transient_arches>("transient_arches", kZero, "arches that formed and broke before the clog was declared, found every 10 steps (docs/physics.md, \"Transient arches\"); empty: unknown (a journal of an earlier version)",
+        [](K, R r) { return std::optional<int>(r.transient_arches); }),
   };
   // clang-format on
 }

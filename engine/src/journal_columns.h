@@ -19,6 +19,7 @@ class FieldReader {
  public:
   explicit FieldReader(std::vector<std::string_view> fields) : fields_(std::move(fields)) {}
   std::string_view text() { return fields_[i_++]; }
+  std::string_view peek() const { return fields_[i_]; }
   [[noreturn]] void fail(const char* what) const;
   double real();
   int64_t integer();
@@ -36,9 +37,10 @@ class FieldReader {
 
 struct JournalColumn {
   const char* name = "";
-  const char* type = "";     // for the docs: number, integer, 0 or 1, shape, outcome, hex
-  const char* allowed = "";  // the range checked on reading, for the docs
-  const char* doc = "";      // one line
+  const char* type = "";        // for the docs: number, integer, 0 or 1, shape, outcome, hex
+  const char* allowed = "";     // the range checked on reading, for the docs
+  const char* doc = "";         // one line
+  bool may_be_unknown = false;  // appended after the first journals: absent or empty = unknown
   std::function<void(const JournalRecord&, std::string&)> format;  // appends the value
   std::function<void(FieldReader&, JournalRecord&)> parse;
   std::function<void(const JournalRecord&)> check;  // throws JournalError when out of range

@@ -25,7 +25,7 @@ std::vector<GroupStatistics> journal_statistics(const std::vector<JournalRecord>
     if (!protocol)
       for (const JournalRecord* r : rs) unclog = unclog || !r->first_of_fill;
     double fraction_sum = 0, before_sum = 0, order_sum = 0, side_sum = 0, awake_sum = 0;
-    int64_t packings = 0;
+    int64_t packings = 0, transient_sum = 0;
     for (const JournalRecord* r : rs) {
       if (r->first_of_fill && r->outcome != Outcome::kUnsettled) {  // one per packing
         fraction_sum += r->packing_fraction;
@@ -50,6 +50,10 @@ std::vector<GroupStatistics> journal_statistics(const std::vector<JournalRecord>
       if (r->outcome == Outcome::kClogged) in.arch_sizes.push_back(r->arch_size);
       if (r->outcome == Outcome::kClogged) side_sum += r->arch_side_share;
       awake_sum += r->awake_grains;
+      if (r->transient_arches) {  // unknown (a journal of an earlier version): left out
+        transient_sum += *r->transient_arches;
+        ++g.transient_arches_known;
+      }
       if (r->s > 0) in.flow_rates.push_back(r->flow_rate);
     }
     g.avalanches = static_cast<int64_t>(in.avalanches.size());
@@ -60,6 +64,8 @@ std::vector<GroupStatistics> journal_statistics(const std::vector<JournalRecord>
     }
     if (!in.arch_sizes.empty()) g.mean_arch_side_share = side_sum / double(in.arch_sizes.size());
     if (!in.avalanches.empty()) g.mean_awake_grains = awake_sum / double(in.avalanches.size());
+    if (g.transient_arches_known > 0)
+      g.mean_transient_arches = double(transient_sum) / double(g.transient_arches_known);
     g.size_counts = size_counts(in.avalanches);
     g.samples = in.avalanches;
     g.summary = summarize(in, ns);
@@ -93,7 +99,7 @@ std::string summary_csv(const std::vector<GroupStatistics>& groups, const std::v
         "packing_fraction_before_tap,dropped_first_of_fill,protocol,packing_order,"
         "arch_side_share,awake_grains,runs_target";
   for (int n : ns) os << ",halfwidth_J_" << n;
-  os << '\n';
+  os << ",transient_arches,transient_arches_known\n";
   for (const auto& g : groups) {
     const Summary& s = g.summary;
     os << shape_name(g.shape) << ',' << num(g.aperture) << ',' << s.runs << ',' << s.clogs << ','
@@ -111,7 +117,8 @@ std::string summary_csv(const std::vector<GroupStatistics>& groups, const std::v
        << num(g.mean_awake_grains) << ','
        << (g.runs_target > 0 ? std::to_string(g.runs_target) : "");
     for (int n : ns) os << ',' << num(half_width(s.jamming.at(n)));
-    os << '\n';
+    os << ',' << (g.transient_arches_known > 0 ? num(g.mean_transient_arches) : "") << ','
+       << g.transient_arches_known << '\n';
   }
   return os.str();
 }

@@ -68,6 +68,7 @@ void Simulation::open_aperture() {
   }
   s.silo->open_aperture();
   s.restart_window();
+  s.arches.reset();
   s.passed_count = 0;
   s.result = RunResult{};
   s.started = std::chrono::steady_clock::now();
@@ -113,6 +114,10 @@ double Simulation::time_since_last_pass() const {
 int Simulation::passed() const { return impl_->passed_count; }
 int Simulation::in_silo() const { return impl_->in_silo(); }
 int64_t Simulation::step_count() const { return impl_->steps; }
+int Simulation::transient_arches() const { return impl_->arches.broken(); }
+std::vector<int> Simulation::live_arch() const {
+  return impl_->phase == Phase::kDischarging ? impl_->arches.arch() : std::vector<int>{};
+}
 const RunResult& Simulation::result() const { return impl_->result; }
 uint64_t Simulation::state_hash() const { return impl_->hash(); }
 const std::vector<RunResult>& Simulation::results() const { return impl_->results; }

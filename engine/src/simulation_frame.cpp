@@ -32,6 +32,8 @@ Frame Simulation::frame() const {
   f.time = s.now();
   f.passed = s.passed_count;
   f.total_grains = int(s.bodies.size());
+  f.live_arch = live_arch();
+  f.transient_arches = s.arches.broken();
   const std::vector<b2Vec2> segs = s.silo->wall_segments();
   for (size_t i = 0; i + 1 < segs.size(); i += 2)
     f.walls.push_back({{segs[i].x, segs[i].y}, {segs[i + 1].x, segs[i + 1].y}});

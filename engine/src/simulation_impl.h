@@ -8,6 +8,7 @@
 #include <cmath>
 
 #include "arch.h"
+#include "arch_watch.h"
 #include "clogbox/protocol.h"
 #include "clogbox/simulation.h"
 #include "contact_graph.h"
@@ -38,6 +39,7 @@ struct Simulation::Impl {
   std::vector<RunResult> results;
   bool done = false;                     // no further avalanche for this fill
   std::unique_ptr<ProtocolRules> rules;  // where the protocols differ (protocol_rules.h)
+  ArchWatch arches;                      // the arch every kArchCheckSteps of a discharge
   // FillMode::kLayers: grains not yet dropped, layer by layer (fill order = grain id).
   std::vector<Placement> layered;
   std::vector<int> layer_start;
@@ -167,6 +169,8 @@ struct Simulation::Impl {
         rules->grain_out(st, int(i));
       }
     }
+    // Watched before the clog rule decides, so an arch that broke at this very check counts.
+    if (steps % kArchCheckSteps == 0) arches.check(*silo, bodies, passed);
     // With reinjection a wide aperture never clogs: past N grains the avalanche is censored, as the
     // refill protocol's discharges are.
     if (rules->exhausted(state(), passed_count)) return finish_discharge(Outcome::kDischarged);
@@ -211,6 +215,7 @@ struct Simulation::Impl {
     result.awake_height = awake.height;
     result.awake_distance = awake.distance;
     result.discharge_steps = steps;
+    result.transient_arches = arches.broken();
     result.flow_time = double(last_pass_step) * dt();
     const bool window_ran = outcome == Outcome::kClogged ||
                             (outcome == Outcome::kDischarged && rules->discharge_waits_window());
@@ -252,6 +257,7 @@ struct Simulation::Impl {
     result.perturbation_tries = 1;
     SiloState st = state();
     rules->perturb(st);
+    arches.reset();
     restart_window();
     passed_count = 0;
     started = std::chrono::steady_clock::now();

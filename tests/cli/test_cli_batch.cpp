@@ -60,14 +60,14 @@ TEST_F(CliBatch, WritesTheDocumentedFiles) {
             "flow_rate,fill_height,settle_time_s,settle_steps,packing_fraction,"
             "packing_fraction_before_tap,window_ended_asleep,window_ended_quiescent,"
             "discharge_steps,arch_side_share,packing_order,awake_grains,awake_height,"
-            "awake_distance,state_hash,wall_s");
+            "awake_distance,state_hash,wall_s,transient_arches");
   EXPECT_EQ(count_lines(ref("runs.csv")), 1 + 12);
   EXPECT_EQ(first_line(ref("summary.csv")),
             "shape,aperture,runs,clogs,censored,unsettled,timeouts,mean_s,median_s,J_15,J_15_low,"
             "J_15_high,J_50,J_50_low,J_50_high,mean_arch,mean_flow_rate,tail_s_min,tail_scale,"
             "tail_scale_error,packing_fraction,packing_fraction_before_tap,dropped_first_of_fill,"
             "protocol,packing_order,arch_side_share,awake_grains,runs_target,halfwidth_J_15,"
-            "halfwidth_J_50");
+            "halfwidth_J_50,transient_arches,transient_arches_known");
   EXPECT_EQ(count_lines(ref("summary.csv")), 1 + 4);  // one line per (shape, D)
   const std::string summary = slurp(ref("summary.csv"));
   EXPECT_NE(summary.find("\ndisk,2.5,3,"), std::string::npos) << summary;

@@ -213,7 +213,7 @@ TEST(JournalStatistics, GroupsCountsAndJamming) {
             "J_15_high,J_50,J_50_low,J_50_high,mean_arch,mean_flow_rate,tail_s_min,tail_scale,"
             "tail_scale_error,packing_fraction,packing_fraction_before_tap,dropped_first_of_fill,"
             "protocol,packing_order,arch_side_share,awake_grains,runs_target,halfwidth_J_15,"
-            "halfwidth_J_50");
+            "halfwidth_J_50,transient_arches,transient_arches_known");
   EXPECT_NE(summary.find("\nsquare,3,5,3,1,1,0,"), std::string::npos) << summary;
 
   const std::string dist = distribution_csv(groups);
@@ -223,4 +223,92 @@ TEST(JournalStatistics, GroupsCountsAndJamming) {
   const std::string table = summary_table(groups, {15});
   EXPECT_NE(table.find("J_15"), std::string::npos);
   EXPECT_NE(table.find("0.500"), std::string::npos);
+}
+
+// transient_arches was appended after the first journals: a line knows it or leaves it empty.
+TEST(Journal, TransientArchesRoundTripsAndMayBeUnknown) {
+  JournalRecord r = record(Shape::kSquare, 3, 4, Outcome::kClogged, 9, 5);
+  r.transient_arches = 3;
+  std::string line = format_journal_record(r);
+  EXPECT_EQ(line.substr(line.size() - 3), ",3\n");
+  EXPECT_EQ(parse_journal_record(line.substr(0, line.size() - 1)).transient_arches, 3);
+  r.transient_arches.reset();
+  line = format_journal_record(r);
+  EXPECT_EQ(line.substr(line.size() - 2), ",\n");  // unknown: empty
+  EXPECT_FALSE(parse_journal_record(line.substr(0, line.size() - 1)).transient_arches);
+  r.transient_arches = -1;
+  line = format_journal_record(r);
+  EXPECT_THROW(parse_journal_record(line.substr(0, line.size() - 1)), JournalError);
+}
+
+namespace {
+// The journal at `path` as an earlier version wrote it: without its last column.
+void drop_last_column(const std::string& path) {
+  std::istringstream in(slurp(path));
+  std::string text;
+  for (std::string line; std::getline(in, line);) text += line.substr(0, line.rfind(',')) + "\n";
+  std::ofstream(path, std::ios::binary | std::ios::trunc) << text;
+}
+}  // namespace
+
+TEST(Journal, AJournalOfAnEarlierVersionIsReadWithTheNewColumnUnknown) {
+  const std::string dir = temp_dir("old_header");
+  const std::string path = dir + "/runs.csv";
+  {
+    JournalWriter w(path, /*create=*/true);
+    for (int run = 0; run < 3; ++run) {
+      JournalRecord r = record(Shape::kDisk, 3, run, Outcome::kClogged, 5 + run, 4);
+      r.transient_arches = 2 * run;
+      w.append(r);
+    }
+  }
+  drop_last_column(path);
+  ASSERT_EQ(slurp(path).substr(0, slurp(path).find('\n') + 1).find("transient_arches"),
+            std::string::npos);
+  JournalContents c = read_journal(path);
+  EXPECT_EQ(c.columns, journal_columns().size() - 1);
+  ASSERT_EQ(c.records.size(), 3u);
+  EXPECT_EQ(c.records[2].s, 7);
+  for (const auto& r : c.records) EXPECT_FALSE(r.transient_arches);
+  // Statistics leave the unknown counts out: with one known count of 4 the mean is 4, not 4/4.
+  std::vector<JournalRecord> mixed = c.records;
+  JournalRecord known = record(Shape::kDisk, 3, 3, Outcome::kClogged, 6, 4);
+  known.transient_arches = 4;
+  mixed.push_back(known);
+  const auto g = journal_statistics(mixed, {15});
+  ASSERT_EQ(g.size(), 1u);
+  EXPECT_EQ(g[0].transient_arches_known, 1);
+  EXPECT_DOUBLE_EQ(g[0].mean_transient_arches, 4.0);
+  const std::string summary = summary_csv(g, {15});
+  EXPECT_NE(summary.find(",4,1\n"), std::string::npos) << summary;
+  EXPECT_NE(summary_csv(journal_statistics(c.records, {15}), {15}).find(",,0\n"),
+            std::string::npos);  // none known: empty, not 0
+
+  // Upgrading rewrites it with the current header, the unknown values empty; appending goes on.
+  const uint64_t size = upgrade_journal(path, c.records);
+  EXPECT_EQ(size, std::filesystem::file_size(path));
+  EXPECT_EQ(slurp(path).substr(0, journal_header().size()), journal_header());
+  {
+    JournalWriter w(path, /*create=*/false, size);
+    w.append(known);
+  }
+  c = read_journal(path);
+  EXPECT_EQ(c.columns, journal_columns().size());
+  ASSERT_EQ(c.records.size(), 4u);
+  EXPECT_FALSE(c.records[0].transient_arches);
+  EXPECT_EQ(c.records[3].transient_arches, 4);
+  std::filesystem::remove_all(dir);
+}
+
+TEST(Journal, AHeaderMissingAColumnOlderJournalsHadIsRefused) {
+  const std::string dir = temp_dir("bad_header");
+  const std::string path = dir + "/runs.csv";
+  {
+    JournalWriter w(path, /*create=*/true);
+    w.append(record(Shape::kDisk, 3, 0, Outcome::kClogged, 5, 4));
+  }
+  drop_last_column(path);
+  drop_last_column(path);  // no wall_s either: no clogbox wrote this
+  EXPECT_THROW(read_journal(path), JournalError);
+  std::filesystem::remove_all(dir);
 }

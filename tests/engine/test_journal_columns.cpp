@@ -42,6 +42,7 @@ RunResult distinct_result() {
   r.last_of_sequence = false;
   r.perturbation_tries = 2;
   r.wall_seconds = 0.5;
+  r.transient_arches = 7;
   return r;
 }
 
@@ -80,6 +81,7 @@ TEST(JournalColumns, EveryColumnComesFromItsOwnQuantity) {
   EXPECT_FALSE(j.sequence_end);
   EXPECT_EQ(j.perturbation_tries, 2);
   EXPECT_EQ(j.wall_s, 0.5);
+  EXPECT_EQ(j.transient_arches, 7);
   // And the line written from it reads back to the same record.
   const std::string line = format_journal_record(j);
   EXPECT_EQ(format_journal_record(parse_journal_record(line.substr(0, line.size() - 1))), line);

@@ -129,6 +129,37 @@ TEST(Scene, AnnotationsAreScaleBarApertureAndLabel) {
   EXPECT_EQ(legend.texts().size(), list.texts().size() + 3);  // caption, 0, max
 }
 
+// While discharging, the arch of the last check is drawn in the paler arch colour with a note
+// of the count; once the clog is declared the same grains are the arch, in the arch's red.
+TEST(Scene, TheLiveArchIsPaleWhileDischargingAndRedOnceItHolds) {
+  Frame f = test::clogged_silo();
+  f.phase = Phase::kDischarging;
+  f.live_arch = f.arch;
+  f.arch.clear();
+  for (GrainState& g : f.grains) g.in_arch = false;
+  f.transient_arches = 2;
+  Style style;
+  const Camera cam = make_camera(View::kSilo, f, {0, 0, 300, 600}, style);
+  DrawList list;
+  build_scene(f, cam, style, list);
+  const long live = static_cast<long>(f.live_arch.size());
+  ASSERT_GT(live, 0);
+  EXPECT_EQ(vertices_of(list, style.transient_arch), live * 6 + 6);  // + the note's swatch
+  EXPECT_EQ(vertices_of(list, style.arch), 0);
+  std::vector<std::string> texts;
+  for (const auto& t : list.texts()) texts.push_back(t.text);
+  EXPECT_NE(std::find(texts.begin(), texts.end(),
+                      "arch standing (may still break); 2 arches formed and broke"),
+            texts.end());
+  f.phase = Phase::kClogged;  // the clog declared: the frame carries the arch, no live one
+  f.arch = f.live_arch;
+  f.live_arch.clear();
+  DrawList held;
+  build_scene(f, cam, style, held);
+  EXPECT_EQ(vertices_of(held, style.arch), live * 6);
+  EXPECT_EQ(vertices_of(held, style.transient_arch), 0);
+}
+
 TEST(Scene, EverythingIsClippedToTheViewport) {
   const Frame f = test::clogged_silo();
   Style style;

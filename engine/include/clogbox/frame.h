@@ -54,6 +54,10 @@ struct Frame {
   int passed = 0;         // grains that have passed the aperture
   int total_grains = 0;   // N
   std::vector<int> arch;  // grain ids of the arch, left to right (after a clog)
+  // While discharging: the arch the last check found (empty when none), which may still break;
+  // and the arches that formed and broke so far (docs/physics.md, "Transient arches").
+  std::vector<int> live_arch;
+  int transient_arches = 0;
 };
 
 }  // namespace clogbox

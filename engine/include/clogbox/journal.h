@@ -54,6 +54,8 @@ struct JournalRecord {
   double awake_distance = 0;   // their mean distance from the aperture's centre, d
   uint64_t state_hash = 0;
   double wall_s = 0;  // real seconds: the only column that differs between identical runs
+  // Columns appended later: unknown (empty in the file) in a journal of an earlier version.
+  std::optional<int> transient_arches;  // arches that formed and broke before the clog
 
   RunKey key() const { return {shape, aperture, run, avalanche}; }
 };
@@ -78,7 +80,10 @@ struct JournalError : std::runtime_error {
 
 // Parses one line (without its '\n'); throws JournalError naming the column and the value. Every
 // value is range-checked by check_journal_record (without a configuration).
+// With `columns`, the line holds only the first `columns` columns (a journal of an earlier
+// version); the others stay unknown.
 JournalRecord parse_journal_record(std::string_view line);
+JournalRecord parse_journal_record(std::string_view line, size_t columns);
 
 // Throws JournalError naming the column, the value and what is allowed if a record cannot have
 // been written by a run: negative counts, lengths, rates, times or packing fractions, values that
@@ -88,15 +93,25 @@ void check_journal_record(const JournalRecord& record, const Config* config = nu
 
 struct JournalContents {
   std::vector<JournalRecord> records;  // in file order
-  bool torn_tail = false;              // the last line had no '\n' (the batch was killed)
-  uint64_t complete_bytes = 0;         // bytes up to the end of the last complete line
+  // Columns of its header: fewer than journal_columns() for a journal of an earlier version,
+  // whose later columns are unknown (upgrade_journal rewrites it with the current header).
+  size_t columns = 0;
+  bool torn_tail = false;       // the last line had no '\n' (the batch was killed)
+  uint64_t complete_bytes = 0;  // bytes up to the end of the last complete line
 };
 
 // Reads DIR/runs.csv (or any journal path). A torn last line is left out and reported; any
 // other bad line throws JournalError naming the file and line number, as does a header that is
-// not journal_header(), or a key present twice. With `config` (the batch's, from its batch.json)
-// every record is also checked against it (check_journal_record).
+// neither journal_header() nor an earlier version of it (the current columns up to one that an
+// older clogbox did not write: columns are only appended), or a key present twice. With `config`
+// (the batch's, from its batch.json) every record is also checked against it
+// (check_journal_record).
 JournalContents read_journal(const std::string& path, const Config* config = nullptr);
+
+// Rewrites a journal of an earlier version with the current header, its records with their
+// unknown values empty, atomically (write_file_atomically); returns its size in bytes. A torn
+// last line is dropped.
+uint64_t upgrade_journal(const std::string& path, const std::vector<JournalRecord>& records);
 
 // Appends records to a journal, one write(2) per line under a mutex: safe to call from every
 // worker thread, and a record is in the file (the kernel's page cache) as soon as append returns.
@@ -136,6 +151,10 @@ struct GroupStatistics {
   double mean_packing_order = 0;                // bond-orientational order of the packings
   double mean_arch_side_share = 0;              // over the clogs: side-to-side arch contacts
   double mean_awake_grains = 0;                 // over the avalanches: awake at the window's end
+  // Over the avalanches whose count is known (journals of an earlier version lack it): a
+  // diagnostic, so an unknown count is left out, never taken as 0.
+  double mean_transient_arches = 0;
+  int64_t transient_arches_known = 0;
   // The avalanches counted, in record order (censored ones at their lower bound): what n_s, J_N
   // and the viewer's plots are computed from.
   std::vector<AvalancheSample> samples;
@@ -160,7 +179,8 @@ std::vector<GroupStatistics> journal_statistics(const std::vector<JournalRecord>
 // packings), dropped_first_of_fill (unclog) and protocol (which protocol made the avalanches),
 // then packing_order, arch_side_share and awake_grains (means: the diagnostics of fidelity.md),
 // then runs_target (empty when 0) and halfwidth_J_<N> for each N (half the width of J_N's
-// Wilson interval, what --precision asks to bring down to H).
+// Wilson interval, what --precision asks to bring down to H), then transient_arches (their mean
+// over the avalanches that know it; empty when none does) and transient_arches_known.
 std::string summary_csv(const std::vector<GroupStatistics>& groups, const std::vector<int>& ns,
                         Protocol protocol = Protocol::kRefill);
 // DIR/distribution.csv: shape,aperture,s,count,fraction (fraction = count / avalanches, censored

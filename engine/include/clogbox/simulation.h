@@ -66,6 +66,9 @@ struct RunResult {
   double awake_height = 0;
   double awake_distance = 0;
   int64_t discharge_steps = 0;
+  // Arches that formed and broke before the clog was declared, found every kArchCheckSteps steps
+  // (docs/physics.md, "Transient arches"); the arch that held is not among them.
+  int transient_arches = 0;
   Packing packing_info;     // fill/settle facts (bodies not kept)
   uint64_t state_hash = 0;  // FNV-1a of the final grain transforms and the end step
   // unclog protocol
@@ -120,11 +123,13 @@ class Simulation {
   double time() const;  // s since opening (or since fill before opening)
   double time_since_last_pass() const;
   int passed() const;
-  int in_silo() const;              // grains whose centre has not passed (N - passed)
-  int64_t step_count() const;       // steps since the start of this phase
-  Frame frame() const;              // everything a renderer needs, now
-  Packing packing() const;          // the current state as a packing
-  const RunResult& result() const;  // filled in when the phase becomes final
+  int in_silo() const;                 // grains whose centre has not passed (N - passed)
+  int64_t step_count() const;          // steps since the start of this phase
+  int transient_arches() const;        // arches formed and broken in this avalanche so far
+  std::vector<int> live_arch() const;  // while discharging: the arch of the last check, if any
+  Frame frame() const;                 // everything a renderer needs, now
+  Packing packing() const;             // the current state as a packing
+  const RunResult& result() const;     // filled in when the phase becomes final
 
   // Unclog protocol. After a clog, perturb() removes the grains with a free line of sight to the
   // aperture's centre, reinjects them at the top and starts the next avalanche (repeating the

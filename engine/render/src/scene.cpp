@@ -72,6 +72,7 @@ void draw_grains(const Frame& frame, const Camera& cam, const Style& style, Draw
   const double sight_inset =
       geo.inradius > 0 ? std::max(0.0, 1.0 - sight_ring / (geo.inradius * cam.scale)) : 1.0;
   std::unordered_set<int> arch(frame.arch.begin(), frame.arch.end());
+  const std::unordered_set<int> live(frame.live_arch.begin(), frame.live_arch.end());
   const Viewport& vp = cam.viewport;
   std::vector<Point> outer, inner;
   for (const GrainState& g : frame.grains) {
@@ -81,11 +82,15 @@ void draw_grains(const Frame& frame, const Camera& cam, const Style& style, Draw
       continue;  // outside the picture
     const bool in_arch = g.in_arch || arch.count(g.id) > 0;
     const bool sight = g.line_of_sight && style.highlight_line_of_sight;
-    const Color fill = grain_color(g, in_arch, style, speed_max);
+    const bool in_live = !in_arch && style.highlight_arch && live.count(g.id) > 0;
+    const Color fill = in_live ? style.transient_arch : grain_color(g, in_arch, style, speed_max);
     const float ring = sight ? sight_ring : outline;
     const double k = sight ? sight_inset : inset;
     const Color band = sight ? style.line_of_sight : style.outline;
-    list.set_tag(in_arch ? "grain arch" : sight ? "grain line-of-sight" : "grain");
+    list.set_tag(in_arch   ? "grain arch"
+                 : in_live ? "grain transient-arch"
+                 : sight   ? "grain line-of-sight"
+                           : "grain");
     // The outline is the band between the shape and its inset copy, so no pixel is drawn twice
     // (big grains in the aperture view are mostly fill).
     if (geo.vertices == 0) {
@@ -216,6 +221,13 @@ std::string tap_text(const Frame& frame, const Style& style) {
   return text;
 }
 
+// While discharging: the arch standing at the last check, and how many formed and broke.
+std::string transient_text(const Frame& frame) {
+  const int k = frame.transient_arches;
+  std::string text = frame.live_arch.empty() ? "" : "arch standing (may still break); ";
+  return text + std::to_string(k) + (k == 1 ? " arch" : " arches") + " formed and broke";
+}
+
 // The label, then what the protocol is doing: "tap k of K", the line-of-sight legend.
 void draw_notes(const Frame& frame, const Camera& cam, const Style& style, DrawList& list) {
   float top = cam.viewport.y + kPadPx;
@@ -227,6 +239,9 @@ void draw_notes(const Frame& frame, const Camera& cam, const Style& style, DrawL
   }
   if (frame.phase == Phase::kTapping || (frame.phase == Phase::kSettling && frame.taps_done > 0))
     draw_note(cam, style, list, top, tap_text(frame, style));
+  if (frame.phase == Phase::kDischarging && style.highlight_arch &&
+      (!frame.live_arch.empty() || frame.transient_arches > 0))
+    draw_note(cam, style, list, top, transient_text(frame), &style.transient_arch);
   if (!style.highlight_line_of_sight) return;
   const long sight = std::count_if(frame.grains.begin(), frame.grains.end(),
                                    [](const GrainState& g) { return g.line_of_sight; });

@@ -24,6 +24,9 @@ struct Style {
   Color background{1, 1, 1, 1};
   Color grain{0.72f, 0.80f, 0.90f, 1};  // light steel blue
   Color arch{0.86f, 0.18f, 0.14f, 1};   // red, distinct from every colour-mode palette's ends
+  // While discharging, the arch the last check found (Frame::live_arch), which may still break:
+  // the arch's red, paler, so it reads as an arch but not yet as the clog's.
+  Color transient_arch{0.96f, 0.64f, 0.60f, 1};
   // Unclog protocol, after a clog: the grains the next perturbation removes (line of sight to the
   // aperture). A thick ring, so an arch grain that is also in line of sight keeps its red fill;
   // grains outside the arch are filled pale yellow too, to read at a glance in a whole-silo view.
