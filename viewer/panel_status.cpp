@@ -87,6 +87,7 @@ void status_section(App& app, const Snapshot& snap) {
       ImGui::ProgressBar(frac, ImVec2(-1, 0), overlay);
       ImGui::TextWrapped("flow rate: %.1f grains/s (last %.0f s: %.1f)", s.flow_rate,
                          Session::kFlowWindow, s.recent_flow_rate);
+      ImGui::TextWrapped("%s", s.transient_text.c_str());
     }
   }
   protocol_lines(app, s);

@@ -56,6 +56,11 @@ std::string verdict_line(const RunResult& r) {
   return "";
 }
 
+std::string transient_line(int k, bool standing) {
+  std::string text = "transient arches: " + std::to_string(k) + " formed and broke";
+  return standing ? text + " (one standing now)" : text;
+}
+
 Status make_status(const Session& session) {
   Status s;
   s.auto_mode = session.auto_mode();
@@ -85,6 +90,7 @@ Status make_status(const Session& session) {
   s.in_silo = sim->in_silo();
   s.total = sim->config().grains;
   s.step_count = sim->step_count();
+  s.transient_arches = sim->transient_arches();
   const bool opened = s.phase == Phase::kDischarging || s.phase == Phase::kClogged ||
                       s.phase == Phase::kDischarged || s.phase == Phase::kTimedOut;
   s.since_last_pass = opened ? sim->time_since_last_pass() : 0;
@@ -110,7 +116,11 @@ Status make_status(const Session& session) {
     }
   }
   if (opened && s.time > 0) s.flow_rate = s.passed / s.time;
-  if (s.phase == Phase::kDischarging) s.recent_flow_rate = session.recent_flow_rate();
+  if (s.phase == Phase::kDischarging) {
+    s.recent_flow_rate = session.recent_flow_rate();
+    s.arch_standing = !sim->live_arch().empty();
+  }
+  s.transient_text = transient_line(s.transient_arches, s.arch_standing);
   if (const RunResult* r = session.finished()) {
     s.verdict = verdict_line(*r);
     if (r->outcome != Outcome::kUnsettled && r->flow_time > 0) s.flow_rate = r->flow_rate;

@@ -24,6 +24,7 @@ std::string phase_label(Phase phase, double since_last_pass, double clog_timeout
 std::string tapping_label(Phase phase, int taps_done, int taps);
 // "clogged after 37 grains, arch of 5 grains", "discharged: at least 120 grains passed, ..." etc.
 std::string verdict_line(const RunResult& result);
+std::string transient_line(int transient_arches, bool arch_standing);
 
 struct Status {
   bool has_silo = false;
@@ -36,6 +37,11 @@ struct Status {
   double flow_rate = 0;         // grains/s since opening
   double recent_flow_rate = 0;  // grains/s over the last Session::kFlowWindow
   int64_t step_count = 0;
+  // Arches that formed and broke in this avalanche (docs/physics.md, "Transient arches"), and
+  // the line saying so: "transient arches: 2 formed and broke (one standing now)".
+  int transient_arches = 0;
+  bool arch_standing = false;  // the last check found an arch, which may still break
+  std::string transient_text;
   int64_t run_index = -1;
   uint64_t seed = 0;
   bool auto_mode = false;
