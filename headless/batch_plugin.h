@@ -1,9 +1,11 @@
-// Extensions of `clogbox batch` that live in other files (the snapshots of `--snapshots K`):
+// Extensions of `clogbox batch` that live in other files (the snapshots of `--snapshots K`, the
+// state dumps of `--dump DIR`):
 // they add their own flags to the batch subcommand and see every finished run. main.cpp creates
 // them and hands them to add_batch_command().
 #pragma once
 
 #include <CLI/CLI.hpp>
+#include <memory>
 #include <string>
 
 #include "clogbox/batch.h"
@@ -32,6 +34,12 @@ class BatchPlugin {
   // run.packing is the settled packing; replay_final_frame(run.config, run.packing,
   // run.result.seed) gives the final Frame (arch included) of a clog.
   virtual void on_run(const FinishedRun& /*run*/) {}
+  // Before each run's discharge, concurrently from the worker threads: an observer of it (a
+  // state dump, clogbox/state_dump.h), or nullptr. It only reads: the run is the same with it.
+  virtual std::unique_ptr<DischargeObserver> observer(const RunKey& /*key*/,
+                                                      const Config& /*config*/) {
+    return nullptr;
+  }
   // After the last run, before the summary files are written.
   virtual void finish() {}
 };

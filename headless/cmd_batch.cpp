@@ -98,6 +98,31 @@ PrecisionRule precision_rule(const BatchOptions& o, const Sweep& sweep, ShardSpe
   return rule;
 }
 
+// Every plugin's observer of one run as one (nullptr when none observes).
+class Observers : public DischargeObserver {
+ public:
+  std::vector<std::unique_ptr<DischargeObserver>> list;
+  void started(const Simulation& sim) override {
+    for (auto& o : list) o->started(sim);
+  }
+  void stepped(const Simulation& sim) override {
+    for (auto& o : list) o->stepped(sim);
+  }
+  void finished(const Simulation& sim) override {
+    for (auto& o : list) o->finished(sim);
+  }
+};
+
+std::unique_ptr<DischargeObserver> observe_run(const BatchOptions& o, const RunKey& key,
+                                               const Config& config) {
+  auto all = std::make_unique<Observers>();
+  for (const auto& p : o.plugins)
+    if (auto observer = p->observer(key, config)) all->list.push_back(std::move(observer));
+  if (all->list.empty()) return nullptr;
+  if (all->list.size() == 1) return std::move(all->list.front());
+  return all;
+}
+
 }  // namespace
 
 void batch_command(const BatchOptions& o) {
@@ -223,6 +248,9 @@ void batch_command(const BatchOptions& o) {
     if (run.result.last_of_sequence) progress.tick();  // progress counts runs, not avalanches
   };
   callbacks.stop_requested = [] { return g_signal != 0; };
+  callbacks.observe = [&o](const RunKey& key, const Config& config) {
+    return observe_run(o, key, config);
+  };
   run_batch(base, units, threads, callbacks);
   if (rule.enabled() && g_signal == 0 &&
       targets.size() < sweep.shapes.size() * sweep.apertures.size()) {

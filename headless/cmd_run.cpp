@@ -5,6 +5,7 @@
 
 #include "clogbox/simulation.h"
 #include "commands.h"
+#include "dump_flags.h"
 #include "result_json.h"
 
 namespace clogbox::cli {
@@ -13,6 +14,7 @@ namespace {
 
 struct RunOptions {
   ConfigOptions config;
+  DumpOptions dump;
   int64_t run_index = -1;
   bool compact = false;
 };
@@ -23,6 +25,13 @@ double seconds_since(std::chrono::steady_clock::time_point t0) {
 
 void run_command(const RunOptions& o) {
   const Config config = resolve_config(o.config);
+  const DumpSchedule schedule = dump_schedule(o.dump);
+  std::unique_ptr<StateDump> dump;
+  if (schedule.any()) {
+    check_dump_directory(o.dump.dir, /*may_hold_files=*/false);
+    create_dump_directory(o.dump.dir);
+    dump = std::make_unique<StateDump>(o.dump.dir, schedule);
+  }
   // --run-index reproduces one line of a batch journal: the batch derives every run's seed
   // from its base seed, the shape and the run index.
   const uint64_t seed =
@@ -33,8 +42,12 @@ void run_command(const RunOptions& o) {
   const Packing packing = settle_packing(config, seed);
   timings.settle_wall_s = seconds_since(t0);
   t0 = std::chrono::steady_clock::now();
-  RunResult result = discharge_packing(config, packing, seed);
+  RunResult result = discharge_packing(config, packing, seed, dump.get());
   timings.discharge_wall_s = seconds_since(t0);
+  if (dump)  // stdout stays the JSON alone
+    std::fprintf(stderr, "clogbox run: %zu frame%s in %s (states.pvd, walls.vtp)%s\n",
+                 dump->frames().size(), dump->frames().size() == 1 ? "" : "s", o.dump.dir.c_str(),
+                 result.outcome == Outcome::kUnsettled ? "; none: the packing never settled" : "");
   const std::string text = run_result_json(config, result, timings, o.compact ? -1 : 2);
   std::printf("%s\n", text.c_str());
   std::fflush(stdout);
@@ -54,6 +67,7 @@ void add_run_command(CLI::App& app) {
       ->type_name("R")
       ->check(integer_in(0, INT64_MAX));
   sub->add_flag("--compact", options->compact, "print the JSON on one line");
+  add_dump_flags(*sub, options->dump, "one step_<step>.vtp per frame");
   sub->callback([options] { run_command(*options); });
 }
 

@@ -76,5 +76,7 @@ void add_figure1_command(CLI::App& app);
 void add_movie_command(CLI::App& app);  // cmd_movie.cpp (with the snapshot command)
 // `batch --snapshots K` (defined with the snapshot command, CLOGBOX_HAS_SNAPSHOT).
 std::shared_ptr<BatchPlugin> make_snapshot_batch_plugin();
+// `batch --dump DIR` (batch_dump.cpp): VTK state dumps of every run.
+std::shared_ptr<BatchPlugin> make_dump_batch_plugin();
 
 }  // namespace clogbox::cli

@@ -31,7 +31,7 @@ int main(int argc, char** argv) {
            " --help)\n";
   });
 
-  std::vector<std::shared_ptr<BatchPlugin>> batch_plugins;
+  std::vector<std::shared_ptr<BatchPlugin>> batch_plugins{make_dump_batch_plugin()};
 #ifdef CLOGBOX_HAS_SNAPSHOT
   batch_plugins.push_back(make_snapshot_batch_plugin());
 #endif

@@ -12,6 +12,7 @@ packages=(
   fonts-dejavu-core                  # the font used for labels in figures
   libxml2-dev                        # the SVG tests parse the files back with a real XML parser
   ffmpeg                             # clogbox movie encodes through the ffmpeg program; its tests use ffprobe
+  python3-vtk9                       # the --dump tests read the VTK files back with VTK; scripts/render_dump.py
   libimgui-dev libglfw3-dev libgl-dev  # the viewer
   xvfb xauth                         # the viewer's screenshot test in CI
   slurmctld slurmd slurm-client munge  # scripts/test-cluster.sh: a single-node Slurm in CI

@@ -91,8 +91,12 @@ int64_t run_batch(const Config& base, const std::vector<WorkUnit>& units, int th
           if (a > 0 && stop()) break;
           const Config config = run_config(base, unit.shape, unit.apertures[a]);
           t0 = std::chrono::steady_clock::now();
+          std::unique_ptr<DischargeObserver> observer;
+          if (callbacks.observe)
+            observer = callbacks.observe({unit.shape, unit.apertures[a], unit.run}, config);
           // One avalanche for refill and tap; the whole sequence of the fill for unclog.
-          std::vector<RunResult> sequence = discharge_sequence(config, packing, seed);
+          std::vector<RunResult> sequence =
+              discharge_sequence(config, packing, seed, observer.get());
           // The settle time is charged to the first discharge of the packing.
           sequence.front().wall_seconds +=
               std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() -

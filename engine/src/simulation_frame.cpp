@@ -55,6 +55,9 @@ Frame Simulation::frame() const {
     g.y = b->GetPosition().y;
     g.angle = b->GetAngle();
     g.speed = b->GetLinearVelocity().Length();
+    g.vx = b->GetLinearVelocity().x;
+    g.vy = b->GetLinearVelocity().y;
+    g.omega = b->GetAngularVelocity();
     g.contacts = contacts[i];
     g.in_arch = in_arch[i];
     g.passed = s.passed[i];

@@ -9,3 +9,15 @@ target_link_libraries(clogbox_cli_tests PRIVATE clogbox_engine nlohmann_json::nl
 target_compile_definitions(clogbox_cli_tests PRIVATE CLOGBOX_BIN="$<TARGET_FILE:clogbox>")
 add_dependencies(clogbox_cli_tests clogbox)
 gtest_discover_tests(clogbox_cli_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
+
+# State dumps read back with VTK itself (tests/cli/test_vtk_dump.py). python3-vtk9 is a package of
+# Debian's own Python, so /usr/bin/python3 comes first: another python3 earlier on PATH (pyenv's,
+# a virtualenv's) would not see it. Exit 77 (VTK not importable) is reported as skipped.
+find_program(CLOGBOX_DEBIAN_PYTHON python3 PATHS /usr/bin NO_DEFAULT_PATH)
+find_program(CLOGBOX_DEBIAN_PYTHON python3)
+if(CLOGBOX_DEBIAN_PYTHON)
+  add_test(NAME cli_vtk_dump
+           COMMAND ${CLOGBOX_DEBIAN_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/test_vtk_dump.py
+                   $<TARGET_FILE:clogbox> ${CMAKE_CURRENT_BINARY_DIR}/vtk_dump_test)
+  set_tests_properties(cli_vtk_dump PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)
+endif()

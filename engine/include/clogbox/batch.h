@@ -7,6 +7,7 @@
 #include <compare>
 #include <cstdint>
 #include <functional>
+#include <memory>
 #include <set>
 #include <string>
 #include <string_view>
@@ -88,6 +89,9 @@ struct BatchCallbacks {
   std::function<void(const FinishedRun&)> on_run;
   // Polled between runs; returning true stops the batch after the runs in flight.
   std::function<bool()> stop_requested;
+  // If set, asked before each run's discharge (avalanche 0 of the key) for an observer of it
+  // (clogbox/state_dump.h), or nullptr; concurrently from the worker threads: be thread-safe.
+  std::function<std::unique_ptr<DischargeObserver>(const RunKey&, const Config&)> observe;
 };
 
 // Runs every unit, one world per thread (threads <= 0: std::thread::hardware_concurrency()).

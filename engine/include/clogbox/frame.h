@@ -28,6 +28,8 @@ struct GrainState {
   double x = 0, y = 0;         // centre, in d
   double angle = 0;            // radians
   double speed = 0;            // |v| in d/s
+  double vx = 0, vy = 0;       // velocity, d/s
+  double omega = 0;            // angular velocity, rad/s (counter-clockwise positive)
   int contacts = 0;            // touching grains and walls
   bool in_arch = false;        // part of the blocking arch (after a clog)
   bool passed = false;         // centre fell below the base (still drawn until removed)

@@ -25,4 +25,10 @@ struct GrainGeometry {
 // The geometry of one grain of `shape` sized by `criterion` relative to a disk of diameter 1.
 GrainGeometry make_grain_geometry(Shape shape, SizeCriterion criterion);
 
+// A grain's outline in the silo, counter-clockwise: the polygon's local_vertices turned by
+// `angle` about the centre (x, y), or for the disk a regular polygon of `disk_points` vertices
+// on its circle, the first at `angle` (so the outline shows how far the disk has rolled).
+std::vector<Vec2> grain_outline(const GrainGeometry& g, double x, double y, double angle,
+                                int disk_points);
+
 }  // namespace clogbox

@@ -79,12 +79,29 @@ struct RunResult {
   double wall_seconds = 0;  // real time spent, informative only (never hashed)
 };
 
+class Simulation;
+
+// Sees a discharge as it runs, for writers of its states (clogbox/state_dump.h). It only reads
+// the Simulation it is shown, so a discharge observed gives the same avalanche, bit for bit, as
+// one that is not. started(): the aperture has just opened (and, under the unclog protocol, a
+// perturbation has started the next avalanche); stepped(): one time step has been taken;
+// finished(): the fill's last avalanche has ended (not called for a packing that never settled).
+class DischargeObserver {
+ public:
+  virtual ~DischargeObserver() = default;
+  virtual void started(const Simulation& /*sim*/) {}
+  virtual void stepped(const Simulation& /*sim*/) {}
+  virtual void finished(const Simulation& /*sim*/) {}
+};
+
 // Fill a new silo from `seed` and settle it with the aperture closed (and tap it for the tap
 // protocol). Independent of config.aperture.
 Packing settle_packing(const Config& config, uint64_t seed);
 
-// Discharge a settled packing through config.aperture until the clog rule decides.
-RunResult discharge_packing(const Config& config, const Packing& packing, uint64_t seed);
+// Discharge a settled packing through config.aperture until the clog rule decides; shown to
+// `observer` (if not null) at the opening, after every step and at the end.
+RunResult discharge_packing(const Config& config, const Packing& packing, uint64_t seed,
+                            DischargeObserver* observer = nullptr);
 
 // settle_packing + discharge_packing: one avalanche of the refill protocol.
 RunResult run_avalanche(const Config& config, uint64_t seed);
@@ -92,8 +109,9 @@ RunResult run_avalanche(const Config& config, uint64_t seed);
 // Every avalanche of one fill under config.protocol: one for refill and tap; for unclog, up to
 // config.avalanches, each started by perturbing the previous clog (the first is flagged
 // first_of_fill). An unclog sequence ends early when an avalanche exceeds N grains (censored).
+// `observer` (if not null) sees every avalanche of the sequence, then the end.
 std::vector<RunResult> discharge_sequence(const Config& config, const Packing& packing,
-                                          uint64_t seed);
+                                          uint64_t seed, DischargeObserver* observer = nullptr);
 
 // Packing fraction of a pile from its grain centres, in a region 2 d clear of the walls and the
 // base and 3 d below the free surface (centre counting). 0 when the pile is too small for it.
