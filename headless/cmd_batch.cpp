@@ -220,7 +220,7 @@ void batch_command(const BatchOptions& o) {
     if (written.count(run.key)) return;  // re-run of an unfinished unclog sequence (read-only)
     journal.append(make_journal_record(run.key, run.result));
     for (const auto& p : o.plugins) p->on_run(run);
-    if (run.result.last_of_sequence) progress.tick();  // progress counts runs, not avalanches
+    if (run.result.sequence_end) progress.tick();  // progress counts runs, not avalanches
   };
   callbacks.stop_requested = [] { return g_signal != 0; };
   run_batch(base, units, threads, callbacks);

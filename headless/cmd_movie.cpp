@@ -133,7 +133,7 @@ void movie_command(MovieOptions o) {
   std::printf("%s: %d frames at %d fps (%s), %s simulated s at %s s per s of film; %s, s = %d%s\n",
               o.out.c_str(), writer.frames(), o.fps, movie_format_name(format),
               format_double(std::round(film.duration * 1000) / 1000).c_str(),
-              format_double(o.speed).c_str(), outcome_name(result.outcome), result.size,
+              format_double(o.speed).c_str(), outcome_name(result.outcome), result.s,
               clogged
                   ? (", arch of " + std::to_string(result.arch.grains.size()) + " grains").c_str()
                   : "");

@@ -84,9 +84,9 @@ void ReproduceProgress::on_run(const FinishedRun& run) {
     ++p.avalanches;
     if (run.result.outcome == Outcome::kClogged) {
       ++p.clogs;
-      if (run.result.size < 15) ++p.small15;
+      if (run.result.s < 15) ++p.small15;
     }
-    if (!run.result.last_of_sequence) return;  // an unclog run is done with its last avalanche
+    if (!run.result.sequence_end) return;  // an unclog run is done with its last avalanche
     ++p.done;
     ++done_;
     if (p.done == p.expected) {

@@ -15,15 +15,12 @@ std::string run_result_json(const Config& config, const RunResult& r, const RunT
   j["configuration"] = nlohmann::ordered_json::parse(config_to_json(config, -1));
   j["seed"] = r.seed;
   j["outcome"] = outcome_name(r.outcome);
-  j["s"] = r.size;
+  j["s"] = r.s;
   j["censored"] = r.censored;
   j["remaining"] = r.remaining;
-  j["arch"] = {{"size", r.arch.grains.size()},
-               {"grains", r.arch.grains},
-               {"path", r.arch.path},
-               {"span", r.arch.span},
-               {"com_height", r.arch.com_height},
-               {"side_share", r.arch_side_share}};
+  j["arch"] = {{"size", r.arch.grains.size()}, {"grains", r.arch.grains},
+               {"path", r.arch.path},          {"span", r.arch.span},
+               {"com_height", r.arch.height},  {"side_share", r.arch_side_share}};
   j["duration_s"] = r.duration;
   j["flow_time_s"] = r.flow_time;
   j["flow_rate"] = r.flow_rate;

@@ -47,7 +47,7 @@ void recompute(GroupStats& g, Protocol protocol) {
   g.histogram = size_distribution(g.samples, Binning::kLog, kHistogramBinsPerDecade);
   g.jamming.clear();
   int max_s = 0;
-  for (const auto& a : g.samples) max_s = std::max(max_s, a.size);
+  for (const auto& a : g.samples) max_s = std::max(max_s, a.s);
   // J_N is a step function of N that only changes just above each observed s; N up to max s + 1
   // shows it reach its plateau.
   for (int n = 1; n <= max_s + 1; ++n) g.jamming.push_back({n, jamming_probability(g.samples, n)});
@@ -62,7 +62,7 @@ void AvalancheLog::record(const Config& config, const RunResult& r) {
                    r.avalanche_index};
   g.records.push_back(make_journal_record(key, r));
   if (r.outcome != Outcome::kUnsettled) {
-    g.last_size = r.size;
+    g.last_s = r.s;
     g.last_censored = r.censored;
   }
   recompute(g, config.protocol);

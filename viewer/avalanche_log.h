@@ -37,7 +37,7 @@ struct GroupStats {
   // perturbed clog, so (as the batch statistics do) it is left out of runs, n_s and J_N.
   int64_t dropped_first_of_fill = 0;
   std::vector<AvalancheSample> samples;  // stats.samples: the avalanches counted, in order
-  int last_size = -1;                    // s of the most recent avalanche (-1 before any)
+  int last_s = -1;                       // s of the most recent avalanche (-1 before any)
   bool last_censored = false;
   // Derived, recomputed on every record(): what the plots draw.
   std::vector<DistributionBin> histogram;  // log bins, normalised over all avalanches

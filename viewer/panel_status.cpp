@@ -133,7 +133,7 @@ void stats_section(const Snapshot& snap, GlCallbacks& gl, float ui) {
                      static_cast<long long>(g->runs), static_cast<long long>(g->clogs),
                      static_cast<long long>(g->censored), static_cast<long long>(g->unsettled));
   ImGui::TextWrapped("mean s = %.1f, mean arch = %.2f grains, latest s = %d", g->mean_s,
-                     g->mean_arch, g->last_size);
+                     g->mean_arch, g->last_s);
   if (c.protocol == Protocol::kUnclog)
     ImGui::TextWrapped(
         "unclog: the first avalanche of each fill (%lld so far) starts from a fresh packing, "

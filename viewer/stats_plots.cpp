@@ -42,7 +42,7 @@ render::Plot histogram_plot(const GroupStats& g) {
   plot.annotations = {runs_note(g)};
   // s = 0 (the arch was there when the aperture opened) has no place on a log axis: say so.
   int64_t zeros = 0;
-  for (const auto& a : g.samples) zeros += a.size == 0 && !a.censored;
+  for (const auto& a : g.samples) zeros += a.s == 0 && !a.censored;
   if (zeros > 0) plot.annotations.push_back(std::to_string(zeros) + " with s = 0 not shown");
   plot.x = {"avalanche size s", render::AxisScale::kLog, std::nullopt, std::nullopt};
   plot.y = {"n_s (normalised)", render::AxisScale::kLog, std::nullopt, std::nullopt};
@@ -58,10 +58,10 @@ render::Plot histogram_plot(const GroupStats& g) {
     hi = std::max(hi, b.density);
   }
   plot.series.push_back(bins);
-  if (g.last_size > 0 && hi > 0)
+  if (g.last_s > 0 && hi > 0)
     plot.series.push_back(
-        guide("latest s = " + std::to_string(g.last_size) + (g.last_censored ? " (censored)" : ""),
-              g.last_size, lo, hi));
+        guide("latest s = " + std::to_string(g.last_s) + (g.last_censored ? " (censored)" : ""),
+              g.last_s, lo, hi));
   plot.legend = render::LegendPosition::kTopRight;
   return plot;
 }
@@ -99,12 +99,12 @@ render::Plot jamming_plot(const GroupStats& g) {
   }
   plot.series = {low, high, j};
   // The current run's value: J_N at N = its s, on the curve.
-  if (g.last_size > 0) {
+  if (g.last_s > 0) {
     auto it = std::find_if(g.jamming.begin(), g.jamming.end(),
-                           [&](const JPoint& p) { return p.n == g.last_size; });
+                           [&](const JPoint& p) { return p.n == g.last_s; });
     if (it != g.jamming.end()) {
       render::Series now;
-      now.label = "latest s = " + std::to_string(g.last_size);
+      now.label = "latest s = " + std::to_string(g.last_s);
       now.color = latest_color();
       now.x = {static_cast<double>(it->n)};
       now.y = {it->j.value};

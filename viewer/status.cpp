@@ -43,13 +43,13 @@ std::string grains(int n) { return std::to_string(n) + (n == 1 ? " grain" : " gr
 std::string verdict_line(const RunResult& r) {
   switch (r.outcome) {
     case Outcome::kClogged:
-      return "clogged after " + grains(r.size) + ", arch of " +
+      return "clogged after " + grains(r.s) + ", arch of " +
              grains(static_cast<int>(r.arch.grains.size()));
     case Outcome::kDischarged:
-      return "discharged: nothing held over the aperture, at least " + grains(r.size) +
+      return "discharged: nothing held over the aperture, at least " + grains(r.s) +
              " passed (censored)";
     case Outcome::kTimedOut:
-      return "timed out after " + grains(r.size) + " (censored)";
+      return "timed out after " + grains(r.s) + " (censored)";
     case Outcome::kUnsettled:
       return "unsettled: the packing never came to rest";
   }

@@ -85,7 +85,7 @@ Arch find_arch(const ContactGraph& g, double aperture_centre_x, double base_y) {
     sum_y += g.y[i];
   }
   arch.span = hi - lo;
-  arch.com_height = sum_y / double(arch.grains.size()) - base_y;
+  arch.height = sum_y / double(arch.grains.size()) - base_y;
   return arch;
 }
 

@@ -4,7 +4,7 @@
 
 #include <vector>
 
-#include "clogbox/simulation.h"
+#include "clogbox/run_result.h"
 
 namespace clogbox {
 

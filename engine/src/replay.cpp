@@ -111,7 +111,7 @@ ReplayVerdict compare_replay(const ReplayTarget& t, const RunResult& r) {
   std::snprintf(mine, sizeof mine, "%016" PRIx64, r.state_hash);
   std::snprintf(theirs, sizeof theirs, "%016" PRIx64, t.record.state_hash);
   ReplayVerdict v;
-  v.exact = r.state_hash == t.record.state_hash && r.size == t.record.s &&
+  v.exact = r.state_hash == t.record.state_hash && r.s == t.record.s &&
             r.outcome == t.record.outcome && r.seed == t.record.seed;
   char line[512];
   if (v.exact) {
@@ -121,13 +121,13 @@ ReplayVerdict compare_replay(const ReplayTarget& t, const RunResult& r) {
                   shape_name(t.config.shape).c_str(), format_double(t.config.aperture).c_str(),
                   static_cast<long long>(t.record.run),
                   t.avalanche ? (" avalanche " + std::to_string(t.avalanche)).c_str() : "",
-                  outcome_name(r.outcome), r.size, mine);
+                  outcome_name(r.outcome), r.s, mine);
   } else {
     std::snprintf(line, sizeof line,
                   "replay differs from the journal: s = %d (journal %d), %s (journal %s), "
                   "state_hash %s (journal %s), seed %llu (journal %llu); another build or machine "
                   "can do this (Box2D is exact only for one binary on one machine)",
-                  r.size, t.record.s, outcome_name(r.outcome), outcome_name(t.record.outcome), mine,
+                  r.s, t.record.s, outcome_name(r.outcome), outcome_name(t.record.outcome), mine,
                   theirs, static_cast<unsigned long long>(r.seed),
                   static_cast<unsigned long long>(t.record.seed));
   }

@@ -18,7 +18,7 @@ std::vector<RunResult> discharge_sequence(const Config& config, const Packing& p
     sim.perturb();
   }
   std::vector<RunResult> out = sim.results();
-  for (size_t i = 0; i < out.size(); ++i) out[i].last_of_sequence = i + 1 == out.size();
+  for (size_t i = 0; i < out.size(); ++i) out[i].sequence_end = i + 1 == out.size();
   return out;
 }
 

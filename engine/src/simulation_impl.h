@@ -220,7 +220,7 @@ struct Simulation::Impl {
     const bool window_ran = outcome == Outcome::kClogged ||
                             (outcome == Outcome::kDischarged && rules->discharge_waits_window());
     result.duration = window_ran ? double(last_pass_step + window_steps) * dt() : now();
-    result.size = passed_count;
+    result.s = passed_count;
     result.flow_rate = result.flow_time > 0 ? passed_count / result.flow_time : 0;
     finish_result(outcome);
   }

@@ -35,14 +35,14 @@ Proportion wilson_interval(int64_t successes, int64_t trials, double z) {
 Proportion jamming_probability(const std::vector<AvalancheSample>& avalanches, int n) {
   int64_t jammed = 0;
   for (const auto& a : avalanches)
-    if (!a.censored && a.size < n) ++jammed;
+    if (!a.censored && a.s < n) ++jammed;
   return wilson_interval(jammed, static_cast<int64_t>(avalanches.size()));
 }
 
 std::map<int, int64_t> size_counts(const std::vector<AvalancheSample>& avalanches) {
   std::map<int, int64_t> counts;
   for (const auto& a : avalanches)
-    if (!a.censored) ++counts[a.size];
+    if (!a.censored) ++counts[a.s];
   return counts;
 }
 
@@ -111,10 +111,10 @@ TailFit fit_exponential_tail(const std::vector<AvalancheSample>& avalanches, int
   fit.s_min = s_min;
   double excess = 0;  // T: sum of (s - s_min), censored ones at their lower bound
   for (const auto& a : avalanches) {
-    if (a.size < s_min) continue;
+    if (a.s < s_min) continue;
     ++fit.samples;
     if (!a.censored) ++fit.uncensored;
-    excess += a.size - s_min;
+    excess += a.s - s_min;
   }
   if (!avalanches.empty())
     fit.tail_fraction = static_cast<double>(fit.samples) / static_cast<double>(avalanches.size());
@@ -132,7 +132,7 @@ TailFit fit_exponential_tail(const std::vector<AvalancheSample>& avalanches, int
 int default_tail_start(const std::vector<AvalancheSample>& avalanches) {
   std::vector<double> sizes;
   for (const auto& a : avalanches)
-    if (!a.censored) sizes.push_back(a.size);
+    if (!a.censored) sizes.push_back(a.s);
   if (sizes.empty()) return 0;
   return static_cast<int>(std::ceil(median(std::move(sizes))));
 }
@@ -162,7 +162,7 @@ Summary summarize(const SummaryInput& input, const std::vector<int>& ns) {
   std::vector<double> sizes;
   for (const auto& a : input.avalanches) {
     (a.censored ? out.censored : out.clogs) += 1;
-    sizes.push_back(a.size);
+    sizes.push_back(a.s);
   }
   out.mean_s = mean(sizes);
   out.median_s = median(std::move(sizes));

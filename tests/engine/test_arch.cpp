@@ -43,7 +43,7 @@ TEST(Arch, ShortestPathFromLeftBaseToRightBase) {
   EXPECT_EQ(a.path, (std::vector<int>{0, 1, 2, 3, 4}));
   EXPECT_EQ(a.grains, (std::vector<int>{0, 1, 2, 3, 4}));
   EXPECT_DOUBLE_EQ(a.span, 4.0);
-  EXPECT_NEAR(a.com_height, (0.5 + 1.2 + 1.5 + 1.2 + 0.5) / 5, 1e-12);
+  EXPECT_NEAR(a.height, (0.5 + 1.2 + 1.5 + 1.2 + 0.5) / 5, 1e-12);
 }
 
 TEST(Arch, AmongEquallyShortPathsTheLowestWins) {

@@ -166,7 +166,7 @@ TEST(BatchRun, ReplayGivesTheRunsFinalFrame) {
   const Packing p = settle_packing(c, seed);
   const RunResult r = discharge_packing(c, p, seed);
   const Frame f = replay_final_frame(c, p, seed);
-  EXPECT_EQ(f.passed, r.size);
+  EXPECT_EQ(f.passed, r.s);
   EXPECT_EQ(f.arch, r.arch.grains);
   EXPECT_TRUE(phase_is_final(f.phase));
 }

@@ -13,7 +13,7 @@ using namespace clogbox;
 TEST(Determinism, SameSeedSameAvalancheBitForBit) {
   const Config c = small_silo(Shape::kSquare, 2.5);
   const RunResult a = run_avalanche(c, 77), b = run_avalanche(c, 77);
-  EXPECT_EQ(a.size, b.size);
+  EXPECT_EQ(a.s, b.s);
   EXPECT_EQ(a.state_hash, b.state_hash);
   EXPECT_EQ(a.discharge_steps, b.discharge_steps);
   const RunResult other = run_avalanche(c, 78);
@@ -31,7 +31,7 @@ TEST(Determinism, AllocatorPolicyChangesNoAvalanche) {
   use_retaining_allocator(true);
   const RunResult retaining = run_avalanche(c, 21);
   EXPECT_EQ(with_default.state_hash, retaining.state_hash);
-  EXPECT_EQ(with_default.size, retaining.size);
+  EXPECT_EQ(with_default.s, retaining.s);
   EXPECT_EQ(with_default.discharge_steps, retaining.discharge_steps);
 }
 
@@ -41,7 +41,7 @@ TEST(Determinism, ReusedPackingGivesTheFreshAvalanche) {
   const RunResult fresh = run_avalanche(c, 5);
   const RunResult reused = discharge_packing(c, p, 5);
   EXPECT_EQ(fresh.state_hash, reused.state_hash);
-  EXPECT_EQ(fresh.size, reused.size);
+  EXPECT_EQ(fresh.s, reused.s);
   // The same packing through another aperture is a different avalanche of the same fill.
   c.aperture = 4.0;
   const RunResult wider = discharge_packing(c, p, 5);

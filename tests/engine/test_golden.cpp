@@ -42,12 +42,12 @@ TEST(Golden, AvalanchesOfTheDefaultPhysicsAreUnchanged) {
     if (print) {
       std::printf("    {Shape(%d), %g, %llu, 0x%016llxull, %d},\n", vertex_count(g.shape),
                   g.aperture, static_cast<unsigned long long>(g.seed),
-                  static_cast<unsigned long long>(r.state_hash), r.size);
+                  static_cast<unsigned long long>(r.state_hash), r.s);
       continue;
     }
     EXPECT_EQ(r.state_hash, g.state_hash)
         << shape_name(g.shape) << " D=" << g.aperture << " seed " << g.seed
         << ": the default physics changed (see the top of this file to update on purpose)";
-    EXPECT_EQ(r.size, g.size) << shape_name(g.shape);
+    EXPECT_EQ(r.s, g.size) << shape_name(g.shape);
   }
 }

@@ -16,11 +16,11 @@ RunResult distinct_result() {
   RunResult r;
   r.outcome = Outcome::kClogged;
   r.seed = 0x1234567890abcdefull;
-  r.size = 17;
+  r.s = 17;
   r.remaining = 83;
   r.arch.grains = {4, 9, 12};
   r.arch.span = 2.5;
-  r.arch.com_height = 0.75;
+  r.arch.height = 0.75;
   r.duration = 6.25;
   r.flow_time = 1.25;
   r.flow_rate = 13.6;
@@ -39,7 +39,7 @@ RunResult distinct_result() {
   r.packing_info.packing_order = 0.0625;
   r.state_hash = 0xfedcba9876543210ull;
   r.first_of_fill = false;
-  r.last_of_sequence = false;
+  r.sequence_end = false;
   r.perturbation_tries = 2;
   r.wall_seconds = 0.5;
   r.transient_arches = 7;

@@ -63,7 +63,7 @@ TEST(Knobs, BoxWallsHoldTheGrainsAndClog) {
   c.walls = WallModel::kBox;
   const RunResult r = run_avalanche(c, 11);
   EXPECT_EQ(r.outcome, Outcome::kClogged);
-  EXPECT_EQ(r.size + r.remaining, c.grains);
+  EXPECT_EQ(r.s + r.remaining, c.grains);
   EXPECT_GE(r.arch.grains.size(), 2u);
 }
 

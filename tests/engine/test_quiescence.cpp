@@ -50,7 +50,7 @@ std::vector<AvalancheSample> samples(const SweepResult& r, Shape shape, double a
   std::vector<AvalancheSample> out;
   for (const auto& [key, res] : r.runs)
     if (key.shape == shape && key.aperture == aperture && res.outcome != Outcome::kUnsettled)
-      out.push_back({res.size, res.outcome != Outcome::kClogged});
+      out.push_back({res.s, res.outcome != Outcome::kClogged});
   return out;
 }
 

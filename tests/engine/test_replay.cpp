@@ -44,7 +44,7 @@ TEST(Replay, EveryJournalLineReplaysExactly) {
     int steps = 0;
     const Replayed replayed = replay_avalanche(t.config, t.seed, t.avalanche,
                                                [&](const Simulation&, double) { ++steps; });
-    EXPECT_EQ(replayed.result.size, r.s);
+    EXPECT_EQ(replayed.result.s, r.s);
     EXPECT_EQ(replayed.result.state_hash, r.state_hash);
     EXPECT_GT(steps, 1);  // the avalanche was watched step by step
     const ReplayVerdict v = compare_replay(t, replayed.result);
@@ -75,7 +75,7 @@ TEST(Replay, UnclogAvalanchesReplayThroughTheirFill) {
   const ReplayTarget t =
       find_replay_target(d, later.shape, later.aperture, later.run, later.avalanche);
   const Replayed replayed = replay_avalanche(t.config, t.seed, t.avalanche);
-  EXPECT_EQ(replayed.result.size, later.s);
+  EXPECT_EQ(replayed.result.s, later.s);
   EXPECT_EQ(replayed.result.state_hash, later.state_hash);
   std::filesystem::remove_all(dir);
 }

@@ -82,7 +82,7 @@ TEST(Simulation, ConservesGrainsAndRespectsWalls) {
     Watch().run(sim);
     EXPECT_TRUE(phase_is_final(sim.phase())) << shape_name(s);
     const RunResult& r = sim.result();
-    EXPECT_EQ(r.size + r.remaining, 150) << shape_name(s);
+    EXPECT_EQ(r.s + r.remaining, 150) << shape_name(s);
   }
 }
 
@@ -135,8 +135,8 @@ TEST(Simulation, WideApertureDischargesAsCensored) {
   const RunResult r = run_avalanche(c, 3);
   EXPECT_EQ(r.outcome, Outcome::kDischarged);
   EXPECT_TRUE(r.censored);
-  EXPECT_GE(r.size, c.grains - r.remaining);
-  EXPECT_GT(r.size, c.grains / 2);
+  EXPECT_GE(r.s, c.grains - r.remaining);
+  EXPECT_GT(r.s, c.grains / 2);
   EXPECT_TRUE(r.arch.grains.empty());
   EXPECT_GT(r.flow_rate, 0);
 }
@@ -147,7 +147,7 @@ TEST(Simulation, SettlingCapRecordsUnsettled) {
   c.settle_max_time = 0.02;  // grains are still falling
   const RunResult r = run_avalanche(c, 1);
   EXPECT_EQ(r.outcome, Outcome::kUnsettled);
-  EXPECT_EQ(r.size, 0);
+  EXPECT_EQ(r.s, 0);
   EXPECT_FALSE(r.packing_info.settled);
 }
 

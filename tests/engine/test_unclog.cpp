@@ -63,7 +63,7 @@ TEST(Unclog, KeepsNGrainsAndRestartsAfterEachClog) {
     EXPECT_EQ(results[i].outcome, Outcome::kClogged);
     if (i > 0) {
       EXPECT_GE(results[i].perturbation_tries, 1);
-      EXPECT_GT(results[i].size, 0) << "an avalanche after a perturbation moved grains";
+      EXPECT_GT(results[i].s, 0) << "an avalanche after a perturbation moved grains";
     }
   }
 }
@@ -76,7 +76,7 @@ TEST(Unclog, SequenceIsDeterministicAndCensorsEndlessFlow) {
   const auto a = discharge_sequence(c, p, 8), b = discharge_sequence(c, p, 8);
   ASSERT_EQ(a.size(), b.size());
   for (size_t i = 0; i < a.size(); ++i) {
-    EXPECT_EQ(a[i].size, b[i].size);
+    EXPECT_EQ(a[i].s, b[i].s);
     EXPECT_EQ(a[i].state_hash, b[i].state_hash);
   }
   c.shape = Shape::kDisk;
@@ -84,5 +84,5 @@ TEST(Unclog, SequenceIsDeterministicAndCensorsEndlessFlow) {
   const auto wide = discharge_sequence(c, settle_packing(c, 8), 8);
   ASSERT_EQ(wide.size(), 1u);
   EXPECT_TRUE(wide[0].censored);
-  EXPECT_GE(wide[0].size, c.grains);
+  EXPECT_GE(wide[0].s, c.grains);
 }

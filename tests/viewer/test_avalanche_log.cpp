@@ -12,7 +12,7 @@ namespace {
 RunResult clog(int s, int arch) {
   RunResult r;
   r.outcome = Outcome::kClogged;
-  r.size = s;
+  r.s = s;
   r.arch.grains.assign(arch, 0);
   return r;
 }
@@ -20,7 +20,7 @@ RunResult clog(int s, int arch) {
 RunResult discharged(int s) {
   RunResult r;
   r.outcome = Outcome::kDischarged;
-  r.size = s;
+  r.s = s;
   r.censored = true;
   return r;
 }
@@ -66,7 +66,7 @@ TEST(AvalancheLog, CountsAndJamming) {
   EXPECT_EQ(g.unsettled, 1);
   EXPECT_EQ(g.samples.size(), 3u);  // unsettled runs are not avalanches
   EXPECT_DOUBLE_EQ(g.mean_arch, 3.5);
-  EXPECT_EQ(g.last_size, 150);
+  EXPECT_EQ(g.last_s, 150);
   EXPECT_TRUE(g.last_censored);
   EXPECT_DOUBLE_EQ(g.mean_s, (5 + 40 + 150) / 3.0);
   // J_N for every N up to max s + 1, equal to the statistics module's.

@@ -83,7 +83,7 @@ TEST(ProtocolLog, FirstAvalancheOfEachFillIsLeftOutAsSummaryCsvDoes) {
   auto clog = [](int size, bool first) {
     RunResult r;
     r.outcome = Outcome::kClogged;
-    r.size = size;
+    r.s = size;
     r.first_of_fill = first;
     r.arch.grains = {1, 2, 3};
     return r;
@@ -100,13 +100,13 @@ TEST(ProtocolLog, FirstAvalancheOfEachFillIsLeftOutAsSummaryCsvDoes) {
   EXPECT_EQ(log.total_runs(), 2);
   EXPECT_EQ(log.total_recorded(), 4);  // what --screenshot-runs counts: every verdict
   ASSERT_EQ(g->samples.size(), 2u);
-  EXPECT_EQ(g->samples[0].size, 5);
+  EXPECT_EQ(g->samples[0].s, 5);
   EXPECT_EQ(g->clogs, 2);
   EXPECT_DOUBLE_EQ(g->mean_s, 6);
   // J_N over the perturbed avalanches only: both are below 10 grains.
   ASSERT_GE(g->jamming.size(), 8u);
   EXPECT_DOUBLE_EQ(g->jamming[7].j.value, 1.0);  // N = 8
-  EXPECT_EQ(g->last_size, 60);
+  EXPECT_EQ(g->last_s, 60);
 
   // The refill protocol keeps every avalanche (first_of_fill is always true there).
   Config refill = c;

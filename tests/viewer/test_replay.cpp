@@ -61,7 +61,7 @@ TEST(ViewerReplay, EveryRunReproducesItsJournalLine) {
     EXPECT_EQ(make_status(s).replay_exact, -1);  // running: no verdict yet
     while (s.runnable()) s.advance(500);
     ASSERT_NE(s.finished(), nullptr);
-    EXPECT_EQ(s.finished()->size, r.s);
+    EXPECT_EQ(s.finished()->s, r.s);
     EXPECT_EQ(s.finished()->state_hash, r.state_hash);
     const Status status = make_status(s);
     EXPECT_EQ(status.replay_exact, 1) << status.replay_text;

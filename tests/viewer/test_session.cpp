@@ -72,7 +72,7 @@ TEST(Session, FillSettlesThenWaitsForOpenThenClogsAndRecords) {
   ASSERT_NE(g, nullptr);
   EXPECT_EQ(g->runs, 1);
   EXPECT_EQ(g->clogs, 1);
-  EXPECT_EQ(g->last_size, s.finished()->size);
+  EXPECT_EQ(g->last_s, s.finished()->s);
   EXPECT_EQ(s.advance(100), 0);
   EXPECT_EQ(s.log().group(c)->runs, 1);
 }
@@ -104,7 +104,7 @@ TEST(Session, NewApertureAfterSettlingDischargesTheSamePacking) {
   // The same avalanche as a batch run of that D and seed (the packing does not depend on D).
   const RunResult batch = run_avalanche(wider, s.run_seed());
   EXPECT_EQ(s.finished()->outcome, batch.outcome);
-  EXPECT_EQ(s.finished()->size, batch.size);
+  EXPECT_EQ(s.finished()->s, batch.s);
   EXPECT_EQ(s.finished()->state_hash, batch.state_hash);
   EXPECT_NE(s.log().group(wider), nullptr);
   EXPECT_EQ(s.log().group(c), nullptr);

@@ -14,7 +14,7 @@ namespace {
 RunResult clog_of(int s) {
   RunResult r;
   r.outcome = Outcome::kClogged;
-  r.size = s;
+  r.s = s;
   r.arch.grains.assign(3, 0);
   return r;
 }

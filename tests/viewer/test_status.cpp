@@ -20,14 +20,14 @@ TEST(Status, PhaseLabels) {
 TEST(Status, VerdictLines) {
   RunResult r;
   r.outcome = Outcome::kClogged;
-  r.size = 37;
+  r.s = 37;
   r.arch.grains = {4, 8, 15, 16, 23};
   EXPECT_EQ(verdict_line(r), "clogged after 37 grains, arch of 5 grains");
-  r.size = 1;
+  r.s = 1;
   r.arch.grains = {4};
   EXPECT_EQ(verdict_line(r), "clogged after 1 grain, arch of 1 grain");
   r.outcome = Outcome::kDischarged;
-  r.size = 120;
+  r.s = 120;
   r.censored = true;
   EXPECT_NE(verdict_line(r).find("at least 120 grains"), std::string::npos);
   r.outcome = Outcome::kUnsettled;

@@ -74,7 +74,7 @@ Config run_config(const Config& base, Shape shape, double aperture);
 
 // One finished avalanche, handed to BatchCallbacks::on_run on the worker thread that ran it. A
 // run of the unclog protocol is a sequence of avalanches of one fill: on_run is called for each,
-// in order, once the whole sequence is done; the last has result.last_of_sequence set.
+// in order, once the whole sequence is done; the last has result.sequence_end set.
 struct FinishedRun {
   RunKey key;
   const Config& config;    // this run's configuration (run_config of the batch's base)

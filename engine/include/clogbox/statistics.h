@@ -11,8 +11,8 @@ namespace clogbox {
 
 // One avalanche as the statistics see it.
 struct AvalancheSample {
-  int size = 0;           // s (a lower bound when censored)
-  bool censored = false;  // the silo discharged (or timed out): s >= size
+  int s = 0;              // grains that passed (a lower bound when censored)
+  bool censored = false;  // the silo discharged (or timed out): the true s is at least s
 };
 
 // A proportion with its 95% Wilson score interval.

@@ -32,7 +32,7 @@ ShapeDistribution make_shape_distribution(Shape shape,
   if (!(bin_width >= 1)) {
     int largest = 0;
     for (const auto& a : avalanches)
-      if (!a.censored) largest = std::max(largest, a.size);
+      if (!a.censored) largest = std::max(largest, a.s);
     bin_width = std::max(1.0, nice_number(static_cast<double>(largest) / kTargetBins, true));
   }
   d.bins = size_distribution(avalanches, Binning::kLinear, bin_width);
