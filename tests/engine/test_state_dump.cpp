@@ -150,7 +150,7 @@ TEST(StateDump, FramesFollowTheScheduleAndThePhysicsIsUnchanged) {
   StateDump dump(dir, schedule);
   const RunResult dumped = discharge_packing(c, packing, 3, &dump);
   EXPECT_EQ(dumped.state_hash, plain.state_hash);
-  EXPECT_EQ(dumped.size, plain.size);
+  EXPECT_EQ(dumped.s, plain.s);
   const auto& frames = dump.frames();
   const int64_t last = plain.discharge_steps;
   ASSERT_EQ(static_cast<int64_t>(frames.size()), last / 500 + 1 + (last % 500 != 0));
