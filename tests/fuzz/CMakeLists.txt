@@ -4,7 +4,7 @@
 add_executable(clogbox_fuzz_tests test_fuzz_parsers.cpp
                                   ${PROJECT_SOURCE_DIR}/headless/config_flags.cpp)
 target_include_directories(clogbox_fuzz_tests PRIVATE ${PROJECT_SOURCE_DIR}/headless)
-target_link_libraries(clogbox_fuzz_tests PRIVATE clogbox_engine CLI11::CLI11 GTest::gtest_main)
+target_link_libraries(clogbox_fuzz_tests PRIVATE clogbox_engine clogbox_flags CLI11::CLI11 GTest::gtest_main)
 if(TARGET clogbox_viewer_core)  # the viewer's command line too, when the viewer is built
   target_link_libraries(clogbox_fuzz_tests PRIVATE clogbox_viewer_core)
   target_compile_definitions(clogbox_fuzz_tests PRIVATE CLOGBOX_FUZZ_VIEWER=1)
