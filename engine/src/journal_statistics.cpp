@@ -1,5 +1,6 @@
 // Statistics of journal records, per (shape, D): the numbers of summary.csv, distribution.csv and
 // the table `clogbox batch` and `clogbox stats` print.
+#include <algorithm>
 #include <cstdio>
 #include <map>
 #include <sstream>
@@ -16,7 +17,13 @@ std::vector<GroupStatistics> journal_statistics(const std::vector<JournalRecord>
   std::map<std::pair<Shape, double>, std::vector<const JournalRecord*>> groups;
   for (const auto& r : records) groups[{r.shape, r.aperture}].push_back(&r);
   std::vector<GroupStatistics> out;
-  for (const auto& [key, rs] : groups) {
+  for (auto& [key, rs] : groups) {
+    // A journal's lines are in the order the workers finished; floating-point sums are not
+    // associative, so every mean is taken in the canonical order (run, then avalanche): the
+    // same runs give the same summary.csv, bit for bit, whatever the threads or a resume did.
+    std::stable_sort(rs.begin(), rs.end(), [](const JournalRecord* a, const JournalRecord* b) {
+      return std::pair(a->run, a->avalanche) < std::pair(b->run, b->avalanche);
+    });
     GroupStatistics g;
     g.shape = key.first;
     g.aperture = key.second;

@@ -17,7 +17,8 @@ using namespace clitest;
 
 namespace {
 
-// 2 shapes x 2 apertures; a pilot of 6 runs per point, at most 12.
+// 2 shapes x 2 apertures; a pilot of 6 runs per point, at most 12. 100 grains: the disks at
+// D = 4.5 empty the silo in every run, so the silo's size is most of the test's time.
 std::vector<std::string> batch(const std::string& out, std::vector<std::string> extra = {}) {
   return concat(concat({"batch",
                         "--out",
@@ -38,11 +39,11 @@ std::vector<std::string> batch(const std::string& out, std::vector<std::string> 
                         "3",
                         "--quiet",
                         "--grains",
-                        "150",
+                        "100",
                         "--width",
                         "10",
                         "--height",
-                        "25",
+                        "18",
                         "--clog-timeout",
                         "1"},
                        extra),

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -223,6 +224,35 @@ TEST(JournalStatistics, GroupsCountsAndJamming) {
   const std::string table = summary_table(groups, {15});
   EXPECT_NE(table.find("J_15"), std::string::npos);
   EXPECT_NE(table.find("0.500"), std::string::npos);
+}
+
+// A journal's lines are in the order the workers finished. The means must not depend on it:
+// with packing fractions chosen so that their floating-point sum changes with the order of the
+// terms, every permutation of the same records gives the same summary.csv, byte for byte.
+TEST(JournalStatistics, SummaryDoesNotDependOnTheJournalsLineOrder) {
+  std::vector<JournalRecord> rs;
+  const double fractions[] = {0.1, 0.7761, 1e-17, 0.3, 0.2, 0.05};
+  for (int run = 0; run < 6; ++run) {
+    JournalRecord r = record(Shape::kSquare, 4.5, run, Outcome::kClogged, 3 + run, 5);
+    r.first_of_fill = true;
+    r.packing_fraction = fractions[run];
+    r.packing_order = fractions[5 - run] * 3;
+    r.arch_side_share = fractions[(run + 2) % 6];
+    rs.push_back(r);
+  }
+  // The sum in two orders really differs, so the test can fail.
+  ASSERT_NE(((0.1 + 0.7761) + 1e-17) + 0.3, 0.1 + (0.7761 + (1e-17 + 0.3)));
+  const std::string canonical = summary_csv(journal_statistics(rs, {15}), {15});
+  std::vector<size_t> order = {0, 1, 2, 3, 4, 5};
+  int permutations = 0;
+  do {
+    std::vector<JournalRecord> shuffled;
+    for (size_t i : order) shuffled.push_back(rs[i]);
+    ASSERT_EQ(summary_csv(journal_statistics(shuffled, {15}), {15}), canonical)
+        << "order " << order[0] << order[1] << order[2] << order[3] << order[4] << order[5];
+    ++permutations;
+  } while (std::next_permutation(order.begin(), order.end()));
+  EXPECT_EQ(permutations, 720);
 }
 
 // transient_arches was appended after the first journals: a line knows it or leaves it empty.

@@ -9,4 +9,4 @@ if(TARGET clogbox_viewer_core)  # the viewer's command line too, when the viewer
   target_link_libraries(clogbox_fuzz_tests PRIVATE clogbox_viewer_core)
   target_compile_definitions(clogbox_fuzz_tests PRIVATE CLOGBOX_FUZZ_VIEWER=1)
 endif()
-gtest_discover_tests(clogbox_fuzz_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 120)
+clogbox_add_gtests(clogbox_fuzz_tests 120)

@@ -8,7 +8,7 @@ file(GLOB CLOGBOX_VIEWER_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.c
 add_executable(clogbox_viewer_tests ${CLOGBOX_VIEWER_TESTS})
 target_link_libraries(clogbox_viewer_tests PRIVATE clogbox_viewer_core GTest::gtest_main)
 target_include_directories(clogbox_viewer_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests/engine)
-gtest_discover_tests(clogbox_viewer_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
+clogbox_add_gtests(clogbox_viewer_tests 300)
 
 # The window itself, under a virtual X server, when one can be started here.
 add_subdirectory(tools)
