@@ -27,6 +27,9 @@ std::string run_result_json(const Config& config, const RunResult& r, const RunT
   j["window_ended_asleep"] = r.window_ended_asleep;
   j["window_ended_quiescent"] = r.window_ended_quiescent;
   j["discharge_steps"] = r.discharge_steps;
+  // Arches that spanned the aperture and broke before the clog (docs/physics.md, "Transient
+  // arches"), as in the journal's transient_arches column.
+  j["transient_arches"] = r.transient_arches;
   j["awake_at_end"] = {{"grains", r.awake_grains},
                        {"mean_height", r.awake_height},
                        {"mean_distance_from_aperture", r.awake_distance}};

@@ -2,6 +2,10 @@
 // that forms and breaks counts once; a run's count is the same when replayed step by step.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
+#include <map>
+
 #include "arch_watch.h"
 #include "clogbox/simulation.h"
 #include "silo_world.h"
@@ -91,4 +95,59 @@ TEST(TransientArches, ReplayReproducesTheCount) {
       EXPECT_GT(seen_live, 0) << seed;
     }
   }
+}
+
+// A real discharge: disks at D = 3.5 in the small silo form arches that break before the clog
+// (seeds 1 and 3 count 1 and 2 on the reference machine). Stepped one check at a time, every
+// arch the watch shows is a chain of touching grains above the base, centred over the opening, and
+// each time one vanishes while the discharge goes on the count goes up by exactly one.
+TEST(TransientArches, ARealDischargeCountsArchesThatSpanTheAperture) {
+  int counted = 0;
+  for (uint64_t seed : {1, 3}) {
+    const Config c = small_silo(Shape::kDisk, 3.5);
+    Simulation sim(c, seed);
+    sim.fill();
+    sim.advance(int64_t{1} << 40);
+    sim.open_aperture();
+    const double left = c.width / 2 - c.aperture / 2, right = c.width / 2 + c.aperture / 2;
+    int vanished = 0;
+    bool standing = false;
+    while (!phase_is_final(sim.phase())) {
+      sim.advance(kArchCheckSteps);
+      if (sim.phase() != Phase::kDischarging) break;
+      const Frame f = sim.frame();
+      if (f.live_arch.empty()) {
+        if (standing) ++vanished;
+        standing = false;
+        EXPECT_EQ(f.transient_arches, vanished) << seed << " at t = " << f.time;
+        continue;
+      }
+      standing = true;
+      std::map<int, const GrainState*> by_id;
+      for (const GrainState& g : f.grains) by_id[g.id] = &g;
+      std::vector<const GrainState*> chain;
+      for (int id : f.live_arch) {
+        ASSERT_TRUE(by_id.count(id)) << "arch grain " << id << " is not in the silo";
+        chain.push_back(by_id.at(id));
+      }
+      // The trimming keeps the part of the left-to-right path that goes outwards from the grain
+      // nearest the aperture's centre (docs/physics.md): that grain is over the opening.
+      const auto centre = std::min_element(chain.begin(), chain.end(), [&](auto* a, auto* b) {
+        return std::abs(a->x - c.width / 2) < std::abs(b->x - c.width / 2);
+      });
+      EXPECT_GE((*centre)->x, left) << seed << " at t = " << f.time;
+      EXPECT_LE((*centre)->x, right) << seed << " at t = " << f.time;
+      for (size_t i = 1; i < chain.size(); ++i) {
+        const double gap = std::hypot(chain[i]->x - chain[i - 1]->x, chain[i]->y - chain[i - 1]->y);
+        EXPECT_LT(gap, 1.05) << "neighbours in the arch do not touch (disks of diameter 1)";
+      }
+      for (const GrainState* g : chain) EXPECT_GT(g->y, 0) << "an arch grain below the base";
+    }
+    const RunResult once = run_avalanche(c, seed);
+    EXPECT_EQ(sim.result().state_hash, once.state_hash) << seed;
+    EXPECT_EQ(sim.result().transient_arches, once.transient_arches) << seed;
+    EXPECT_EQ(sim.result().transient_arches, vanished) << seed;
+    counted += once.transient_arches;
+  }
+  EXPECT_GT(counted, 0) << "no arch formed and broke: the test would show nothing";
 }

@@ -146,11 +146,14 @@ TEST(Scene, TheLiveArchIsPaleWhileDischargingAndRedOnceItHolds) {
   ASSERT_GT(live, 0);
   EXPECT_EQ(vertices_of(list, style.transient_arch), live * 6 + 6);  // + the note's swatch
   EXPECT_EQ(vertices_of(list, style.arch), 0);
-  std::vector<std::string> texts;
-  for (const auto& t : list.texts()) texts.push_back(t.text);
-  EXPECT_NE(std::find(texts.begin(), texts.end(),
-                      "arch standing (may still break); 2 arches formed and broke"),
-            texts.end());
+  // The note, wrapped to the 300 px view: its lines put back together say it all.
+  std::string note;
+  for (const auto& t : list.texts())
+    if (t.text.find("arch") != std::string::npos || !note.empty())
+      note += (note.empty() ? "" : " ") + t.text;
+  EXPECT_NE(note.find("arch standing (may still break); 2 arches formed and broke"),
+            std::string::npos)
+      << note;
   f.phase = Phase::kClogged;  // the clog declared: the frame carries the arch, no live one
   f.arch = f.live_arch;
   f.live_arch.clear();
@@ -158,6 +161,40 @@ TEST(Scene, TheLiveArchIsPaleWhileDischargingAndRedOnceItHolds) {
   build_scene(f, cam, style, held);
   EXPECT_EQ(vertices_of(held, style.arch), live * 6);
   EXPECT_EQ(vertices_of(held, style.transient_arch), 0);
+}
+
+// A note longer than the view is wide (a zoomed or small view) wraps at spaces onto more lines:
+// no text runs past the view's right edge, and one line still holds it where it fits.
+TEST(Scene, LongNotesWrapInsideTheView) {
+  Frame f = test::clogged_silo();
+  f.phase = Phase::kDischarging;
+  f.live_arch = f.arch;
+  f.transient_arches = 12;
+  Style style;
+  const std::string note = "arch standing (may still break); 12 arches formed and broke";
+  for (float width : {160.0f, 260.0f, 2000.0f}) {
+    const Viewport vp{30, 0, width, 400};
+    DrawList list;
+    build_scene(f, make_camera(View::kAperture, f, vp, style), style, list);
+    std::string joined;
+    int lines = 0;
+    for (const auto& t : list.texts()) {
+      if (t.anchor == TextAnchor::kLeft && !t.vertical) {
+        EXPECT_LE(t.pos.x + text_width(t.text, t.size_px), vp.x + vp.width)
+            << "\"" << t.text << "\" runs past the right edge of a " << width << " px view";
+      }
+      if (note.find(t.text) != std::string::npos && t.text.size() > 2) {
+        joined += (joined.empty() ? "" : " ") + t.text;
+        ++lines;
+      }
+    }
+    EXPECT_EQ(joined, note) << width;
+    if (width >= 2000) {
+      EXPECT_EQ(lines, 1);
+    } else {
+      EXPECT_GT(lines, 1) << width;
+    }
+  }
 }
 
 TEST(Scene, EverythingIsClippedToTheViewport) {

@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <sstream>
 #include <unordered_set>
 
 namespace clogbox::render {
@@ -193,23 +194,54 @@ void draw_legend(const Frame& frame, const Camera& cam, const Style& style, Draw
                      1, {0.6f, 0.6f, 0.6f, 1});
 }
 
-// One line of text on a white box at the top-left, below the lines already drawn there (`top`
-// moves down past it). With `swatch`, a small square of that colour first (a legend entry).
+// Splits `text` at spaces into lines no wider than `max_w` pixels (a word wider than that is a
+// line of its own: nothing is cut).
+std::vector<std::string> wrap_words(const std::string& text, float size_px, float max_w) {
+  std::vector<std::string> lines;
+  std::string line, word;
+  std::istringstream words(text);
+  while (words >> word) {
+    const std::string longer = line.empty() ? word : line + " " + word;
+    if (!line.empty() && text_width(longer, size_px) > max_w) {
+      lines.push_back(line);
+      line = word;
+    } else {
+      line = longer;
+    }
+  }
+  if (!line.empty()) lines.push_back(line);
+  return lines;
+}
+
+// A note on a white box at the top-left, below the notes already drawn there (`top` moves down
+// past it). With `swatch`, a small square of that colour first (a legend entry). A note wider than
+// the view is wrapped at spaces onto more lines in the same box, so that nothing runs past the
+// view's right edge however far the view is zoomed or however small the window.
 void draw_note(const Camera& cam, const Style& style, DrawList& list, float& top,
                const std::string& text, const Color* swatch = nullptr) {
   const Viewport& vp = cam.viewport;
   const float f = style.font_px;
   const float sw = swatch ? f * 1.2f : 0;
-  const float w = text_width(text, f) + sw;
+  const float room = std::max(f, vp.width - 2 * kPadPx - sw - f * 0.8f);
+  const std::vector<std::string> lines = wrap_words(text, f, room);
+  float w = 0;
+  for (const std::string& line : lines) w = std::max(w, text_width(line, f));
   const Point tl{vp.x + kPadPx, top};
-  list.fill_rect(tl, {tl.x + w + f * 0.8f, tl.y + f * 1.5f}, {1, 1, 1, 0.9f});
+  const float line_h = f * 1.3f;
+  const float box_h = f * 0.2f + line_h * float(lines.size());
+  list.fill_rect(tl, {tl.x + sw + w + f * 0.8f, tl.y + box_h}, {1, 1, 1, 0.9f});
   if (swatch) {
     const Point s0{tl.x + f * 0.4f, tl.y + f * 0.3f};
     list.fill_rect(s0, {s0.x + f * 0.9f, s0.y + f * 0.9f}, *swatch);
   }
-  list.text(
-      {{tl.x + f * 0.4f + sw, tl.y + f * 1.1f}, text, f, style.text, TextAnchor::kLeft, false});
-  top += f * 1.5f + f * 0.3f;
+  for (size_t i = 0; i < lines.size(); ++i)
+    list.text({{tl.x + f * 0.4f + sw, tl.y + f * 1.1f + line_h * float(i)},
+               lines[i],
+               f,
+               style.text,
+               TextAnchor::kLeft,
+               false});
+  top += box_h + f * 0.3f;
 }
 
 std::string tap_text(const Frame& frame, const Style& style) {
