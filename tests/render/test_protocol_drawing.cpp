@@ -76,10 +76,16 @@ TEST(ProtocolDrawing, LineOfSightGrainsGetTheirRingAndFillWithALegend) {
   // Flagged grains outside the arch are filled yellow; arch grains keep the arch red.
   EXPECT_EQ(vertices_of(list, style.line_of_sight_fill), (flagged - in_arch) * 6);
   EXPECT_EQ(vertices_of(list, style.arch), static_cast<long>(f.arch.size()) * 6);
-  const auto texts = texts_of(list);
+  // The legend, wrapped onto as many lines as the 400 px view needs: its lines, in order.
   const std::string legend =
       "line of sight: " + std::to_string(flagged) + " grains, removed by the next perturbation";
-  EXPECT_NE(std::find(texts.begin(), texts.end(), legend), texts.end());
+  const auto texts = texts_of(list);
+  auto it = std::find_if(texts.begin(), texts.end(),
+                         [](const std::string& t) { return t.rfind("line of sight", 0) == 0; });
+  std::string joined;
+  for (; it != texts.end() && joined.size() < legend.size(); ++it)
+    joined += (joined.empty() ? "" : " ") + *it;
+  EXPECT_EQ(joined, legend);
 }
 
 TEST(ProtocolDrawing, LineOfSightHighlightCanBeTurnedOff) {
