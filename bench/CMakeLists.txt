@@ -4,10 +4,8 @@ find_package(benchmark REQUIRED)
 add_executable(clogbox_bench_engine bench_engine.cpp)
 target_link_libraries(clogbox_bench_engine PRIVATE clogbox_engine box2d::box2d benchmark::benchmark)
 
-if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/bench_render.cpp AND TARGET clogbox_offscreen)
-  add_executable(clogbox_bench_render bench_render.cpp)
-  target_link_libraries(clogbox_bench_render PRIVATE clogbox_render clogbox_offscreen clogbox_engine benchmark::benchmark)
-endif()
+add_executable(clogbox_bench_render bench_render.cpp)
+target_link_libraries(clogbox_bench_render PRIVATE clogbox_render clogbox_offscreen clogbox_engine benchmark::benchmark)
 
 # Settle once, discharge many (issue 5): cost per avalanche of a sweep reusing each packing.
 add_executable(clogbox_bench_settle_once bench_settle_once.cpp)

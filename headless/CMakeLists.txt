@@ -1,7 +1,6 @@
-# The clogbox command-line program. Every headless/*.cpp is compiled in, so the rendering commands
-# (cmd_snapshot.cpp, cmd_figure1.cpp) join the program by existing; main.cpp adds their
-# subcommands when CLOGBOX_HAS_SNAPSHOT / _FIGURE1 are defined. The off-screen GL context
-# (offscreen/) is the library clogbox_offscreen, shared with the render tests and benchmarks.
+# The clogbox command-line program: every headless/*.cpp, one file per subcommand (main.cpp lists
+# them). The off-screen GL context (offscreen/) is the library clogbox_offscreen, shared with the
+# render tests and benchmarks.
 find_package(PkgConfig REQUIRED)
 
 # Off-screen backends: EGL (Mesa's surfaceless platform) and OSMesa, each on by default when its
@@ -59,17 +58,7 @@ add_executable(clogbox ${CLOGBOX_HEADLESS_SOURCES})
 target_include_directories(clogbox PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(clogbox PRIVATE clogbox_engine clogbox_flags CLI11::CLI11 nlohmann_json::nlohmann_json
                                       Threads::Threads)
-if(TARGET clogbox_render)
-  target_link_libraries(clogbox PRIVATE clogbox_render)
-endif()
-target_link_libraries(clogbox PRIVATE clogbox_offscreen)
-
-if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/cmd_snapshot.cpp)
-  target_compile_definitions(clogbox PRIVATE CLOGBOX_HAS_SNAPSHOT=1)
-endif()
-if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/cmd_figure1.cpp)
-  target_compile_definitions(clogbox PRIVATE CLOGBOX_HAS_FIGURE1=1)
-endif()
+target_link_libraries(clogbox PRIVATE clogbox_render clogbox_offscreen)
 
 install(TARGETS clogbox RUNTIME DESTINATION bin)
 # The reproduce presets, where `clogbox reproduce --preset NAME` looks for an installed program.

@@ -69,12 +69,11 @@ void add_compare_command(CLI::App& app);   // refill vs unclog J_N(D) (cmd_compa
 void add_study_command(CLI::App& app);     // arms x sweeps of a study file (cmd_study.cpp)
 void add_validate_command(CLI::App& app);  // the paper's shape claims (cmd_validate.cpp)
 
-// Rendering commands (headless/cmd_snapshot.cpp, headless/cmd_figure1.cpp). main.cpp calls
-// them when CMake found the files: CLOGBOX_HAS_SNAPSHOT / CLOGBOX_HAS_FIGURE1.
+// Rendering commands (headless/cmd_snapshot.cpp, headless/cmd_figure1.cpp).
 void add_snapshot_command(CLI::App& app);
 void add_figure1_command(CLI::App& app);
 void add_movie_command(CLI::App& app);  // cmd_movie.cpp (with the snapshot command)
-// `batch --snapshots K` (defined with the snapshot command, CLOGBOX_HAS_SNAPSHOT).
+// `batch --snapshots K` (defined with the snapshot command, cmd_snapshot.cpp).
 std::shared_ptr<BatchPlugin> make_snapshot_batch_plugin();
 // `batch --dump DIR` (batch_dump.cpp): VTK state dumps of every run.
 std::shared_ptr<BatchPlugin> make_dump_batch_plugin();

@@ -31,10 +31,8 @@ int main(int argc, char** argv) {
            " --help)\n";
   });
 
-  std::vector<std::shared_ptr<BatchPlugin>> batch_plugins{make_dump_batch_plugin()};
-#ifdef CLOGBOX_HAS_SNAPSHOT
-  batch_plugins.push_back(make_snapshot_batch_plugin());
-#endif
+  std::vector<std::shared_ptr<BatchPlugin>> batch_plugins{make_dump_batch_plugin(),
+                                                          make_snapshot_batch_plugin()};
 
   add_run_command(app);
   add_batch_command(app, batch_plugins);
@@ -44,13 +42,9 @@ int main(int argc, char** argv) {
   add_compare_command(app);
   add_study_command(app);
   add_validate_command(app);
-#ifdef CLOGBOX_HAS_SNAPSHOT
   add_snapshot_command(app);
   add_movie_command(app);
-#endif
-#ifdef CLOGBOX_HAS_FIGURE1
   add_figure1_command(app);
-#endif
 
   // CLI11 reports a mistyped subcommand as a missing one: name it, with the list.
   if (argc > 1 && argv[1][0] != '-') {

@@ -38,8 +38,7 @@ target_include_directories(clogbox_engine_tests PRIVATE ${PROJECT_SOURCE_DIR}/en
 target_compile_definitions(clogbox_engine_tests PRIVATE CLOGBOX_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 clogbox_add_gtests(clogbox_engine_tests 600 SHARED_FIXTURE Quiescence)
 
-foreach(part render cli viewer fuzz)
-  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${part}/CMakeLists.txt)
-    add_subdirectory(${part})
-  endif()
-endforeach()
+add_subdirectory(render)  # draw lists, scenes, the GL backends, the PNG/SVG/movie commands
+add_subdirectory(cli)     # the clogbox program run on small silos
+add_subdirectory(viewer)  # the viewer's state logic (returns at once without the viewer)
+add_subdirectory(fuzz)    # every parser of user input

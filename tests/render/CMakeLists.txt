@@ -13,9 +13,7 @@ target_include_directories(clogbox_render_tests PRIVATE ${CMAKE_CURRENT_SOURCE_D
 target_link_libraries(clogbox_render_tests PRIVATE clogbox_render clogbox_offscreen clogbox_engine
                                                    GTest::gtest_main PkgConfig::CLOGBOX_TEST_STB
                                                    PkgConfig::CLOGBOX_TEST_XML)
-if(TARGET clogbox)
-  # The CLI tests run the real program on small silos.
-  target_compile_definitions(clogbox_render_tests PRIVATE CLOGBOX_EXE="$<TARGET_FILE:clogbox>")
-  add_dependencies(clogbox_render_tests clogbox)
-endif()
+# The CLI tests run the real program on small silos.
+target_compile_definitions(clogbox_render_tests PRIVATE CLOGBOX_EXE="$<TARGET_FILE:clogbox>")
+add_dependencies(clogbox_render_tests clogbox)
 clogbox_add_gtests(clogbox_render_tests 600 SHARED_FIXTURE FromCli)

@@ -25,11 +25,9 @@ inline CliResult shell(const std::string& cmd) {
   return r;
 }
 
-#ifdef CLOGBOX_EXE
 // `env` holds extra VAR=value assignments for the program's environment.
 inline CliResult run_clogbox(const std::string& args, const std::string& env = "") {
   return shell("env -u DISPLAY " + env + " " + std::string(CLOGBOX_EXE) + " " + args);
 }
-#endif
 
 }  // namespace clogbox::render

@@ -2,7 +2,6 @@
 // batch.json and its seed ends in exactly the state_hash of its journal line; a run the journal
 // does not hold, a directory with no journal, or a config flag beside --from are refused with one
 // line and exit 2.
-#ifdef CLOGBOX_EXE
 
 #include <gtest/gtest.h>
 #include <sys/wait.h>
@@ -117,5 +116,3 @@ TEST_F(FromCli, BadRunMissingJournalAndConfigFlagsAreRefused) {
 
 }  // namespace
 }  // namespace clogbox::render
-
-#endif  // CLOGBOX_EXE

@@ -2,7 +2,6 @@
 // the same snapshot and the same Figure 1 with `--gl egl` and `--gl osmesa`, decoded and compared
 // pixel by pixel. Also what --version and metadata.json say about the backend, and --gl errors.
 // Each backend runs in its own process, as it does for users: one process uses one backend.
-#ifdef CLOGBOX_EXE
 
 #include <gtest/gtest.h>
 #include <unistd.h>
@@ -174,5 +173,3 @@ TEST_F(GlBackends, BadGlValueIsOneLineAndExitCode2) {
 
 }  // namespace
 }  // namespace clogbox::render
-
-#endif  // CLOGBOX_EXE

@@ -3,7 +3,6 @@
 // one; the first and last frames, decoded to PNG by ffmpeg and read with stb, show grains, and
 // only the last shows the arch's colour (it is highlighted once it holds). Errors exit 2 with one
 // line and leave nothing in the output directory.
-#ifdef CLOGBOX_EXE
 
 #include <gtest/gtest.h>
 #include <sys/wait.h>
@@ -134,5 +133,3 @@ TEST_F(MovieCli, BadValuesAndMissingFfmpegExit2LeavingNothing) {
 
 }  // namespace
 }  // namespace clogbox::render
-
-#endif  // CLOGBOX_EXE

@@ -1,6 +1,5 @@
 // The PNGs `clogbox snapshot` and `clogbox figure1` write, decoded and checked, on small silos
 // (12 x 30 d, a few hundred grains), with DISPLAY unset: no display on this path.
-#ifdef CLOGBOX_EXE
 
 #include <gtest/gtest.h>
 
@@ -266,5 +265,3 @@ TEST_F(SnapshotCli, UnknownViewIsAUsageError) {
 
 }  // namespace
 }  // namespace clogbox::render
-
-#endif  // CLOGBOX_EXE

@@ -1,7 +1,6 @@
 // `clogbox snapshot --out FILE.svg` and `clogbox figure1 --out FILE.svg` on small silos: the files
 // parse as XML and hold the grains, walls, arch and labels of the run the program reports; a
 // --format that contradicts the file's extension is refused with nothing written.
-#ifdef CLOGBOX_EXE
 
 #include <gtest/gtest.h>
 #include <sys/wait.h>
@@ -131,5 +130,3 @@ TEST_F(SvgCli, PlotFormatSvgWritesTheFiguresAsVectors) {
 
 }  // namespace
 }  // namespace clogbox::render
-
-#endif  // CLOGBOX_EXE

@@ -20,7 +20,5 @@ if(XVFB_RUN AND CLOGBOX_VIEWER AND TARGET clogbox-viewer)
   # Labelled gui: the sanitizer build skips it (Mesa and X libraries are not instrumented).
   set_tests_properties(viewer_screenshot PROPERTIES TIMEOUT 300 LABELS gui)
   # Its --replay check makes a small batch with the clogbox program.
-  if(TARGET clogbox)
-    set_tests_properties(viewer_screenshot PROPERTIES ENVIRONMENT "CLOGBOX=$<TARGET_FILE:clogbox>")
-  endif()
+  set_tests_properties(viewer_screenshot PROPERTIES ENVIRONMENT "CLOGBOX=$<TARGET_FILE:clogbox>")
 endif()
