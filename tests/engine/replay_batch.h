@@ -7,7 +7,7 @@
 
 #include "clogbox/batch.h"
 #include "clogbox/journal.h"
-#include "small_silo.h"
+#include "test_helpers.h"
 
 // Runs `runs` runs of every shape at `aperture` from small_silo's configuration (or `base`).
 inline void write_replay_batch(const std::string& dir, const clogbox::Sweep& sweep,

@@ -8,20 +8,13 @@
 #include "clogbox/batch.h"
 #include "clogbox/config_io.h"
 #include "clogbox/journal.h"
+#include "test_helpers.h"
 
 using namespace clogbox;
 
 namespace {
 
-Config tiny() {
-  Config c;
-  c.grains = 60;
-  c.width = 8;
-  c.height = 12;
-  c.clog_timeout = 0.5;
-  c.seed = 11;
-  return c;
-}
+Config tiny() { return tiny_silo(0.5, 11); }
 
 // The journal line of every run of a batch, minus wall-clock time, by key.
 std::map<RunKey, std::string> run_lines(const Config& base, const Sweep& sweep, int threads) {

@@ -6,7 +6,7 @@
 
 #include "clogbox/memory.h"
 #include "clogbox/simulation.h"
-#include "small_silo.h"
+#include "test_helpers.h"
 
 using namespace clogbox;
 

@@ -6,7 +6,7 @@
 #include <random>
 
 #include "diagnostics.h"
-#include "small_silo.h"
+#include "test_helpers.h"
 
 using namespace clogbox;
 

@@ -4,7 +4,7 @@
 
 #include "fill.h"
 #include "silo_world.h"
-#include "small_silo.h"
+#include "test_helpers.h"
 
 using namespace clogbox;
 

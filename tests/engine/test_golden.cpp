@@ -12,7 +12,7 @@
 #include <cstdlib>
 
 #include "clogbox/simulation.h"
-#include "small_silo.h"
+#include "test_helpers.h"
 
 using namespace clogbox;
 

@@ -10,6 +10,7 @@
 #include <thread>
 
 #include "clogbox/journal.h"
+#include "test_helpers.h"
 
 using namespace clogbox;
 
@@ -33,11 +34,10 @@ JournalRecord record(Shape shape, double d, int64_t run, Outcome outcome, int s,
 }
 
 std::string temp_dir(const std::string& name) {
-  const auto dir = std::filesystem::temp_directory_path() /
-                   ("clogbox_journal_" + name + "_" + std::to_string(::getpid()));
+  const std::string dir = temp_path("journal", name);
   std::filesystem::remove_all(dir);
   std::filesystem::create_directories(dir);
-  return dir.string();
+  return dir;
 }
 
 std::string slurp(const std::string& path) {

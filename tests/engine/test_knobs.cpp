@@ -7,7 +7,7 @@
 
 #include "clogbox/simulation.h"
 #include "silo_world.h"
-#include "small_silo.h"
+#include "test_helpers.h"
 
 using namespace clogbox;
 

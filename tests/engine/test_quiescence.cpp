@@ -9,6 +9,7 @@
 
 #include "clogbox/batch.h"
 #include "clogbox/statistics.h"
+#include "test_helpers.h"
 
 using namespace clogbox;
 
@@ -16,13 +17,8 @@ namespace {
 
 // A small silo whose clog window (1 s) is longer than the shortcut's quiescence_time (0.5 s),
 // so the shortcut has something to cut.
-Config small_silo(bool shortcut) {
-  Config c;
-  c.grains = 60;
-  c.width = 8;
-  c.height = 12;
-  c.clog_timeout = 1.0;
-  c.seed = 21;
+Config silo_with_shortcut(bool shortcut) {
+  Config c = tiny_silo(1.0, 21);
   c.quiescence_shortcut = shortcut;
   return c;
 }
@@ -42,7 +38,7 @@ SweepResult run_sweep(bool shortcut) {
     out.runs.emplace(run.key, run.result);
     out.steps += run.result.discharge_steps;
   };
-  run_batch(small_silo(shortcut), plan_work(sweep, {0, 1}), 2, cb);
+  run_batch(silo_with_shortcut(shortcut), plan_work(sweep, {0, 1}), 2, cb);
   return out;
 }
 

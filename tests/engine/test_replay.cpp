@@ -13,12 +13,7 @@ using namespace clogbox;
 
 namespace {
 
-std::string temp_dir(const std::string& name) {
-  // Per process as well as per test: test runners may run tests (and builds) side by side.
-  return (std::filesystem::temp_directory_path() /
-          ("clogbox-replay-" + name + "-" + std::to_string(::getpid())))
-      .string();
-}
+std::string temp_dir(const std::string& name) { return temp_path("replay", name); }
 
 template <typename F>
 std::string error_of(F&& f) {

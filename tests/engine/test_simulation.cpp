@@ -5,7 +5,7 @@
 #include <cmath>
 
 #include "clogbox/simulation.h"
-#include "small_silo.h"
+#include "test_helpers.h"
 
 using namespace clogbox;
 

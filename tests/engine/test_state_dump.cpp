@@ -12,17 +12,13 @@
 
 #include "clogbox/state_dump.h"
 #include "clogbox/vtk_files.h"
-#include "small_silo.h"
+#include "test_helpers.h"
 
 using namespace clogbox;
 
 namespace {
 
-std::string temp_dir(const std::string& name) {
-  return (std::filesystem::temp_directory_path() /
-          ("clogbox-dump-" + name + "-" + std::to_string(::getpid())))
-      .string();
-}
+std::string temp_dir(const std::string& name) { return temp_path("dump", name); }
 
 // The text between <DataArray ... Name="name" ...> and </DataArray>, as numbers.
 std::vector<double> array_values(const std::string& xml, const std::string& name) {

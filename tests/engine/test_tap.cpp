@@ -4,8 +4,8 @@
 #include <cmath>
 
 #include "clogbox/simulation.h"
-#include "small_silo.h"
 #include "tap_pulse.h"
+#include "test_helpers.h"
 
 using namespace clogbox;
 

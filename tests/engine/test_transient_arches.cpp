@@ -9,7 +9,7 @@
 #include "arch_watch.h"
 #include "clogbox/simulation.h"
 #include "silo_world.h"
-#include "small_silo.h"
+#include "test_helpers.h"
 
 using namespace clogbox;
 

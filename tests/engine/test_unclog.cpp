@@ -4,7 +4,7 @@
 #include "clogbox/simulation.h"
 #include "line_of_sight.h"
 #include "silo_world.h"
-#include "small_silo.h"
+#include "test_helpers.h"
 
 using namespace clogbox;
 

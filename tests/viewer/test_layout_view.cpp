@@ -2,7 +2,7 @@
 #include <gtest/gtest.h>
 
 #include "layout.h"
-#include "small_silo.h"
+#include "test_helpers.h"
 #include "view_control.h"
 
 using namespace clogbox;

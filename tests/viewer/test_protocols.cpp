@@ -6,7 +6,7 @@
 #include "avalanche_log.h"
 #include "params.h"
 #include "session.h"
-#include "small_silo.h"
+#include "test_helpers.h"
 #include "status.h"
 
 using namespace clogbox;

@@ -4,7 +4,7 @@
 #include <gtest/gtest.h>
 
 #include "session.h"
-#include "small_silo.h"
+#include "test_helpers.h"
 #include "status.h"
 
 using namespace clogbox;

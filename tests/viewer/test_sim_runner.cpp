@@ -3,7 +3,7 @@
 #include <gtest/gtest.h>
 
 #include "sim_runner.h"
-#include "small_silo.h"
+#include "test_helpers.h"
 
 using namespace clogbox;
 using namespace clogbox::viewer;
