@@ -6,8 +6,8 @@
 #include "avalanche_log.h"
 #include "params.h"
 #include "session.h"
-#include "test_helpers.h"
 #include "status.h"
+#include "test_helpers.h"
 
 using namespace clogbox;
 using namespace clogbox::viewer;

@@ -4,8 +4,8 @@
 #include <gtest/gtest.h>
 
 #include "session.h"
-#include "test_helpers.h"
 #include "status.h"
+#include "test_helpers.h"
 
 using namespace clogbox;
 using namespace clogbox::viewer;
