@@ -167,7 +167,7 @@ void add_movie_command(CLI::App& app) {
       ->check(integer_in(0, INT64_MAX));
   sub->add_flag("--quiet", o->quiet, "no progress on stderr");
   o->look.supersample = 2;  // a film is watched moving: 2 x 2 is smooth, and quicker than 3 x 3
-  add_look_flags(*sub, o->look, "");
+  add_look_flags(*sub, o->look, "", "1152x648 for the aperture view, 480x1440 for the silo");
   add_from_flags(*sub, o->from);
   add_gl_flag(*sub);
   add_config_flags(*sub, o->config);

@@ -142,10 +142,10 @@ render::Image LookOptions::draw(const Frame& frame, const std::string& size_flag
   return offscreen::render_offscreen(list, sz.width, sz.height, supersample);
 }
 
-void add_look_flags(CLI::App& app, LookOptions& o, const std::string& prefix) {
+void add_look_flags(CLI::App& app, LookOptions& o, const std::string& prefix,
+                    const std::string& default_sizes) {
   app.add_option("--" + prefix + "size", o.size,
-                 "picture size in pixels [default: 1600x1200 for the aperture view, 480x1600 for "
-                 "the silo]")
+                 "picture size in pixels [default: " + default_sizes + "]")
       ->type_name("WxH");
   app.add_option("--" + prefix + "view", o.view,
                  "framing: the region close to the aperture (as in the paper's Figure 1) or the "

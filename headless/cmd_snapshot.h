@@ -53,6 +53,10 @@ void write_picture(const render::DrawList& list, int width, int height, int supe
 
 // What a picture of a silo looks like, as the flags of snapshot, movie and batch --snapshots give
 // it.
+// The snapshot's default picture sizes, as its --size help says.
+inline constexpr const char* kSnapshotDefaultSizes =
+    "1600x1200 for the aperture view, 480x1600 for the silo";
+
 struct LookOptions {
   std::string size;  // empty: the view's default
   std::string view = "aperture";
@@ -71,7 +75,9 @@ struct LookOptions {
   render::Image draw(const Frame& frame, const std::string& size_flag) const;  // off-screen GL
 };
 // --size, --view, --color, --window, --supersample, each name after "--" + prefix.
-void add_look_flags(CLI::App& app, LookOptions& o, const std::string& prefix);
+// `default_sizes` is the --size help's default, e.g. "1600x1200 for the aperture view, ...".
+void add_look_flags(CLI::App& app, LookOptions& o, const std::string& prefix,
+                    const std::string& default_sizes = kSnapshotDefaultSizes);
 
 // The name of the PNG of one clog of a batch: snapshot_<shape>_D<D>_run<run>.png.
 std::string snapshot_file_name(Shape shape, double aperture, int64_t run);
