@@ -114,7 +114,7 @@ void movie_command(MovieOptions o) {
                     "frames");
   for (Frame& f : film.frames) {
     // The arch is highlighted from the last passage on: from then on it holds.
-    const bool holds = clogged && f.time + 1e-9 >= result.flow_time;
+    const bool holds = clogged && f.time + 1e-9 >= result.flow_time_s;
     if (holds) {  // the live arch, if any, is the final one now: drawn as the arch
       f.live_arch.clear();
       f.arch = result.arch.grains;

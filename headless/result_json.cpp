@@ -21,8 +21,8 @@ std::string run_result_json(const Config& config, const RunResult& r, const RunT
   j["arch"] = {{"size", r.arch.grains.size()}, {"grains", r.arch.grains},
                {"path", r.arch.path},          {"span", r.arch.span},
                {"com_height", r.arch.height},  {"side_share", r.arch_side_share}};
-  j["duration_s"] = r.duration;
-  j["flow_time_s"] = r.flow_time;
+  j["duration_s"] = r.duration_s;
+  j["flow_time_s"] = r.flow_time_s;
   j["flow_rate"] = r.flow_rate;
   j["window_ended_asleep"] = r.window_ended_asleep;
   j["window_ended_quiescent"] = r.window_ended_quiescent;
@@ -40,7 +40,7 @@ std::string run_result_json(const Config& config, const RunResult& r, const RunT
   j["packing"] = {{"settled", p.settled},
                   {"fill_height", p.fill_height},
                   {"wall_top", p.wall_top},
-                  {"settle_time_s", p.settle_time},
+                  {"settle_time_s", p.settle_time_s},
                   {"settle_steps", p.settle_steps},
                   {"packing_fraction", p.packing_fraction},
                   {"packing_order", p.packing_order}};

@@ -59,7 +59,7 @@ void AvalancheLog::record(const Config& config, const RunResult& r) {
   GroupStats& g = groups_[group_key(config)];
   g.label = group_label(config);
   const RunKey key{config.shape, config.aperture, static_cast<int64_t>(g.records.size()),
-                   r.avalanche_index};
+                   r.avalanche};
   g.records.push_back(make_journal_record(key, r));
   if (r.outcome != Outcome::kUnsettled) {
     g.last_s = r.s;

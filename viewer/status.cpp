@@ -98,7 +98,7 @@ Status make_status(const Session& session) {
   const Config& c = sim->config();
   s.protocol = c.protocol;
   if (c.protocol == Protocol::kUnclog) {
-    s.avalanche = sim->result().avalanche_index + 1;
+    s.avalanche = sim->result().avalanche + 1;
     s.avalanches = c.avalanches;
     s.can_perturb = session.can_perturb();
     // The same grains the frame flags: only while a perturbation is still to come.
@@ -123,7 +123,7 @@ Status make_status(const Session& session) {
   s.transient_text = transient_line(s.transient_arches, s.arch_standing);
   if (const RunResult* r = session.finished()) {
     s.verdict = verdict_line(*r);
-    if (r->outcome != Outcome::kUnsettled && r->flow_time > 0) s.flow_rate = r->flow_rate;
+    if (r->outcome != Outcome::kUnsettled && r->flow_time_s > 0) s.flow_rate = r->flow_rate;
   }
   return s;
 }

@@ -14,7 +14,7 @@ namespace clogbox {
 namespace {
 double sequence_wall(const std::vector<RunResult>& sequence) {
   double s = 0;
-  for (const RunResult& r : sequence) s += r.wall_seconds;
+  for (const RunResult& r : sequence) s += r.wall_s;
   return s;
 }
 }  // namespace
@@ -98,7 +98,7 @@ int64_t run_batch(const Config& base, const std::vector<WorkUnit>& units, int th
           std::vector<RunResult> sequence =
               discharge_sequence(config, packing, seed, observer.get());
           // The settle time is charged to the first discharge of the packing.
-          sequence.front().wall_seconds +=
+          sequence.front().wall_s +=
               std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() -
               sequence_wall(sequence) + (a == 0 ? settle_wall : 0);
           for (size_t k = 0; k < sequence.size(); ++k) {

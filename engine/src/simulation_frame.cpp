@@ -27,7 +27,7 @@ Frame Simulation::frame() const {
   f.aperture_open = s.silo->aperture_open();
   f.base_offset = s.silo->box()->GetPosition().y;
   f.taps_done = s.rules->cycles_done();
-  f.avalanche_index = s.result.avalanche_index;
+  f.avalanche = s.result.avalanche;
   f.phase = s.phase;
   f.time = s.now();
   f.passed = s.passed_count;

@@ -122,7 +122,7 @@ struct Simulation::Impl {
     const double t = now(), since = t - settle_start;
     if (next_layer < layer_start.size()) return;  // grains still to drop
     if (since >= config.settle_min_time && at_rest()) {
-      info.settle_time += t;
+      info.settle_time_s += t;
       info.settle_steps += steps;
       SiloState st = state();
       if (rules->take_over_at_rest(st, packing_fraction())) {
@@ -134,7 +134,7 @@ struct Simulation::Impl {
       info.packing_order = packing_order();
       phase = Phase::kSettled;
     } else if (since >= config.settle_max_time) {
-      info.settle_time += t;
+      info.settle_time_s += t;
       info.settle_steps += steps;
       info.settled = false;
       finish_result(Outcome::kUnsettled);
@@ -216,12 +216,12 @@ struct Simulation::Impl {
     result.awake_distance = awake.distance;
     result.discharge_steps = steps;
     result.transient_arches = arches.broken();
-    result.flow_time = double(last_pass_step) * dt();
+    result.flow_time_s = double(last_pass_step) * dt();
     const bool window_ran = outcome == Outcome::kClogged ||
                             (outcome == Outcome::kDischarged && rules->discharge_waits_window());
-    result.duration = window_ran ? double(last_pass_step + window_steps) * dt() : now();
+    result.duration_s = window_ran ? double(last_pass_step + window_steps) * dt() : now();
     result.s = passed_count;
-    result.flow_rate = result.flow_time > 0 ? passed_count / result.flow_time : 0;
+    result.flow_rate = result.flow_time_s > 0 ? passed_count / result.flow_time_s : 0;
     finish_result(outcome);
   }
 
@@ -233,7 +233,7 @@ struct Simulation::Impl {
     result.packing_info = info;
     result.packing_info.bodies.clear();
     result.state_hash = hash();
-    result.wall_seconds =
+    result.wall_s =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
     phase = outcome == Outcome::kClogged      ? Phase::kClogged
             : outcome == Outcome::kDischarged ? Phase::kDischarged
@@ -250,9 +250,9 @@ struct Simulation::Impl {
   void perturb() {
     if (!protocol_info(config.protocol).avalanche_sequence || phase != Phase::kClogged || done)
       return;
-    const int index = result.avalanche_index + 1;
+    const int index = result.avalanche + 1;
     result = RunResult{};
-    result.avalanche_index = index;
+    result.avalanche = index;
     result.first_of_fill = false;
     result.perturbation_tries = 1;
     SiloState st = state();

@@ -139,7 +139,7 @@ std::string grains_vtp(const Frame& frame, const VtkFrameFacts& facts) {
   out += "    <FieldData>\n";
   field(out, "Float64", "TimeValue", facts.time);
   field(out, "Int64", "step", facts.step);
-  field(out, "Int32", "avalanche", frame.avalanche_index);
+  field(out, "Int32", "avalanche", frame.avalanche);
   field(out, "Int32", "grains_passed", frame.passed);
   field(out, "Int32", "grains_total", frame.total_grains);
   field(out, "Int32", "clogged", frame.phase == Phase::kClogged ? 1 : 0);

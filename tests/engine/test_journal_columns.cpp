@@ -21,8 +21,8 @@ RunResult distinct_result() {
   r.arch.grains = {4, 9, 12};
   r.arch.span = 2.5;
   r.arch.height = 0.75;
-  r.duration = 6.25;
-  r.flow_time = 1.25;
+  r.duration_s = 6.25;
+  r.flow_time_s = 1.25;
   r.flow_rate = 13.6;
   r.window_ended_asleep = true;
   r.window_ended_quiescent = false;
@@ -32,7 +32,7 @@ RunResult distinct_result() {
   r.awake_distance = 4.5;
   r.discharge_steps = 3750;
   r.packing_info.fill_height = 31.5;
-  r.packing_info.settle_time = 2.125;
+  r.packing_info.settle_time_s = 2.125;
   r.packing_info.settle_steps = 1275;
   r.packing_info.packing_fraction = 0.8125;
   r.packing_info.packing_fraction_before_tap = 0.78125;
@@ -41,7 +41,7 @@ RunResult distinct_result() {
   r.first_of_fill = false;
   r.sequence_end = false;
   r.perturbation_tries = 2;
-  r.wall_seconds = 0.5;
+  r.wall_s = 0.5;
   r.transient_arches = 7;
   return r;
 }

@@ -126,7 +126,7 @@ TEST(Simulation, NarrowApertureClogsUnderAnArchSpanningIt) {
     EXPECT_NEAR(r.arch.span, hi - lo, 1e-9);
     EXPECT_EQ(f.arch, r.arch.grains);
     // No grain passed during the last clog_timeout seconds of the run.
-    EXPECT_GE(r.duration - r.flow_time, c.clog_timeout - 1e-9);
+    EXPECT_GE(r.duration_s - r.flow_time_s, c.clog_timeout - 1e-9);
   }
 }
 

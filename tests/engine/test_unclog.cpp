@@ -58,7 +58,7 @@ TEST(Unclog, KeepsNGrainsAndRestartsAfterEachClog) {
   ASSERT_EQ(int(results.size()), 3);
   EXPECT_EQ(clogs, 3);
   for (int i = 0; i < 3; ++i) {
-    EXPECT_EQ(results[i].avalanche_index, i);
+    EXPECT_EQ(results[i].avalanche, i);
     EXPECT_EQ(results[i].first_of_fill, i == 0);
     EXPECT_EQ(results[i].outcome, Outcome::kClogged);
     if (i > 0) {

@@ -48,9 +48,9 @@ struct Frame {
   double wall_top = 180;            // side walls may be extended above height for the fill
   double aperture = 3.5;            // D, centred at x = width / 2
   bool aperture_open = false;
-  double base_offset = 0;   // vertical displacement of the box (tap protocol)
-  int taps_done = 0;        // tap protocol: taps applied so far
-  int avalanche_index = 0;  // unclog protocol: avalanche of this fill (0 = first)
+  double base_offset = 0;  // vertical displacement of the box (tap protocol)
+  int taps_done = 0;       // tap protocol: taps applied so far
+  int avalanche = 0;       // unclog protocol: avalanche of this fill (0 = first)
   Phase phase = Phase::kEmpty;
   double time = 0;        // simulated seconds since the aperture opened (or fill start)
   int passed = 0;         // grains that have passed the aperture

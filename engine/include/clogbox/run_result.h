@@ -17,10 +17,10 @@ struct Packing {
     float x, y, angle;  // Box2D's own floats, stored bit for bit
   };
   std::vector<Body> bodies;
-  bool settled = false;    // false when settling hit settle_max_time
-  double fill_height = 0;  // top of the highest grain placed by the fill, in d
-  double wall_top = 0;     // side walls' top (>= height when the fill had to go above it)
-  double settle_time = 0;  // simulated seconds of settling
+  bool settled = false;      // false when settling hit settle_max_time
+  double fill_height = 0;    // top of the highest grain placed by the fill, in d
+  double wall_top = 0;       // side walls' top (>= height when the fill had to go above it)
+  double settle_time_s = 0;  // simulated seconds of settling
   int64_t settle_steps = 0;
   double packing_fraction_before_tap = 0;  // tap protocol only (0 otherwise)
   double packing_fraction = 0;             // of the packing as stored
@@ -46,9 +46,9 @@ struct RunResult {
   bool censored = false;             // discharged or timed out: the true s is at least s
   int remaining = 0;                 // grains left in the silo at the end
   Arch arch;                         // empty unless clogged
-  double duration = 0;               // simulated seconds from opening to the end of the clog window
-  double flow_time = 0;              // simulated seconds from opening to the last grain passing
-  double flow_rate = 0;              // grains per second over the avalanche (s / flow_time)
+  double duration_s = 0;             // simulated seconds from opening to the end of the clog window
+  double flow_time_s = 0;            // simulated seconds from opening to the last grain passing
+  double flow_rate = 0;              // grains per second over the avalanche (s / flow_time_s)
   bool window_ended_asleep = false;  // the clog window closed early, every body asleep
   bool window_ended_quiescent = false;  // ... by the optional quiescence shortcut
   double arch_side_share = 0;           // clogs: share of the arch's contacts that are side to side
@@ -64,11 +64,11 @@ struct RunResult {
   Packing packing_info;     // fill/settle facts (bodies not kept)
   uint64_t state_hash = 0;  // FNV-1a of the final grain transforms and the end step
   // unclog protocol
-  int avalanche_index = 0;  // position in the sequence of avalanches of one fill
+  int avalanche = 0;  // position in the sequence of avalanches of one fill
   bool first_of_fill = true;
   bool sequence_end = true;  // the last avalanche of its fill (always, but for unclog)
   int perturbation_tries = 0;
-  double wall_seconds = 0;  // real time spent, informative only (never hashed)
+  double wall_s = 0;  // real time spent, informative only (never hashed)
 };
 
 }  // namespace clogbox
