@@ -192,7 +192,7 @@ constexpr Range kAny = Range::kAny, kZero = Range::kAtLeastZero, kFinite = Range
 std::vector<JournalColumn> make_table() {
   // clang-format off
   return {
-    column<&J::shape>("shape", kAny, "grain shape: disk, triangle, square, pentagon, hexagon, heptagon",
+    column<&J::shape>("shape", kAny, "grain shape: disk, triangle, square, pentagon, hexagon, heptagon, octagon",
         [](K k, R) { return k.shape; }),
     column<&J::aperture>("aperture", kPositive, "aperture width D, in grain diameters d",
         [](K k, R) { return k.aperture; }),

@@ -76,8 +76,15 @@ std::string xml_text(const std::string& text) {
 }
 
 std::string points(const Point* p, size_t n) {
+  // Appended piece by piece: `const char* + std::string&&` makes GCC 12 warn falsely
+  // (-Wrestrict, GCC bug 105651).
   std::string s;
-  for (size_t i = 0; i < n; ++i) s += (i ? " " : "") + num(p[i].x) + "," + num(p[i].y);
+  for (size_t i = 0; i < n; ++i) {
+    if (i) s += ' ';
+    s += num(p[i].x);
+    s += ',';
+    s += num(p[i].y);
+  }
   return s;
 }
 
