@@ -194,7 +194,8 @@ int run(const ViewerOptions& options) {
 
     // The silo, through the same scene builder and GL backend as the headless snapshots.
     render::Style style = app.style;
-    style.taps_planned = snap->running.protocol == Protocol::kTap ? snap->running.taps : 0;
+    // Read only while tapping, a phase no other protocol enters.
+    style.taps_planned = snap->running.taps;
     const float px = std::max(window.content_scale(), fbs);  // HiDPI: annotations stay readable
     style.font_px *= px;
     style.annotation_px *= px;

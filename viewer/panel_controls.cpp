@@ -1,5 +1,6 @@
 #include <imgui.h>
 
+#include "clogbox/protocol.h"
 #include "panels.h"
 
 namespace clogbox::viewer {
@@ -39,7 +40,8 @@ void draw_controls_panel(App& app, const Snapshot& snap) {
   if (button(run_label, "space")) app.toggle_run();
   same_line_if_fits("Step");
   if (button("Step", nullptr)) app.step();
-  if (snap.running.protocol == Protocol::kUnclog) {
+  const bool sequence = protocol_info(snap.running.protocol).avalanche_sequence;
+  if (sequence) {
     same_line_if_fits("Perturb");
     if (button("Perturb", "P", snap.status.can_perturb)) app.perturb();
     if (ImGui::IsItemHovered())
@@ -54,7 +56,7 @@ void draw_controls_panel(App& app, const Snapshot& snap) {
   bool auto_on = snap.status.auto_mode;
   if (ImGui::Checkbox("Auto (A)", &auto_on)) app.toggle_auto(!auto_on);
   if (ImGui::IsItemHovered())
-    ImGui::SetTooltip(snap.running.protocol == Protocol::kUnclog
+    ImGui::SetTooltip(sequence
                           ? "avalanche after avalanche: after each clog, hold it (line of sight "
                             "highlighted), perturb and go on; refill once the fill's sequence "
                             "is done"

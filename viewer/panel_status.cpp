@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <string>
 
+#include "clogbox/protocol.h"
 #include "clogbox/render/plot.h"
 #include "panels.h"
 #include "stats_plots.h"
@@ -31,33 +32,23 @@ void plot_here(GlCallbacks& gl, const render::Plot& plot, float w, float h, floa
   gl.add(ImGui::GetWindowDrawList(), std::move(list), ui);
 }
 
-// What the unclog and tap protocols add to the status.
+// What the protocol says it is doing, in its own words; the line about the grains the next
+// perturbation removes in their colour, with the key that does it.
 void protocol_lines(const App& app, const Status& s) {
   if (!s.has_silo) return;
-  if (s.protocol == Protocol::kUnclog) {
-    ImGui::Text("unclog: avalanche %d of at most %d of this fill", s.avalanche, s.avalanches);
-    if (s.can_perturb) {
-      const auto& c = app.style.line_of_sight;
-      ImGui::PushTextWrapPos(0);
-      ImGui::TextColored(ImVec4(c.r, c.g, c.b, c.a),
-                         "%d grains in line of sight (ringed): P perturbs%s", s.line_of_sight,
-                         s.auto_mode ? " (Auto does after the hold)" : "");
-      ImGui::PopTextWrapPos();
+  ImGui::PushTextWrapPos(0);
+  for (const ProtocolNote& note : s.protocol_notes) {
+    if (!note.line_of_sight) {
+      ImGui::TextUnformatted(note.text.c_str());
+      continue;
     }
-  } else if (s.protocol == Protocol::kTap) {
-    ImGui::Text("tap: %d of %d taps done", s.taps_done, s.taps);
-    if (s.packing_fraction_before_tap > 0 || s.packing_fraction > 0) {
-      ImGui::PushTextWrapPos(0);
-      if (s.packing_fraction > 0 && s.packing_fraction_before_tap > 0)
-        ImGui::Text("packing fraction: %.4f before tapping, %.4f after",
-                    s.packing_fraction_before_tap, s.packing_fraction);
-      else if (s.packing_fraction_before_tap > 0)
-        ImGui::Text("packing fraction before tapping: %.4f", s.packing_fraction_before_tap);
-      else
-        ImGui::Text("packing fraction: %.4f (no taps)", s.packing_fraction);
-      ImGui::PopTextWrapPos();
-    }
+    const auto& c = app.style.line_of_sight;
+    const std::string how =
+        s.can_perturb ? (s.auto_mode ? ": P perturbs (Auto does after the hold)" : ": P perturbs")
+                      : "";
+    ImGui::TextColored(ImVec4(c.r, c.g, c.b, c.a), "%s%s", note.text.c_str(), how.c_str());
   }
+  ImGui::PopTextWrapPos();
 }
 
 void status_section(App& app, const Snapshot& snap) {
@@ -71,7 +62,7 @@ void status_section(App& app, const Snapshot& snap) {
                         s.phase == Phase::kDischarged || s.phase == Phase::kTimedOut;
     ImGui::TextWrapped("simulated time: %.3f s %s (step %lld)", s.time,
                        !opened           ? "since the fill"
-                       : s.avalanche > 1 ? "since the perturbation"
+                       : s.avalanche > 0 ? "since the perturbation"
                                          : "since opening",
                        static_cast<long long>(s.step_count));
     ImGui::Text("grains passed: %d of %d (%d in the silo)", s.passed, s.total, s.in_silo);
@@ -135,11 +126,11 @@ void stats_section(const Snapshot& snap, GlCallbacks& gl, float ui) {
                      static_cast<long long>(g->censored), static_cast<long long>(g->unsettled));
   ImGui::TextWrapped("mean s = %.1f, mean arch = %.2f grains, latest s = %d", g->mean_s,
                      g->mean_arch, g->last_s);
-  if (c.protocol == Protocol::kUnclog)
+  if (protocol_info(c.protocol).avalanche_sequence)
     ImGui::TextWrapped(
-        "unclog: the first avalanche of each fill (%lld so far) starts from a fresh packing, "
+        "%s: the first avalanche of each fill (%lld so far) starts from a fresh packing, "
         "not a perturbed clog; left out of n_s and J_N, as the batch statistics do",
-        static_cast<long long>(g->dropped_first_of_fill));
+        protocol_name(c.protocol).c_str(), static_cast<long long>(g->dropped_first_of_fill));
   if (g->samples.empty()) return;
   const float w = ImGui::GetContentRegionAvail().x;
   const float h = std::max(120.0f, std::min(w * 0.72f, (ImGui::GetContentRegionAvail().y - 8) / 2));

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <stdexcept>
 
+#include "clogbox/protocol.h"
+
 namespace clogbox::viewer {
 
 Session::Session(const Config& config) : config_(config), auto_config_(config) {
@@ -84,13 +86,15 @@ std::optional<ReplayVerdict> Session::replay_verdict() const {
 }
 
 bool Session::can_perturb() const {
-  return sim_ && config_.protocol == Protocol::kUnclog && sim_->phase() == Phase::kClogged &&
-         !sim_->sequence_done();
+  return sim_ && protocol_info(config_.protocol).avalanche_sequence &&
+         sim_->phase() == Phase::kClogged && !sim_->sequence_done();
 }
 
 std::string Session::perturb() {
   if (!sim_) return "no silo yet: press New fill first";
-  if (config_.protocol != Protocol::kUnclog) return "perturb: only in the unclog protocol";
+  if (!protocol_info(config_.protocol).avalanche_sequence)
+    return std::string("perturb: only in a protocol of avalanche sequences (unclog), not ") +
+           protocol_name(config_.protocol);
   if (sim_->phase() != Phase::kClogged)
     return std::string("perturb: only after a clog (now ") + phase_name(sim_->phase()) + ")";
   if (sim_->sequence_done())

@@ -97,24 +97,13 @@ Status make_status(const Session& session) {
   s.phase_text = phase_label(s.phase, s.since_last_pass, s.clog_timeout);
   const Config& c = sim->config();
   s.protocol = c.protocol;
-  if (c.protocol == Protocol::kUnclog) {
-    s.avalanche = sim->result().avalanche + 1;
-    s.avalanches = c.avalanches;
-    s.can_perturb = session.can_perturb();
-    // The same grains the frame flags: only while a perturbation is still to come.
-    if (s.can_perturb) s.line_of_sight = static_cast<int>(sim->line_of_sight().size());
-  } else if (c.protocol == Protocol::kTap) {
-    s.taps_done = sim->taps_done();
-    s.taps = c.taps;
-    if (s.phase == Phase::kTapping || (s.phase == Phase::kSettling && s.taps_done > 0))
-      s.phase_text = tapping_label(s.phase, s.taps_done, s.taps);
-    if (s.phase != Phase::kEmpty && s.phase != Phase::kSettling) {
-      // Packing facts: the stored packing's, kept through the discharge.
-      const Packing& p = phase_is_final(s.phase) ? sim->result().packing_info : sim->packing();
-      s.packing_fraction_before_tap = p.packing_fraction_before_tap;
-      s.packing_fraction = p.packing_fraction;
-    }
-  }
+  s.avalanche = sim->result().avalanche;
+  s.can_perturb = session.can_perturb();
+  // Whatever the protocol, its own words (engine/src/protocol_*.cpp): nothing here knows which.
+  s.protocol_notes = sim->protocol_notes();
+  const int taps_done = sim->taps_done();
+  if (s.phase == Phase::kTapping || (s.phase == Phase::kSettling && taps_done > 0))
+    s.phase_text = tapping_label(s.phase, taps_done, c.taps);
   if (opened && s.time > 0) s.flow_rate = s.passed / s.time;
   if (s.phase == Phase::kDischarging) {
     s.recent_flow_rate = session.recent_flow_rate();

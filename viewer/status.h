@@ -5,6 +5,7 @@
 
 #include <cstdint>
 #include <string>
+#include <vector>
 
 #include "clogbox/frame.h"
 #include "clogbox/simulation.h"
@@ -46,14 +47,11 @@ struct Status {
   uint64_t seed = 0;
   bool auto_mode = false;
   Protocol protocol = Protocol::kRefill;
-  // unclog: the avalanche of this fill (1-based) out of Config.avalanches; whether P applies.
-  int avalanche = 0, avalanches = 0;
-  bool can_perturb = false;
-  int line_of_sight = 0;  // grains the next perturbation removes (shown after a clog)
-  // tap: taps done of Config.taps, and the packing fraction before the first tap and once
-  // settled after the last (0 until measured).
-  int taps_done = 0, taps = 0;
-  double packing_fraction_before_tap = 0, packing_fraction = 0;
+  int avalanche = 0;         // its index in the fill's sequence: > 0 when a perturbation started it
+  bool can_perturb = false;  // a held clog of a sequence protocol: P starts the next avalanche
+  // What the protocol says it is doing (Simulation::protocol_notes): "unclog: avalanche 2 of at
+  // most 10 of this fill", "tap: 1 of 3 taps done", the grains in line of sight.
+  std::vector<ProtocolNote> protocol_notes;
   std::string verdict;       // this silo's verdict, once final
   std::string last_verdict;  // the most recent verdict of any silo (Auto keeps showing it)
   // --replay: which journal line is on screen ("square D = 3 run 2"), and once it has ended,

@@ -30,6 +30,18 @@ struct SiloState {
   }
 };
 
+// What a protocol's notes read: plain values of the running silo.
+struct ProtocolView {
+  const Config& config;
+  Phase phase;
+  const RunResult& result;  // the avalanche under way (its index in the fill's sequence)
+  bool sequence_done;       // the fill has no further avalanche
+  int line_of_sight;        // grains perturb() would remove now (after a clog; else 0)
+  // The packing's facts once the pile has come to rest (the stored packing's during and after
+  // the discharge); nullptr while filling and settling.
+  const Packing* packing;
+};
+
 class ProtocolRules {
  public:
   virtual ~ProtocolRules() = default;
@@ -67,6 +79,9 @@ class ProtocolRules {
   // Whether a held clog shows the grains the next perturbation would move (the frame's
   // line-of-sight flags), while the fill still has an avalanche to come.
   virtual bool shows_line_of_sight() const { return false; }
+
+  // What the protocol is doing, in words, for a front end's status (Simulation::protocol_notes).
+  virtual std::vector<ProtocolNote> notes(const ProtocolView&) const { return {}; }
 };
 
 // Grains leave the silo this far below the base (reinjected ones too): far enough that they no

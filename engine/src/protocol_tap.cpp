@@ -1,12 +1,21 @@
 // The tap protocol: once the pile has come to rest it is tapped config.taps times (the silo, a
 // kinematic body, moves up and back by a half-sine pulse, TapPulse) and left to settle after
 // each tap, before the aperture opens. The packing fraction before the first tap is recorded.
+#include <cstdio>
+#include <string>
+
 #include "protocol_rules.h"
 #include "tap_pulse.h"
 
 namespace clogbox {
 
 namespace {
+
+std::string fixed4(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.4f", v);
+  return buf;
+}
 
 class TapRules final : public ProtocolRules {
  public:
@@ -33,6 +42,20 @@ class TapRules final : public ProtocolRules {
     return true;
   }
   int cycles_done() const override { return taps_done_; }
+  std::vector<ProtocolNote> notes(const ProtocolView& v) const override {
+    std::vector<ProtocolNote> out{{"tap: " + std::to_string(taps_done_) + " of " +
+                                   std::to_string(v.config.taps) + " taps done"}};
+    const double before = v.packing ? v.packing->packing_fraction_before_tap : 0;
+    const double after = v.packing ? v.packing->packing_fraction : 0;
+    if (before > 0 && after > 0)
+      out.push_back(
+          {"packing fraction: " + fixed4(before) + " before tapping, " + fixed4(after) + " after"});
+    else if (before > 0)
+      out.push_back({"packing fraction before tapping: " + fixed4(before)});
+    else if (after > 0)
+      out.push_back({"packing fraction: " + fixed4(after) + " (no taps)"});
+    return out;
+  }
 
  private:
   TapPulse pulse_;

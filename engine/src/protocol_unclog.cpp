@@ -40,6 +40,17 @@ class UnclogRules final : public ProtocolRules {
   }
   void perturb(SiloState& s) override { remove_line_of_sight(s); }
   bool shows_line_of_sight() const override { return true; }
+  std::vector<ProtocolNote> notes(const ProtocolView& v) const override {
+    std::vector<ProtocolNote> out{{"unclog: avalanche " + std::to_string(v.result.avalanche + 1) +
+                                   " of at most " + std::to_string(v.config.avalanches) +
+                                   " of this fill"}};
+    if (v.phase == Phase::kClogged && !v.sequence_done)
+      out.push_back({std::to_string(v.line_of_sight) +
+                         (v.line_of_sight == 1 ? " grain" : " grains") +
+                         " in line of sight (ringed), removed by the next perturbation",
+                     true});
+    return out;
+  }
 
  private:
   void remove_line_of_sight(SiloState& s) {

@@ -125,6 +125,16 @@ bool Simulation::sequence_done() const { return impl_->done; }
 int Simulation::taps_done() const { return impl_->rules->cycles_done(); }
 void Simulation::perturb() { impl_->perturb(); }
 
+std::vector<ProtocolNote> Simulation::protocol_notes() const {
+  const Impl& s = *impl_;
+  const bool clog_held = s.phase == Phase::kClogged && s.rules->shows_line_of_sight() && !s.done;
+  const int sight = clog_held ? static_cast<int>(line_of_sight().size()) : 0;
+  const bool at_rest = s.phase != Phase::kEmpty && s.phase != Phase::kSettling;
+  const Packing& facts = phase_is_final(s.phase) ? s.result.packing_info : s.info;
+  const ProtocolView view{s.config, s.phase, s.result, s.done, sight, at_rest ? &facts : nullptr};
+  return s.rules->notes(view);
+}
+
 std::vector<int> Simulation::line_of_sight() const {
   Impl& s = *impl_;
   return line_of_sight_grains(*s.silo, s.bodies, s.passed);

@@ -3,6 +3,8 @@
 // statistics leave out each fill's first avalanche; the tap phase reads "tapping (k/K)".
 #include <gtest/gtest.h>
 
+#include <cstdio>
+
 #include "avalanche_log.h"
 #include "params.h"
 #include "session.h"
@@ -142,8 +144,15 @@ TEST(ProtocolSession, ManualPerturbStartsTheNextAvalancheOfTheSameFill) {
   EXPECT_GT(flagged, 0);
   const Status st = make_status(s);
   EXPECT_TRUE(st.can_perturb);
-  EXPECT_EQ(st.line_of_sight, flagged);
-  EXPECT_EQ(st.avalanche, 1);
+  EXPECT_EQ(st.avalanche, 0);
+  // The protocol's own notes: where the sequence is, and the flagged grains, counted alike.
+  ASSERT_EQ(st.protocol_notes.size(), 2u);
+  EXPECT_EQ(st.protocol_notes[0].text, "unclog: avalanche 1 of at most 3 of this fill");
+  EXPECT_FALSE(st.protocol_notes[0].line_of_sight);
+  EXPECT_EQ(st.protocol_notes[1].text,
+            std::to_string(flagged) + (flagged == 1 ? " grain" : " grains") +
+                " in line of sight (ringed), removed by the next perturbation");
+  EXPECT_TRUE(st.protocol_notes[1].line_of_sight);
   // Recorded, and (the first of its fill) left out of the runs, as summary.csv does.
   EXPECT_EQ(s.log().group(c)->dropped_first_of_fill, 1);
   EXPECT_EQ(s.log().group(c)->runs, 0);
@@ -153,7 +162,10 @@ TEST(ProtocolSession, ManualPerturbStartsTheNextAvalancheOfTheSameFill) {
   EXPECT_EQ(s.simulation()->phase(), Phase::kDischarging);
   EXPECT_EQ(s.finished(), nullptr);  // the next avalanche has no verdict yet
   EXPECT_EQ(s.run_seed(), seed);     // same silo, no refill
-  EXPECT_EQ(make_status(s).avalanche, 2);
+  const Status next = make_status(s);
+  EXPECT_EQ(next.avalanche, 1);
+  ASSERT_EQ(next.protocol_notes.size(), 1u);  // flowing again: no grains to flag
+  EXPECT_EQ(next.protocol_notes[0].text, "unclog: avalanche 2 of at most 3 of this fill");
   EXPECT_TRUE(s.runnable());
 }
 
@@ -203,15 +215,40 @@ TEST(ProtocolStatus, TapSiloShowsTappingThenPackingFractionsBeforeAndAfter) {
     const Status st = make_status(s);
     if (st.phase == Phase::kTapping) {
       saw_tapping = true;
-      EXPECT_EQ(st.phase_text, "tapping (" + std::to_string(st.taps_done + 1) + "/2)");
-      EXPECT_GT(st.packing_fraction_before_tap, 0);
+      const int done = s.simulation()->taps_done();
+      EXPECT_EQ(st.phase_text, "tapping (" + std::to_string(done + 1) + "/2)");
+      ASSERT_EQ(st.protocol_notes.size(), 2u);
+      EXPECT_EQ(st.protocol_notes[0].text, "tap: " + std::to_string(done) + " of 2 taps done");
+      EXPECT_EQ(st.protocol_notes[1].text.rfind("packing fraction before tapping: 0.", 0), 0u)
+          << st.protocol_notes[1].text;
     }
   }
   ASSERT_TRUE(saw_tapping);
   ASSERT_EQ(s.simulation()->phase(), Phase::kSettled);
   const Status st = make_status(s);
-  EXPECT_EQ(st.taps_done, 2);
   EXPECT_EQ(st.phase_text, "settled: ready to open");
-  EXPECT_GT(st.packing_fraction_before_tap, 0.3);
-  EXPECT_GT(st.packing_fraction, 0.3);
+  ASSERT_EQ(st.protocol_notes.size(), 2u);
+  EXPECT_EQ(st.protocol_notes[0].text, "tap: 2 of 2 taps done");
+  // "packing fraction: 0.7712 before tapping, 0.7790 after": both measured, both plausible.
+  double before = 0, after = 0;
+  ASSERT_EQ(std::sscanf(st.protocol_notes[1].text.c_str(),
+                        "packing fraction: %lf before tapping, %lf after", &before, &after),
+            2)
+      << st.protocol_notes[1].text;
+  EXPECT_GT(before, 0.3);
+  EXPECT_GT(after, 0.3);
+  EXPECT_LT(after, 1.0);
+}
+
+// The paper's protocol has nothing to add: no notes, nothing to perturb.
+TEST(ProtocolStatus, RefillHasNoNotes) {
+  const Config c = small_silo(Shape::kSquare, 1.6);
+  Session s(c);
+  s.set_open_when_settled(true);
+  ASSERT_EQ(s.new_fill(c), "");
+  run_until_final(s);
+  const Status st = make_status(s);
+  EXPECT_TRUE(st.protocol_notes.empty());
+  EXPECT_FALSE(st.can_perturb);
+  EXPECT_NE(s.perturb().find("only in a protocol of avalanche sequences"), std::string::npos);
 }

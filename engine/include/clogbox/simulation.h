@@ -57,6 +57,16 @@ std::vector<RunResult> discharge_sequence(const Config& config, const Packing& p
 double measure_packing_fraction(const std::vector<Vec2>& centres, const GrainGeometry& geometry,
                                 double width, double base_y = 0);
 
+// One line a front end shows about what the avalanche protocol is doing ("unclog: avalanche 2 of
+// at most 10 of this fill", "tap: 1 of 3 taps done"). Written by the protocol itself
+// (engine/src/protocol_*.cpp), so a front end shows any protocol's state without knowing it.
+struct ProtocolNote {
+  std::string text;
+  // About the grains the next perturbation removes (the frame's line_of_sight flags): a front end
+  // draws it in their colour and may add how to perturb.
+  bool line_of_sight = false;
+};
+
 // A steppable silo for interactive front ends and tests. Phases advance on their own:
 // kEmpty -fill()-> kSettling -> kSettled (or kUnsettled) -open_aperture()-> kDischarging ->
 // kClogged / kDischarged / kTimedOut.
@@ -96,7 +106,8 @@ class Simulation {
   bool sequence_done() const;                     // no further avalanche for this fill
   const std::vector<RunResult>& results() const;  // every avalanche finished so far
   int taps_done() const;
-  uint64_t state_hash() const;  // FNV-1a over every grain's transform bits
+  std::vector<ProtocolNote> protocol_notes() const;  // what the protocol is doing, now
+  uint64_t state_hash() const;                       // FNV-1a over every grain's transform bits
 
  private:
   struct Impl;
