@@ -76,7 +76,7 @@ std::vector<StudyRow> collect_rows(const StudyPlan& plan, const std::string& out
   return rows;
 }
 
-// J_N against the arm's number, one series per (shape, D), one panel per N.
+// J_N by arm (named on the x axis), one series per (shape, D), one panel per N.
 render::Figure study_figure(const StudyPlan& plan, const std::vector<StudyRow>& rows,
                             const std::vector<int>& ns) {
   std::vector<std::string> arm_names;
@@ -89,19 +89,17 @@ render::Figure study_figure(const StudyPlan& plan, const std::vector<StudyRow>& 
   std::set<std::pair<Shape, double>> points;
   for (const auto& r : rows) points.insert({r.stats.shape, r.stats.aperture});
   render::Figure fig;
-  std::string legend_line;
-  for (size_t i = 0; i < arm_names.size(); ++i)
-    legend_line += (i ? ", " : "") + std::to_string(i + 1) + " " + arm_names[i];
   for (int n : ns) {
     render::Plot p;
     p.title = "J_" + std::to_string(n) + " by arm (95% Wilson bars)";
     p.x.title = "arm";
     p.x.min = 0.5;
     p.x.max = double(arm_names.size()) + 0.5;
+    for (size_t i = 0; i < arm_names.size(); ++i)
+      p.x.categories.push_back({double(i + 1), arm_names[i]});
     p.y.title = "J_" + std::to_string(n);
     p.y.min = 0;
     p.y.max = 1.05;
-    p.annotations.push_back(legend_line);
     p.legend = render::LegendPosition::kBest;
     size_t k = 0;
     for (const auto& [shape, d] : points) {

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <map>
 
 #include "clogbox/render/plot.h"
 
@@ -109,6 +110,63 @@ TEST(PlotLayout, FixedRangeIsKeptAndOutsidePointsCounted) {
       EXPECT_FLOAT_EQ(b.clip_max.y, info.axes.y1);
     }
   EXPECT_TRUE(clipped_batch);
+}
+
+// A category axis (the study report's arms): its named positions are the ticks, drawn as their
+// names under the axis at the mapped x; a name outside the range is left out.
+TEST(PlotLayout, CategoryAxisLabelsItsPositionsByName) {
+  Plot p;
+  p.x.min = 0.5;
+  p.x.max = 2.5;
+  p.x.categories = {{1, "default"}, {2, "restitution-0"}, {3, "outside"}};
+  p.series.push_back(series("a", {1, 2}, {0.2, 0.4}));
+  DrawList out;
+  const auto info = lay_out(p, out);
+  ASSERT_EQ(info.x_ticks.size(), 2u);
+  EXPECT_EQ(info.x_ticks[0].label, "default");
+  EXPECT_EQ(info.x_ticks[1].label, "restitution-0");
+  int found = 0;
+  for (const auto& t : out.texts()) {
+    if (t.text == "default" || t.text == "restitution-0") {
+      ++found;
+      EXPECT_NEAR(t.pos.x, info.x.map(t.text == "default" ? 1 : 2), 1.0) << t.text;
+      EXPECT_GT(t.pos.y, info.axes.y1) << "a category name above the axis";
+    }
+    EXPECT_NE(t.text, "outside");
+    EXPECT_NE(t.text, "1.5");  // no automatic ticks beside the names
+  }
+  EXPECT_EQ(found, 2);
+}
+
+// Many long names (a screening's twelve arms) alternate between two rows rather than overlap.
+TEST(PlotLayout, CrowdedCategoryNamesTakeTwoRows) {
+  Plot p;
+  p.x.title = "arm";
+  p.x.min = 0.5;
+  p.x.max = 12.5;
+  for (int i = 1; i <= 12; ++i) p.x.categories.push_back({i, "settle-energy-" + std::to_string(i)});
+  p.series.push_back(series("a", {1, 12}, {0.2, 0.4}));
+  DrawList out;
+  const auto info = lay_out(p, out, 1600, 900);
+  std::map<float, std::vector<const TextItem*>> rows;  // baseline -> the names on it
+  for (const auto& t : out.texts())
+    if (t.text.rfind("settle-energy-", 0) == 0) rows[t.pos.y].push_back(&t);
+  ASSERT_EQ(rows.size(), 2u) << "the names should take exactly two rows";
+  for (const auto& [y, names] : rows) {
+    EXPECT_GT(y, info.axes.y1);
+    for (size_t i = 1; i < names.size(); ++i) {
+      const float gap =
+          (names[i]->pos.x - 0.5f * text_width(names[i]->text, names[i]->size_px)) -
+          (names[i - 1]->pos.x + 0.5f * text_width(names[i - 1]->text, names[i - 1]->size_px));
+      EXPECT_GT(gap, 0) << names[i - 1]->text << " runs into " << names[i]->text;
+    }
+  }
+  // And the axis title stays below both rows.
+  for (const auto& t : out.texts()) {
+    if (t.text == "arm") {
+      EXPECT_GT(t.pos.y, rows.rbegin()->first);
+    }
+  }
 }
 
 TEST(PlotLayout, LogAxisSkipsNonPositiveDataCleanly) {

@@ -99,6 +99,12 @@ Range resolve_range(const Axis& axis, const std::vector<double>& values,
 }
 
 std::vector<Tick> ticks_for(const Axis& axis, Range range) {
+  if (!axis.categories.empty()) {
+    std::vector<Tick> ticks;
+    for (const auto& [value, label] : axis.categories)
+      if (value >= range.lo && value <= range.hi) ticks.push_back({value, label, true});
+    return ticks;
+  }
   return axis.scale == AxisScale::kLog ? log_ticks(range.lo, range.hi)
                                        : linear_ticks(range.lo, range.hi, 5);
 }

@@ -145,9 +145,23 @@ PlotLayout layout_plot_into(const Plot& plot, PixelRect area, const PlotStyle& s
   const float label_gap = 0.45f * st.tick_px;
   float left = area.x0 + pad + widest(info.y_ticks, st.tick_px) + label_gap;
   if (!plot.y.title.empty()) left += 1.35f * st.axis_title_px;
-  float bottom = area.y1 - pad - label_gap - st.tick_px;
-  if (!plot.x.title.empty()) bottom -= 1.35f * st.axis_title_px;
   const float right = area.x1 - pad - 0.5f * widest(info.x_ticks, st.tick_px);
+  // Long x labels (a category axis of many arms) that would run into each other alternate
+  // between two rows, the second one line lower.
+  const AxisMap x_map{plot.x.scale, xr.lo, xr.hi, left, right};
+  bool stagger = false;
+  {
+    float prev_end = -1e30f;
+    for (const auto& t : info.x_ticks) {
+      if (t.label.empty() || !x_map.valid(t.value)) continue;
+      const float half = 0.5f * text_width(t.label, st.tick_px), x = x_map.map(t.value);
+      if (x - half < prev_end + 0.5f * st.tick_px) stagger = true;
+      prev_end = x + half;
+    }
+  }
+  const float row_step = stagger ? 1.2f * st.tick_px : 0;
+  float bottom = area.y1 - pad - label_gap - st.tick_px - row_step;
+  if (!plot.x.title.empty()) bottom -= 1.35f * st.axis_title_px;
   info.axes = PixelRect{left, top, right, bottom};
   info.x = AxisMap{plot.x.scale, xr.lo, xr.hi, left, right};
   info.y = AxisMap{plot.y.scale, yr.lo, yr.hi, bottom, top};
@@ -177,11 +191,14 @@ PlotLayout layout_plot_into(const Plot& plot, PixelRect area, const PlotStyle& s
   out.set_tag("frame");
   out.stroke_closed({{left, top}, {right, top}, {right, bottom}, {left, bottom}}, st.frame_px,
                     st.frame);
+  int labelled = 0;
   for (const auto& t : info.x_ticks) {
     const float x = info.x.map(t.value), len = t.major ? st.tick_len_px : st.minor_tick_len_px;
     out.line({x, bottom}, {x, bottom - len}, st.frame_px, st.frame);
+    const float row = (labelled % 2) ? row_step : 0;
+    if (!t.label.empty()) ++labelled;
     if (!t.label.empty())
-      out.text(TextItem{{x, bottom + label_gap + ascent(st.tick_px)},
+      out.text(TextItem{{x, bottom + label_gap + ascent(st.tick_px) + row},
                         t.label,
                         st.tick_px,
                         st.text,

@@ -5,6 +5,7 @@
 #pragma once
 
 #include <optional>
+#include <utility>
 #include <string>
 #include <vector>
 
@@ -20,6 +21,9 @@ struct Axis {
   // Fixed ends; an unset end is the data's end widened by 4% of the data's span (of its log on a
   // log axis), so no marker sits on the frame. A log axis ignores a fixed end <= 0 and warns.
   std::optional<double> min, max;
+  // Named positions (a category axis: arm 1 "default", arm 2 "restitution-0"): when given, these
+  // are the axis's ticks and labels instead of the automatic ones (those outside the range drop).
+  std::vector<std::pair<double, std::string>> categories;
 };
 
 struct Marker {
