@@ -44,8 +44,8 @@ render::Plot histogram_plot(const GroupStats& g) {
   int64_t zeros = 0;
   for (const auto& a : g.samples) zeros += a.s == 0 && !a.censored;
   if (zeros > 0) plot.annotations.push_back(std::to_string(zeros) + " with s = 0 not shown");
-  plot.x = {"avalanche size s", render::AxisScale::kLog, std::nullopt, std::nullopt};
-  plot.y = {"n_s (normalised)", render::AxisScale::kLog, std::nullopt, std::nullopt};
+  plot.x = {"avalanche size s", render::AxisScale::kLog, std::nullopt, std::nullopt, {}};
+  plot.y = {"n_s (normalised)", render::AxisScale::kLog, std::nullopt, std::nullopt, {}};
   render::Series bins;
   bins.color = kSeriesColor;
   bins.line = true;
@@ -72,8 +72,8 @@ render::Plot jamming_plot(const GroupStats& g) {
   plot.annotations = {runs_note(g) + "; band: 95% Wilson"};
   // Padded past N = 1 and past 0 and 1: the first avalanches give steps at J = 0 and 1 from
   // N = 1 on, which must lie inside the frame, not on it.
-  plot.x = {"N", render::AxisScale::kLog, kJammingAxisN[0], std::nullopt};
-  plot.y = {"J_N", render::AxisScale::kLinear, kJammingAxisJ[0], kJammingAxisJ[1]};
+  plot.x = {"N", render::AxisScale::kLog, kJammingAxisN[0], std::nullopt, {}};
+  plot.y = {"J_N", render::AxisScale::kLinear, kJammingAxisJ[0], kJammingAxisJ[1], {}};
   render::Series j, low, high;
   j.label = "J_N";
   j.color = kSeriesColor;
