@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "batch_plugin.h"
+#include "clogbox/precision_rule.h"
 #include "commands.h"
 
 namespace clogbox::cli {
@@ -18,13 +19,21 @@ struct BatchOptions {
   int threads = 0;
   bool resume = false, quiet = false;
   std::vector<int> ns = {15, 50};
-  // --precision H (not given: a fixed --runs per point), --min-runs (not given: 50, or max-runs
-  // if fewer), --max-runs (not given: --runs).
+  // --precision H (not given: a fixed --runs per point), --min-runs (not given:
+  // default_pilot_runs(H, max-runs), precision.h), --max-runs (not given: --runs).
   double precision = 0;
+  // --targets DIR: with --precision, the final sizes a merge of the shards' pilots fixed
+  // (DIR/batch.json); empty: none.
+  std::string targets;
   int64_t min_runs = 0, max_runs = 0;
   bool precision_given = false, min_runs_given = false, max_runs_given = false;
   std::vector<std::shared_ptr<BatchPlugin>> plugins;
 };
+
+// The --precision rule of the options (off without --precision; min_runs defaulted), checked:
+// UsageError with one line naming the bad flag. What batch_command runs with; study and validate
+// call it first to refuse bad flags before they write anything.
+PrecisionRule batch_precision_rule(const BatchOptions& o);
 
 // Runs (or, with resume, finishes or extends to more runs) the batch in o.out. Throws
 // UsageError on bad input before anything is written; ExitStatus when stopped by a signal.

@@ -4,17 +4,33 @@
 #include <set>
 
 #include "clogbox/config_io.h"
+#include "commands.h"
 
 namespace clogbox::cli {
 
 std::map<PointKey, int64_t> known_targets(const BatchManifest& manifest,
                                           const std::vector<JournalRecord>& records) {
-  if (manifest.precision.enabled())
-    return precision_targets(manifest.precision, manifest.sweep, records);
   std::map<PointKey, int64_t> out;
+  if (manifest.precision.enabled()) {
+    out = precision_targets(manifest.precision, manifest.sweep, records);
+    out.insert(manifest.targets.begin(), manifest.targets.end());
+    return out;
+  }
   for (Shape shape : manifest.sweep.shapes)
     for (double d : manifest.sweep.apertures) out[{shape, d}] = manifest.sweep.runs;
   return out;
+}
+
+void merge_targets(std::map<PointKey, int64_t>& into, const std::string& into_source,
+                   const std::map<PointKey, int64_t>& more, const std::string& more_source) {
+  for (const auto& [point, runs] : more) {
+    const auto [it, added] = into.emplace(point, runs);
+    if (!added && it->second != runs)
+      throw UsageError(shape_name(point.first) + " D=" + format_double(point.second) + ": " +
+                       std::to_string(it->second) + " runs in " + into_source + " vs " +
+                       std::to_string(runs) + " in " + more_source +
+                       "; the same pilot cannot fix two sizes (edited files?)");
+  }
 }
 
 std::vector<WorkUnit> units_to_run(const BatchManifest& manifest,
@@ -49,7 +65,8 @@ void set_runs_targets(std::vector<GroupStatistics>& groups,
   }
 }
 
-std::string target_lines(const PrecisionRule& rule, const std::map<PointKey, int64_t>& before,
+std::string target_lines(const std::string& command, const PrecisionRule& rule,
+                         const std::map<PointKey, int64_t>& before,
                          const std::map<PointKey, int64_t>& fresh,
                          const std::vector<JournalRecord>& records) {
   const int64_t m = pilot_runs(rule);
@@ -60,7 +77,7 @@ std::string target_lines(const PrecisionRule& rule, const std::map<PointKey, int
   for (const auto& g : journal_statistics(pilot, rule.ns)) {
     const auto it = fresh.find({g.shape, g.aperture});
     if (it == fresh.end() || before.count(it->first)) continue;
-    out += "clogbox batch: precision +-" + format_double(rule.halfwidth) + ": " +
+    out += "clogbox " + command + ": precision +-" + format_double(rule.halfwidth) + ": " +
            shape_name(g.shape) + " D=" + format_double(g.aperture) + ": pilot of " +
            std::to_string(m) + " runs";
     for (int n : rule.ns) {

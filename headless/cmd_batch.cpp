@@ -3,6 +3,7 @@
 #include <csignal>
 #include <cstdio>
 #include <filesystem>
+#include <map>
 #include <memory>
 #include <set>
 #include <thread>
@@ -14,6 +15,7 @@
 #include "clogbox/batch.h"
 #include "clogbox/config_io.h"
 #include "clogbox/journal.h"
+#include "clogbox/precision.h"
 #include "commands.h"
 #include "dir_lock.h"
 #include "progress.h"
@@ -71,31 +73,33 @@ std::set<RunKey> keys_of(const std::vector<JournalRecord>& records) {
   return keys;
 }
 
-// The --precision rule of the flags (off without --precision), checked.
-PrecisionRule precision_rule(const BatchOptions& o, const Sweep& sweep, ShardSpec shard) {
-  PrecisionRule rule;
-  if (!o.precision_given) {
-    if (o.min_runs_given || o.max_runs_given)
-      throw UsageError(std::string(o.min_runs_given ? "--min-runs" : "--max-runs") +
-                       ": only with --precision H");
-    return rule;
-  }
-  // A point's final size comes from its whole pilot, which shards would split (see docs/cli.md).
-  if (shard.count > 1)
-    throw UsageError("--shard: " + format_shard(shard) +
-                     " with --precision: not supported yet; run a precision batch unsharded");
-  rule.halfwidth = o.precision;
-  rule.max_runs = sweep.runs;
-  if (rule.max_runs < 1)
-    throw UsageError("--max-runs: " + std::to_string(rule.max_runs) + "; allowed: integers >= 1");
-  rule.min_runs = o.min_runs_given ? o.min_runs : std::min<int64_t>(50, rule.max_runs);
-  rule.ns = o.ns;
-  try {
-    check_precision_rule(rule);
-  } catch (const std::invalid_argument& e) {
-    throw UsageError(e.what());
-  }
-  return rule;
+std::string joined(const std::vector<std::string>& items) {
+  std::string text;
+  for (const auto& item : items) text += (text.empty() ? "" : "; ") + item;
+  return text;
+}
+
+// --targets WHERE: the final sizes that a merge of the shards' pilots fixed (WHERE/batch.json,
+// written by `clogbox stats SHARD_DIRS... --out WHERE`), after checking that the merge is of this
+// very batch: another configuration, sweep or rule would have fixed other sizes.
+std::map<PointKey, int64_t> read_targets(const std::string& where, const BatchManifest& manifest) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  const std::string path = fs::is_directory(where, ec) ? BatchPaths(where).manifest : where;
+  const auto merged = read_manifest(path);
+  if (!merged)
+    throw UsageError("--targets: " + where +
+                     ": no batch.json there; give the directory that `clogbox stats SHARD_DIRS... "
+                     "--out DIR` wrote from the shards' pilots");
+  const auto diffs = manifest_differences(*merged, manifest, /*compare_shard=*/false);
+  if (!diffs.empty())
+    throw UsageError("--targets: " + path +
+                     " is of another batch (stored vs now): " + joined(diffs));
+  if (merged->targets.empty())
+    throw UsageError("--targets: " + path +
+                     " fixes no point's size: no pilot was complete in that merge; merge the "
+                     "pilots of every shard");
+  return merged->targets;
 }
 
 // Every plugin's observer of one run as one (nullptr when none observes).
@@ -125,6 +129,34 @@ std::unique_ptr<DischargeObserver> observe_run(const BatchOptions& o, const RunK
 
 }  // namespace
 
+PrecisionRule batch_precision_rule(const BatchOptions& o) {
+  PrecisionRule rule;
+  if (!o.precision_given) {
+    if (o.min_runs_given || o.max_runs_given || !o.targets.empty())
+      throw UsageError(std::string(o.min_runs_given   ? "--min-runs"
+                                   : o.max_runs_given ? "--max-runs"
+                                                      : "--targets") +
+                       ": only with --precision H");
+    return rule;
+  }
+  rule.halfwidth = o.precision;
+  rule.max_runs = o.max_runs_given ? o.max_runs : o.runs;  // make_sweep's runs
+  if (rule.max_runs < 1)
+    throw UsageError("--max-runs: " + std::to_string(rule.max_runs) + "; allowed: integers >= 1");
+  rule.ns = o.ns;
+  try {
+    // The default pilot depends on H, so H is checked first (with a stand-in pilot of 1).
+    rule.min_runs = 1;
+    check_precision_rule(rule);
+    rule.min_runs =
+        o.min_runs_given ? o.min_runs : default_pilot_runs(rule.halfwidth, rule.max_runs);
+    check_precision_rule(rule);
+  } catch (const std::invalid_argument& e) {
+    throw UsageError(e.what());
+  }
+  return rule;
+}
+
 void batch_command(const BatchOptions& o) {
   // Everything the user typed is checked before anything is written.
   const Config base = resolve_config(o.config, /*check=*/false);
@@ -138,10 +170,10 @@ void batch_command(const BatchOptions& o) {
   }
   for (int n : o.ns)
     if (n < 1) throw UsageError("--N: " + std::to_string(n) + "; allowed: integers >= 1");
-  const PrecisionRule rule = precision_rule(o, sweep, shard);
+  const PrecisionRule rule = batch_precision_rule(o);
 
   const BatchPaths paths(o.out);
-  const BatchManifest manifest{CLOGBOX_VERSION, base, sweep, shard, rule};
+  BatchManifest manifest{CLOGBOX_VERSION, base, sweep, shard, rule, {}};
   namespace fs = std::filesystem;
   std::error_code ec;
   // One writer per directory: an existing one is locked before anything in it is read (a new one
@@ -154,6 +186,7 @@ void batch_command(const BatchOptions& o) {
   uint64_t keep_bytes = 0;
   size_t old_columns = 0;  // the header's columns when the journal is of an earlier version
   bool resumed = false, grow_runs = false;
+  std::map<PointKey, int64_t> stored_targets;
   if (has_manifest || has_journal) {
     if (!o.resume)
       throw UsageError("--out: " + o.out +
@@ -169,15 +202,11 @@ void batch_command(const BatchOptions& o) {
     grow_runs = old->sweep.runs < manifest.sweep.runs;
     if (grow_runs) compared.sweep.runs = manifest.sweep.runs;
     const auto diffs = manifest_differences(compared, manifest);
-    if (!diffs.empty()) {
-      std::string text;
-      for (const auto& d : diffs) {
-        if (!text.empty()) text += "; ";
-        text += d;
-      }
+    if (!diffs.empty())
       throw UsageError("--resume: " + paths.manifest +
-                       " was started with another configuration (stored vs now): " + text);
-    }
+                       " was started with another configuration (stored vs now): " + joined(diffs));
+    // Sizes fixed under a smaller max-runs may have been clamped by it: not kept when it grows.
+    if (!grow_runs) stored_targets = old->targets;
     if (has_journal) {
       try {
         JournalContents contents = read_journal(paths.journal, &base);
@@ -189,6 +218,15 @@ void batch_command(const BatchOptions& o) {
       }
     }
     resumed = true;
+  }
+  // The final sizes known before any run: stored in batch.json, given by --targets, and from the
+  // pilots in the journal; all must agree.
+  manifest.targets = stored_targets;
+  if (!o.targets.empty())
+    merge_targets(manifest.targets, paths.manifest, read_targets(o.targets, manifest), o.targets);
+  if (rule.enabled()) {
+    auto from_journal = precision_targets(rule, sweep, done);
+    merge_targets(from_journal, paths.journal, manifest.targets, paths.manifest);
   }
   const std::vector<WorkUnit> units = units_to_run(manifest, done);
   // Journal lines outside this batch's sweep or shard would mean a foreign journal.
@@ -215,7 +253,8 @@ void batch_command(const BatchOptions& o) {
       throw UsageError("--out: another process started a batch in " + o.out +
                        " meanwhile; add --resume to finish it, or choose another directory");
   }
-  if (!has_manifest || grow_runs) write_file_atomically(paths.manifest, manifest_to_json(manifest));
+  if (!has_manifest || grow_runs || manifest.targets != stored_targets)
+    write_file_atomically(paths.manifest, manifest_to_json(manifest));
   if (old_columns > 0) {
     // New lines must match the header: the journal gets the current one first (docs/cli.md).
     keep_bytes = upgrade_journal(paths.journal, done);
@@ -257,12 +296,20 @@ void batch_command(const BatchOptions& o) {
     // Stage 2: the pilots are done (none can be missing unless stopped), so every point's final
     // size is now fixed, from the journal as it is on disk.
     const auto records = read_journal(paths.journal).records;
-    const auto fixed = known_targets(manifest, records);
-    if (!o.quiet) std::fputs(target_lines(rule, targets, fixed, records).c_str(), stderr);
-    targets = fixed;
+    const auto fixed = precision_targets(rule, sweep, records);
+    if (!o.quiet) std::fputs(target_lines("batch", rule, targets, fixed, records).c_str(), stderr);
+    targets = known_targets(manifest, records);
     progress.set_total(planned_runs(manifest, targets));
     run_batch(base, units_to_run(manifest, records), threads, callbacks);
   }
+  const size_t points = sweep.shapes.size() * sweep.apertures.size();
+  if (rule.enabled() && shard.count > 1 && g_signal == 0 && targets.size() < points && !o.quiet)
+    // A shard holds only its share of each pilot: the sizes come from a merge of all shards.
+    std::fprintf(stderr,
+                 "clogbox batch: shard %s has run its share of the pilots (%zu of %zu points' "
+                 "sizes known); merge the shards with `clogbox stats SHARD_DIRS... --out M`, then "
+                 "finish this shard with the same command and --resume --targets M\n",
+                 format_shard(shard).c_str(), targets.size(), points);
   progress.finish();
   for (const auto& p : o.plugins) p->finish();
 
@@ -278,7 +325,7 @@ void batch_command(const BatchOptions& o) {
   targets = known_targets(manifest, contents.records);
   meta.expected_runs = planned_runs(manifest, targets);
   meta.complete = static_cast<int64_t>(keys_of(contents.records).size()) == meta.expected_runs &&
-                  targets.size() == sweep.shapes.size() * sweep.apertures.size();
+                  targets.size() == points;
   const auto groups = write_outputs(o.out, contents.records, o.ns, meta);
   std::fputs(summary_table(groups, o.ns, rule.enabled()).c_str(), stdout);
   std::fflush(stdout);
@@ -345,10 +392,17 @@ void add_batch_command(CLI::App& app, std::vector<std::shared_ptr<BatchPlugin>> 
           ->type_name("H")
           ->multi_option_policy(CLI::MultiOptionPolicy::TakeLast);
   CLI::Option* min_runs =
-      sub->add_option("--min-runs", o->min_runs,
-                      "with --precision: the pilot's runs per point [default: 50, or --max-runs]")
+      sub->add_option(
+             "--min-runs", o->min_runs,
+             "with --precision: the pilot's runs per point [default: the smallest pilot whose "
+             "all-clog outcome ends the point, at most --max-runs; docs/cli.md]")
           ->type_name("M")
           ->multi_option_policy(CLI::MultiOptionPolicy::TakeLast);
+  sub->add_option("--targets", o->targets,
+                  "with --precision and --shard: the points' final sizes, fixed by a merge of the "
+                  "shards' pilots (clogbox stats SHARD_DIRS... --out DIR; docs/cli.md)")
+      ->type_name("DIR")
+      ->multi_option_policy(CLI::MultiOptionPolicy::TakeLast);
   CLI::Option* max_runs =
       sub->add_option("--max-runs", o->max_runs,
                       "with --precision: the most runs per point [default: --runs]")

@@ -27,9 +27,9 @@ struct ReproduceOptions {
   int64_t runs = 0;  // 0: the preset's
   int threads = 0;
   bool resume = false, quiet = false;
-  // --precision, --min-runs, --max-runs as typed: the batch checks them (max-runs defaults to
-  // the preset's runs, the batch's --runs).
-  std::string precision, min_runs, max_runs;
+  // --precision, --min-runs, --max-runs, --targets as typed: the batch checks them (max-runs
+  // defaults to the preset's runs, the batch's --runs).
+  std::string precision, min_runs, max_runs, targets;
   ConfigOptions config;
   FigureFlags figures;
 };
@@ -133,7 +133,7 @@ void reproduce_command(const ReproduceOptions& o) {
   if (o.resume) args.push_back("--resume");
   for (const auto& [flag, value] :
        {std::pair{"--precision", &o.precision}, std::pair{"--min-runs", &o.min_runs},
-        std::pair{"--max-runs", &o.max_runs}})
+        std::pair{"--max-runs", &o.max_runs}, std::pair{"--targets", &o.targets}})
     if (!value->empty()) args.insert(args.end(), {flag, *value});
   for (auto& flag : config_as_flags(config)) args.push_back(std::move(flag));
   // DIR stays locked from the batch's start to the last figure: an existing directory from now
@@ -191,6 +191,10 @@ void add_reproduce_command(CLI::App& app) {
   sub->add_option("--max-runs", o->max_runs,
                   "with --precision: the most runs per point [default: the preset's runs]")
       ->type_name("M");
+  sub->add_option("--targets", o->targets,
+                  "with --precision and --shard: the points' final sizes fixed by a merge of the "
+                  "shards' pilots (as for batch)")
+      ->type_name("DIR");
   sub->add_flag("--quiet", o->quiet, "no progress on stderr");
   o->figures.add_to(*sub);
   add_gl_flag(*sub);

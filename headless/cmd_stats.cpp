@@ -7,8 +7,10 @@
 #include <memory>
 
 #include "batch_files.h"
+#include "batch_precision.h"
 #include "clogbox/config_io.h"
 #include "clogbox/journal.h"
+#include "clogbox/precision.h"
 #include "commands.h"
 #include "dir_lock.h"
 
@@ -56,6 +58,8 @@ void stats_command(const StatsOptions& o) {
   std::map<RunKey, JournalRecord> merged;
   std::optional<BatchManifest> manifest;
   std::string manifest_source;
+  // --precision: the final sizes the inputs' manifests hold (shards finished with --targets).
+  std::map<PointKey, int64_t> stored_targets;
   std::vector<ShardSpec> shards;
   std::vector<std::string> journals;
   for (const auto& input : o.inputs) {
@@ -75,6 +79,8 @@ void stats_command(const StatsOptions& o) {
         throw UsageError(input + " is a batch of another configuration than " + manifest_source +
                          ": " + diffs.front());
       }
+      merge_targets(stored_targets, "the batch.json of the inputs before " + input, m->targets,
+                    BatchPaths(dir.empty() ? "." : dir).manifest);
       if (std::none_of(shards.begin(), shards.end(), [&](const ShardSpec& s) {
             return s.index == m->shard.index && s.count == m->shard.count;
           }))
@@ -108,10 +114,30 @@ void stats_command(const StatsOptions& o) {
     // The merged sweep is the whole sweep: every shard of it.
     BatchManifest whole = *manifest;
     whole.shard = {0, 1};
+    whole.targets.clear();
+    std::map<PointKey, int64_t> targets;
+    if (whole.precision.enabled()) {
+      // The pilots complete in the merge fix their points' sizes (the shards could not: each
+      // holds a share of every pilot). They go into the merged batch.json, for batch --targets.
+      targets = precision_targets(whole.precision, whole.sweep, records);
+      std::fputs(target_lines("stats", whole.precision, stored_targets, targets, records).c_str(),
+                 stderr);
+      merge_targets(targets, "the merged pilots", stored_targets, "the inputs' batch.json");
+      whole.targets = targets;
+    } else {
+      targets = known_targets(whole, records);
+    }
     meta.manifest = whole;
-    meta.expected_runs = count_runs(plan_work(whole.sweep, whole.shard));
-    meta.complete = static_cast<int64_t>(records.size()) == meta.expected_runs;
-    if (!meta.complete)
+    meta.expected_runs = planned_runs(whole, targets);
+    const size_t points = whole.sweep.shapes.size() * whole.sweep.apertures.size();
+    meta.complete =
+        static_cast<int64_t>(records.size()) == meta.expected_runs && targets.size() == points;
+    if (whole.precision.enabled() && targets.size() < points)
+      std::fprintf(stderr,
+                   "clogbox stats: precision: %zu of the %zu points' pilots are complete in the "
+                   "journals; the others' sizes are not fixed yet\n",
+                   targets.size(), points);
+    else if (!meta.complete)
       std::fprintf(stderr, "clogbox stats: %zu of the sweep's %lld runs are in the journals\n",
                    records.size(), static_cast<long long>(meta.expected_runs));
   } else {
@@ -141,7 +167,8 @@ void stats_command(const StatsOptions& o) {
   } else {
     groups = journal_statistics(records, o.ns);
   }
-  std::fputs(summary_table(groups, o.ns).c_str(), stdout);
+  std::fputs(summary_table(groups, o.ns, manifest && manifest->precision.enabled()).c_str(),
+             stdout);
   std::fflush(stdout);
 }
 

@@ -10,7 +10,8 @@
 # --dependency=afterok equals one unsharded batch exactly (summary.csv, distribution.csv, the
 # journal but its wall-clock column); the same with one task cancelled mid-run and requeued; an
 # array that starts at 1 (--array=1-3); an array that is not one range is refused with a message;
-# reproduce_paper.slurm on a tiny preset, merged by `clogbox plot`, equals one `clogbox
+# precision_sweep.sh (a --precision sweep: pilot array, merge, finish array, merge, chained by
+# dependencies) equals one unsharded precision batch; reproduce_paper.slurm on a tiny preset, merged by `clogbox plot`, equals one `clogbox
 # reproduce`. Every daemon is stopped by its pid and the directory removed, also on failure.
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
@@ -289,6 +290,28 @@ grep -q "batch_sweep.slurm: --array must be one range" "$work"/logs/clogbox-"$ar
 say "--array=0,2,5 refused: $(head -n 1 "$work"/logs/clogbox-"$array"_0.log)"
 check_time
 
+# ---- precision_sweep.sh: pilots array -> merge -> finish array -> merge, by dependencies
+say "the unsharded reference: clogbox batch ... --runs $RUNS --precision 0.3 --min-runs 4"
+"$clogbox" batch --config "$PRESET" --shapes "$SHAPES" --apertures "$APERTURES" --runs "$RUNS" \
+  --seed "$SEED" --precision 0.3 --min-runs 4 --threads 2 --quiet --out "$work/reference-precision" >/dev/null
+export OUT=$work/precision
+jobs=$(PRECISION=0.3 MIN_RUNS=4 SHARDS=3 \
+  SBATCH_ARGS="--cpus-per-task=1 --time=10 --output=$work/logs/%x-%A_%a.log" \
+  "$root/assets/cluster/precision_sweep.sh")
+read -r _ pilots _ merge_pilots _ finish _ merged <<<"$jobs"
+say "precision_sweep.sh submitted: $jobs"
+wait_job "$merged"
+for job in "$pilots" "$merge_pilots" "$finish"; do wait_job "$job"; done
+grep -q '"targets"' "$OUT/pilots/batch.json" || fail "precision_sweep.sh: the pilots' merge fixed no sizes"
+# The first array stopped at the pilots (run indices 0-3); the second added the rest.
+last_pilot_run=$(awk -F, 'NR == 1 { for (i = 1; i <= NF; i++) if ($i == "run") c = i; next }
+                          $c > m { m = $c } END { print m + 0 }' "$OUT/pilots/runs.csv")
+((last_pilot_run == 3)) || fail "precision_sweep.sh: the pilots' merge holds run $last_pilot_run, past the pilot (0-3)"
+same_result "$work/reference-precision" "$OUT/merged" "precision_sweep.sh"
+(($(wc -l <"$OUT/merged/runs.csv") > $(wc -l <"$OUT/pilots/runs.csv"))) ||
+  fail "precision_sweep.sh: the finish array added no run to the pilots"
+check_time
+
 # ---- reproduce_paper.slurm on a tiny preset, merged with clogbox plot
 cat >"$work/tiny-preset.json" <<'EOF'
 {
@@ -327,4 +350,4 @@ for f in "$work"/*.pid "$work"/munge/munged.pid; do
   ! kill -0 "$pid" 2>/dev/null || fail "a daemon (pid $pid, from ${f#"$work"/}) is still running"
 done
 say "all daemons stopped; $((SECONDS)) s in all"
-echo "cluster: 5 passed, 0 failed"
+echo "cluster: 6 passed, 0 failed"

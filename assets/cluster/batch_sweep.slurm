@@ -7,6 +7,10 @@
 #   sbatch --dependency=afterok:<jobid> assets/cluster/batch_merge.slurm
 #
 # Every shard must be started with the same flags; change the sweep here, not per task.
+# PRECISION=H makes it a --precision batch (RUNS is then the most runs per point, MIN_RUNS the
+# pilot, default the batch's): without TARGETS each shard runs only its share of the pilots; with
+# TARGETS=DIR (the merge of those pilots) it finishes its share of the sizes DIR fixed.
+# assets/cluster/precision_sweep.sh submits the four jobs of that.
 # This is the plain batch (journals and summaries); assets/cluster/reproduce_paper.slurm runs
 # `clogbox reproduce --preset paper` instead, which also draws the figures.
 #SBATCH --job-name=clogbox
@@ -27,6 +31,18 @@ SHAPES=${SHAPES:-disk,triangle,square,pentagon,hexagon,heptagon}
 APERTURES=${APERTURES:-1.5:7:0.5}
 RUNS=${RUNS:-1500}
 SEED=${SEED:-1}
+PRECISION=${PRECISION:-}
+MIN_RUNS=${MIN_RUNS:-}
+TARGETS=${TARGETS:-}
+precision=()
+if [ -n "$PRECISION" ]; then
+  precision=(--precision "$PRECISION")
+  if [ -n "$MIN_RUNS" ]; then precision+=(--min-runs "$MIN_RUNS"); fi
+  if [ -n "$TARGETS" ]; then precision+=(--targets "$TARGETS"); fi
+elif [ -n "$MIN_RUNS$TARGETS" ]; then
+  echo "batch_sweep.slurm: MIN_RUNS and TARGETS need PRECISION" >&2
+  exit 2
+fi
 
 # This task's shard: its 0-based position in the array, whatever the array's first id
 # (--array=1-16 gives shards 0..15 of 16, as --array=0-15 does). Slurm's SLURM_ARRAY_TASK_COUNT is
@@ -47,4 +63,4 @@ mkdir -p "$OUT"
 # exec, so the batch itself receives the signal.
 exec "$CLOGBOX" batch --config "$PRESET" --shapes "$SHAPES" --apertures "$APERTURES" \
   --runs "$RUNS" --seed "$SEED" --threads "${SLURM_CPUS_PER_TASK:-1}" \
-  --shard "$SHARD" --out "$OUT/shard-${index}" --resume
+  --shard "$SHARD" --out "$OUT/shard-${index}" --resume "${precision[@]}"

@@ -1,5 +1,6 @@
 // DIR/batch.json: what a batch directory was started with, so --resume and stats can refuse a
 // journal that belongs to another configuration.
+#include <algorithm>
 #include <nlohmann/json.hpp>
 #include <stdexcept>
 
@@ -26,6 +27,12 @@ std::string manifest_to_json(const BatchManifest& m) {
     j["precision"] = {{"halfwidth", m.precision.halfwidth},
                       {"min_runs", m.precision.min_runs},
                       {"N", m.precision.ns}};
+  if (!m.targets.empty()) {
+    auto& list = j["targets"] = nlohmann::ordered_json::array();
+    for (const auto& [point, runs] : m.targets)
+      list.push_back(
+          {{"shape", shape_name(point.first)}, {"aperture", point.second}, {"runs", runs}});
+  }
   j["seed_rule"] = "run seed = derive_run_seed(config.seed, shape, run), independent of D";
   return j.dump(2) + "\n";
 }
@@ -52,6 +59,28 @@ BatchManifest manifest_from_json(std::string_view text, const std::string& sourc
       m.precision.ns = p.at("N").get<std::vector<int>>();
       m.precision.max_runs = m.sweep.runs;
       check_precision_rule(m.precision);
+    }
+    if (j.contains("targets")) {
+      if (!m.precision.enabled()) throw std::invalid_argument("targets without precision");
+      for (const auto& t : j.at("targets")) {
+        const auto shape = parse_shape(t.at("shape").get<std::string>());
+        const double d = t.at("aperture").get<double>();
+        const int64_t runs = t.at("runs").get<int64_t>();
+        const std::string what = t.at("shape").get<std::string>() + " D=" + format_double(d);
+        if (!shape ||
+            std::find(m.sweep.shapes.begin(), m.sweep.shapes.end(), *shape) ==
+                m.sweep.shapes.end() ||
+            std::find(m.sweep.apertures.begin(), m.sweep.apertures.end(), d) ==
+                m.sweep.apertures.end())
+          throw std::invalid_argument("target of " + what + ", a point not in the sweep");
+        if (runs < pilot_runs(m.precision) || runs > m.precision.max_runs)
+          throw std::invalid_argument("target of " + what + ": " + std::to_string(runs) +
+                                      " runs, outside the pilot's " +
+                                      std::to_string(pilot_runs(m.precision)) + " .. max-runs " +
+                                      std::to_string(m.precision.max_runs));
+        if (!m.targets.emplace(PointKey{*shape, d}, runs).second)
+          throw std::invalid_argument("two targets of " + what);
+      }
     }
   } catch (const ConfigFileError& e) {
     throw std::invalid_argument(e.what());

@@ -48,6 +48,25 @@ double planning_value(const Proportion& pilot) {
 
 int64_t pilot_runs(const PrecisionRule& rule) { return std::min(rule.min_runs, rule.max_runs); }
 
+int64_t default_pilot_runs(double h, int64_t max_runs) {
+  // An all-clog pilot of m runs ends the point by itself when it needs at most m trials.
+  const auto ends_itself = [h](int64_t m) {
+    return trials_for_halfwidth(planning_value(wilson_interval(m, m)), h, m + 1) <= m;
+  };
+  // The planning value of m clogs in m, the lower end of their Wilson interval, grows with m, so
+  // the trials it needs shrink while m grows: ends_itself is false up to some m, then true.
+  if (max_runs < 1 || !ends_itself(max_runs)) return std::max<int64_t>(max_runs, 1);
+  int64_t lo = 1, hi = max_runs;  // ends_itself(hi)
+  while (lo < hi) {
+    const int64_t mid = lo + (hi - lo) / 2;
+    if (ends_itself(mid))
+      hi = mid;
+    else
+      lo = mid + 1;
+  }
+  return lo;
+}
+
 int64_t runs_target(const PrecisionRule& rule, const Summary& pilot) {
   const int64_t m = pilot_runs(rule);
   int64_t target = m;

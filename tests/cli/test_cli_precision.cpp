@@ -1,15 +1,18 @@
 // `clogbox batch --precision H`: each point stops at the size its pilot fixes, the same with 1 or
-// 2 threads and after a kill -9 and --resume; summary.csv's runs_target and halfwidth_J_N; the
-// flags' errors.
+// 2 threads, after a kill -9 and --resume, and with 3 shards (pilots, merge, --targets, merge);
+// summary.csv's runs_target and halfwidth_J_N; the flags' errors.
 #include <gtest/gtest.h>
 #include <signal.h>
 
+#include <array>
 #include <chrono>
+#include <fstream>
 #include <map>
 #include <sstream>
 #include <thread>
 
 #include "cli_helpers.h"
+#include "clogbox/batch.h"
 #include "clogbox/journal.h"
 #include "clogbox/precision.h"
 
@@ -145,6 +148,99 @@ TEST_F(CliPrecision, KilledAndResumedGivesTheSameJournal) {
       << refused.err;
 }
 
+// The shard procedure of docs/cli.md: each shard runs its share of the pilots; a merge fixes the
+// sizes into its batch.json; each shard finishes its share of them with --targets; the final
+// merge is the unsharded batch.
+TEST_F(CliPrecision, ThreeShardsMergedEqualOneBatch) {
+  TempDir dir("precision-shards");
+  auto shard_dir = [&](int i) { return dir / ("s" + std::to_string(i)); };
+  auto shard = [](int i) { return std::to_string(i) + "/3"; };
+  auto stats = [&](std::vector<int> shards, const std::string& out) {
+    std::vector<std::string> args = {"stats"};
+    for (int i : shards) args.push_back(shard_dir(i));
+    return run(concat(args, {"--N", "15", "--out", out}));
+  };
+  for (int i = 0; i < 3; ++i) {
+    const Output o = run(batch(shard_dir(i), {"--shard", shard(i), "--threads", "2"}));
+    ASSERT_EQ(o.code, 0) << o.err;
+    // A shard holds a share of every pilot, never a whole one: it stops at the pilots.
+    for (const auto& r : clogbox::read_journal(shard_dir(i) + "/runs.csv").records)
+      EXPECT_LT(r.run, 6) << "shard " << i << " ran past the pilot";
+  }
+  const Output pilots = stats({0, 1, 2}, dir / "pilots");
+  ASSERT_EQ(pilots.code, 0) << pilots.err;
+  // The merge fixed every point's size, the same as the unsharded batch's pilots did.
+  const auto manifest = clogbox::manifest_from_json(slurp(dir / "pilots/batch.json"), "pilots");
+  const clogbox::PrecisionRule rule{0.25, 6, 12, {15}};
+  const clogbox::Sweep sweep{{clogbox::Shape::kDisk, clogbox::Shape::kSquare}, {2.5, 4.5}, 12};
+  EXPECT_EQ(manifest.targets, clogbox::precision_targets(
+                                  rule, sweep, clogbox::read_journal(ref("runs.csv")).records));
+  EXPECT_EQ(manifest.targets.size(), 4u);
+  // A merge of one shard's pilots holds no whole pilot: it fixes nothing.
+  ASSERT_EQ(stats({0}, dir / "part").code, 0);
+  EXPECT_EQ(slurp(dir / "part/batch.json").find("targets"), std::string::npos);
+
+  for (int i = 0; i < 3; ++i) {
+    const Output o = run(batch(shard_dir(i), {"--shard", shard(i), "--threads", "2", "--resume",
+                                              "--targets", dir / "pilots"}));
+    ASSERT_EQ(o.code, 0) << o.err;
+  }
+  const Output merged = stats({0, 1, 2}, dir / "m");
+  ASSERT_EQ(merged.code, 0) << merged.err;
+  EXPECT_EQ(comparable_runs(dir / "m/runs.csv"), comparable_runs(ref("runs.csv")));
+  EXPECT_EQ(slurp(dir / "m/summary.csv"), slurp(ref("summary.csv")));
+  EXPECT_NE(slurp(dir / "m/metadata.json").find("\"complete\": true"), std::string::npos);
+  // A finished shard keeps the sizes in its batch.json: resumed without --targets, it runs
+  // nothing more.
+  const std::string finished = slurp(shard_dir(1) + "/runs.csv");
+  const Output again = run(batch(shard_dir(1), {"--shard", shard(1), "--resume"}));
+  ASSERT_EQ(again.code, 0) << again.err;
+  EXPECT_EQ(slurp(shard_dir(1) + "/runs.csv"), finished);
+
+  // Sizes from another batch are refused, naming what differs, and nothing is written: neither
+  // in a shard's directory nor in a new one.
+  const std::string pilots_json = slurp(dir / "pilots/batch.json");
+  const TempDir fresh("precision-fresh-shard");
+  const std::vector<std::array<std::string, 3>> edits = {
+      {"\"halfwidth\": 0.25", "\"halfwidth\": 0.3",
+       "precision: 0.3 (min-runs 6, N 15) vs 0.25 (min-runs 6, N 15)"},
+      {"\"seed\": 3", "\"seed\": 4", "seed: 4 vs 3"},
+      // The first "runs" is the sweep's (the targets' come after it).
+      {"\"runs\": 12", "\"runs\": 16", "runs: 16 vs 12"},
+  };
+  for (const auto& [from, to, says] : edits) {
+    std::string text = pilots_json;
+    const size_t at = text.find(from);
+    ASSERT_NE(at, std::string::npos) << from;
+    text.replace(at, from.size(), to);
+    const TempDir other("precision-other-targets");
+    std::ofstream(other / "batch.json") << text;
+    for (const std::string& out : {shard_dir(2), fresh / "s"}) {
+      const std::string journal = slurp(out + "/runs.csv"), json = slurp(out + "/batch.json");
+      const Output o = run(batch(out, {"--shard", shard(2), "--resume", "--targets", other.path}));
+      EXPECT_EQ(o.code, 2) << says << "\n" << o.err;
+      EXPECT_NE(o.err.find("--targets: " + other.path +
+                           "/batch.json is of another batch (stored vs now): " + says),
+                std::string::npos)
+          << o.err;
+      EXPECT_EQ(std::count(o.err.begin(), o.err.end(), '\n'), 1) << o.err;
+      EXPECT_EQ(slurp(out + "/runs.csv"), journal);
+      EXPECT_EQ(slurp(out + "/batch.json"), json);
+    }
+  }
+  // No merge there, and a merge that fixed nothing.
+  const std::vector<std::pair<std::string, std::string>> empty = {
+      {fresh.path, "--targets: " + fresh.path + ": no batch.json there"},
+      {dir / "part", "--targets: " + dir / "part/batch.json fixes no point's size"}};
+  for (const auto& [where, says] : empty) {
+    const Output o = run(batch(fresh / "s", {"--shard", shard(0), "--targets", where}));
+    EXPECT_EQ(o.code, 2) << o.err;
+    EXPECT_NE(o.err.find(says), std::string::npos) << o.err;
+    EXPECT_EQ(std::count(o.err.begin(), o.err.end(), '\n'), 1) << o.err;
+  }
+  EXPECT_FALSE(exists(fresh / "s")) << "a refused shard was started";
+}
+
 TEST(CliPrecisionErrors, BadValuesExit2WithOneLineAndCreateNothing) {
   TempDir dir("precision-errors");
   const std::vector<std::pair<std::vector<std::string>, std::string>> cases = {
@@ -157,7 +253,7 @@ TEST(CliPrecisionErrors, BadValuesExit2WithOneLineAndCreateNothing) {
        "--min-runs: 9 is more than --max-runs 5"},
       {{"--precision", "0.1", "--max-runs", "0"}, "--max-runs: 0"},
       {{"--min-runs", "5"}, "--min-runs: only with --precision H"},
-      {{"--precision", "0.1", "--shard", "1/3"}, "--shard: 1/3 with --precision: not supported"},
+      {{"--targets", "somewhere"}, "--targets: only with --precision H"},
   };
   for (const auto& [args, says] : cases) {
     const Output o = run(concat({"batch", "--out", dir / "never"}, args));

@@ -129,6 +129,42 @@ TEST(Precision, RunsThatAreNotTrialsAreMadeUpFor) {
   EXPECT_EQ(targets.at({Shape::kHexagon, 3.0}), (trials * 40 + 29) / 30);
 }
 
+TEST(Precision, DefaultPilotIsTheSmallestThatAnAllClogOutcomeEnds) {
+  // By the definition, with the formula written out: m clogs in m need at most m trials, m - 1
+  // clogs in m - 1 more than m - 1.
+  const auto ends_itself = [](int64_t m, double h) {
+    return smallest_n(plan_p(m, m), h, m + 1) <= m;
+  };
+  for (double h : {0.0253, 0.025, 0.05, 0.1, 0.1637, 0.25}) {
+    const int64_t m = default_pilot_runs(h, 100000);
+    EXPECT_TRUE(ends_itself(m, h)) << h;
+    if (m > 1) {
+      EXPECT_FALSE(ends_itself(m - 1, h)) << h;
+    }
+    // Such a pilot is its point's final size; no clog at all (J = 0) is the same by symmetry.
+    const PrecisionRule rule{h, m, 100000, {15}};
+    for (int clogged : {50, 0}) {
+      const auto records = journal(Shape::kDisk, 3, m, clogged);
+      EXPECT_EQ(precision_targets(rule, one_point(Shape::kDisk, 3, 100000), records)
+                    .at({Shape::kDisk, 3.0}),
+                m)
+          << h << " " << clogged;
+    }
+  }
+  // The numbers docs/cli.md and precision.h quote.
+  EXPECT_EQ(default_pilot_runs(0.0253, 1500), 163);
+  EXPECT_EQ(default_pilot_runs(0.025, 1500), 165);
+  EXPECT_EQ(default_pilot_runs(0.05, 1500), 79);
+  EXPECT_EQ(default_pilot_runs(0.1637, 1500), 19);
+  EXPECT_EQ(default_pilot_runs(0.5, 1500), 1);  // one run at +-0.5 says everything asked
+  // Clamped to max-runs: a pilot that is the whole batch.
+  EXPECT_EQ(default_pilot_runs(0.025, 100), 100);
+  EXPECT_EQ(default_pilot_runs(0.025, 164), 164);
+  EXPECT_EQ(default_pilot_runs(0.025, 165), 165);
+  EXPECT_EQ(default_pilot_runs(0.025, 166), 165);
+  EXPECT_EQ(default_pilot_runs(0.1637, 1), 1);
+}
+
 TEST(Precision, RuleValuesAreChecked) {
   EXPECT_NO_THROW(check_precision_rule({0.5, 1, 1, {15}}));
   for (const PrecisionRule& bad :
@@ -139,16 +175,17 @@ TEST(Precision, RuleValuesAreChecked) {
 }
 
 // Made-up Bernoulli data: for each true J, many replications of the whole two-stage design
-// (pilot of 30, final size from the rule, H = 0.05, cap 400), and how often the final Wilson
-// interval covers the true J. Seeded, so the counts are the same on every machine.
-// Tolerance: even at a fixed n the Wilson interval's coverage oscillates around 95%, down to about
-// 93% for some (J, n) (Brown, Cai and DasGupta, Statistical Science 16 (2001) 101-133), and 2000
-// replications have a Monte Carlo standard error of 0.5%; so each J must be covered at least 92%
-// (and at most 99.5%) of the time, and the mean over the J values must lie within 94-96%. A rule
-// that peeks (stops when the interval first gets narrow) or computes the final interval from the
-// second stage alone would fall outside.
-TEST(Precision, FinalIntervalsCoverTheTrueJAbout95PercentOfTheTime) {
-  const PrecisionRule rule{0.05, 30, 400, {15}};
+// (pilot of 30, and the default pilot of 79; final size from the rule, H = 0.05, cap 400), and
+// how often the final Wilson interval covers the true J. Seeded, so the counts are the same on
+// every machine. Tolerance: even at a fixed n the Wilson interval's coverage oscillates around 95%,
+// down to about 93% for some (J, n) (Brown, Cai and DasGupta, Statistical Science 16 (2001)
+// 101-133), and 2000 replications have a Monte Carlo standard error of 0.5%; so each J must be
+// covered at least 92% (and at most 99.5%) of the time, and the mean over the J values must lie
+// within 94-96%. A rule that peeks (stops when the interval first gets narrow) or computes the
+// final interval from the second stage alone would fall outside.
+namespace {
+
+void expect_coverage_about_95_percent(const PrecisionRule& rule) {
   std::mt19937_64 rng(20261215);
   auto bernoulli = [&](double p) { return double(rng() >> 11) * 0x1.0p-53 < p; };
   const std::vector<double> js = {0.01, 0.02, 0.05, 0.1, 0.2, 0.3, 0.5, 0.7, 0.8, 0.9, 0.95, 0.98};
@@ -177,4 +214,13 @@ TEST(Precision, FinalIntervalsCoverTheTrueJAbout95PercentOfTheTime) {
   const double mean = sum / double(js.size());
   EXPECT_GE(mean, 0.94);
   EXPECT_LE(mean, 0.96);
+}
+
+}  // namespace
+
+TEST(Precision, FinalIntervalsCoverTheTrueJAbout95PercentOfTheTime) {
+  for (int64_t pilot : {int64_t{30}, default_pilot_runs(0.05, 400)}) {
+    SCOPED_TRACE("pilot of " + std::to_string(pilot));
+    expect_coverage_about_95_percent(PrecisionRule{0.05, pilot, 400, {15}});
+  }
 }

@@ -7,10 +7,12 @@
 #include <compare>
 #include <cstdint>
 #include <functional>
+#include <map>
 #include <memory>
 #include <set>
 #include <string>
 #include <string_view>
+#include <utility>
 #include <vector>
 
 #include "clogbox/config.h"
@@ -53,6 +55,9 @@ struct RunKey {
   int avalanche = 0;  // unclog protocol: the avalanche of the run's fill (always 0 otherwise)
   auto operator<=>(const RunKey&) const = default;
 };
+
+// One (shape, D) point of a sweep.
+using PointKey = std::pair<Shape, double>;
 
 // One settled packing to discharge through `apertures` (those of the sweep still to run, in the
 // sweep's order).
@@ -111,9 +116,14 @@ struct BatchManifest {
   ShardSpec shard;
   // --precision (precision.h); off for a fixed number of runs. Its max_runs is sweep.runs.
   PrecisionRule precision = {};
+  // --precision with shards: the final sizes of the points whose pilots a merge of the shards
+  // held (`clogbox stats ... --out M` writes them; `batch --targets M` reads them). Derived from
+  // the pilots' runs, so not compared by manifest_differences; empty for other batches.
+  std::map<PointKey, int64_t> targets = {};
 };
 std::string manifest_to_json(const BatchManifest& manifest);
-// Throws std::invalid_argument naming `source` and what is wrong.
+// Throws std::invalid_argument naming `source` and what is wrong (a target of a point outside
+// the sweep, or outside [pilot, max-runs], included).
 BatchManifest manifest_from_json(std::string_view text, const std::string& source);
 // Human-readable differences ("grains: 60 vs 80", "shard: 0/3 vs 1/3"); the program version is
 // not compared. Shape and aperture of the base config are ignored (the sweep decides them).

@@ -2,6 +2,14 @@
 // +-H wide, by a two-stage design with an internal pilot.
 //
 // Stage 1, the pilot: run indices 0 .. m-1 of the point, m = min(min_runs, max_runs).
+// The default m (default_pilot_runs) is the smallest pilot that can end the point by itself: m
+// runs that all clog (J = 1 observed; J = 0 is the same by symmetry) give the planning value
+// below from their own Wilson interval, and that value already needs no more than m trials for
+// +-H. A smaller pilot is wasted on the points the rule saves most on, those at J = 0 or 1: it
+// cannot stop them at the pilot, so they run past it to the same m or more anyway (an all-clog
+// pilot of 50 at H = 0.025 asks for 414 runs; of 165, for 165). A larger one would spend runs
+// on those points that the rule does not ask for. About 163 runs at H = 0.0253, 19 at 0.1637, 79
+// at 0.05; clamped to max_runs, where it is the whole batch and nothing is saved.
 // Stage 2: from the pilot alone, the point's final size n is fixed once and for all, and run
 // indices m .. n-1 are added. The final intervals are Wilson intervals over all n runs, pilot
 // included (an "internal pilot", Wittes & Brittain, Statistics in Medicine 9 (1990) 65-72).
@@ -62,11 +70,13 @@ double planning_value(const Proportion& pilot);
 
 // The runs of the pilot: min(min_runs, max_runs).
 int64_t pilot_runs(const PrecisionRule& rule);
+// The default --min-runs for half-width h in (0, 0.5] and max_runs >= 1: the smallest m >= 1 with
+// trials_for_halfwidth(planning_value(m clogs in m), h, m + 1) <= m (see the top), or max_runs
+// when that m exceeds it.
+int64_t default_pilot_runs(double h, int64_t max_runs);
 // A point's final size from the summary of its pilot (summarize() over the pilot's runs, with the
 // rule's ns): as described at the top. A pilot with no trials at all gives max_runs.
 int64_t runs_target(const PrecisionRule& rule, const Summary& pilot);
-
-using PointKey = std::pair<Shape, double>;  // (shape, D)
 
 // The final size of every point of `sweep` whose pilot is wholly in `records` (a run counts once
 // its sequence ended); points whose pilot is unfinished are absent.
