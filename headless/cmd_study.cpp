@@ -30,6 +30,10 @@ struct StudyOptions {
   int threads = 0;
   bool resume = false, report = false, quiet = false, figure = true;
   std::vector<int> ns = {15, 50};
+  // --precision H, --min-runs, --max-runs as for batch; --precision over the file's "precision".
+  double precision = 0;
+  int64_t min_runs = 0, max_runs = 0;
+  bool precision_given = false, min_runs_given = false, max_runs_given = false;
 };
 
 std::vector<const StudyArm*> chosen_arms(const StudyPlan& plan, const std::string& list) {
@@ -137,6 +141,18 @@ void study_command(const StudyOptions& o) {
   const auto arms = chosen_arms(plan, o.arms);
   for (int n : o.ns)
     if (n < 1) throw UsageError("--N: " + std::to_string(n) + "; allowed: integers >= 1");
+  // The batches' --precision flags, checked here as the batch checks them, before the study
+  // writes anything.
+  BatchOptions rule;
+  rule.precision_given = o.precision_given || plan.precision > 0;
+  rule.precision = o.precision_given ? o.precision : plan.precision;
+  rule.min_runs_given = o.min_runs_given;
+  rule.min_runs = o.min_runs;
+  rule.max_runs_given = o.max_runs_given;
+  rule.max_runs = o.max_runs;
+  rule.runs = o.runs > 0 ? o.runs : plan.runs;
+  rule.ns = o.ns;
+  batch_precision_rule(rule);
   namespace fs = std::filesystem;
   std::error_code ec;
   if (!o.report) {
@@ -156,19 +172,21 @@ void study_command(const StudyOptions& o) {
     for (const StudyArm* arm : arms)
       for (const StudySweep& sweep : plan.sweeps) {
         if (!arm->runs_sweep(sweep.name)) continue;
-        BatchOptions b;
+        BatchOptions b = rule;
         b.out = study_batch_dir(o.out, *arm, sweep);
         b.shapes = sweep.shapes;
         b.apertures = sweep.apertures;
-        b.runs = o.runs > 0 ? o.runs : plan.runs;
         b.threads = o.threads;
         b.quiet = o.quiet;
-        b.ns = o.ns;
         b.resume = fs::exists(b.out + "/batch.json", ec);
         b.config.overrides = arm_settings(plan, *arm);
-        std::fprintf(stderr, "clogbox study: arm %s, sweep %s (%s at D = %s), %lld runs -> %s\n",
+        const std::string runs = b.precision_given
+                                     ? "precision +-" + format_double(b.precision) + ", at most " +
+                                           std::to_string(b.max_runs_given ? b.max_runs : b.runs)
+                                     : std::to_string(b.runs);
+        std::fprintf(stderr, "clogbox study: arm %s, sweep %s (%s at D = %s), %s runs -> %s\n",
                      arm->name.c_str(), sweep.name.c_str(), sweep.shapes.c_str(),
-                     sweep.apertures.c_str(), static_cast<long long>(b.runs), b.out.c_str());
+                     sweep.apertures.c_str(), runs.c_str(), b.out.c_str());
         batch_command(b);  // a signal stops it (ExitStatus) and with it the study
       }
   }
@@ -215,9 +233,24 @@ void add_study_command(CLI::App& app) {
       ->delimiter(',')
       ->capture_default_str()
       ->type_name("LIST");
+  CLI::Option* precision =
+      sub->add_option("--precision", o->precision,
+                      "every batch runs each (shape, D) point until its J_N intervals are about "
+                      "+-H, as batch --precision [default: the study file's \"precision\", if any]")
+          ->type_name("H");
+  CLI::Option* min_runs =
+      sub->add_option("--min-runs", o->min_runs, "with --precision: the pilot's runs per point")
+          ->type_name("M");
+  CLI::Option* max_runs =
+      sub->add_option("--max-runs", o->max_runs,
+                      "with --precision: the most runs per point [default: --runs]")
+          ->type_name("M");
   sub->add_flag("--quiet", o->quiet, "no progress on stderr");
   add_gl_flag(*sub);
-  sub->callback([o] {
+  sub->callback([o, precision, min_runs, max_runs] {
+    o->precision_given = precision->count() > 0;
+    o->min_runs_given = min_runs->count() > 0;
+    o->max_runs_given = max_runs->count() > 0;
     drop_duplicates(o->ns);
     study_command(*o);
   });

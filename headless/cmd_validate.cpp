@@ -40,6 +40,7 @@ void validate_command(ValidateOptions& o) {
     s.insert(s.end(), b.config.overrides.begin(), b.config.overrides.end());
     b.config.overrides = s;
   }
+  batch_precision_rule(b);  // bad --precision flags refused before a directory is made
   namespace fs = std::filesystem;
   std::string temp;
   if (b.out.empty()) {
@@ -90,9 +91,26 @@ void add_validate_command(CLI::App& app) {
   sub->add_flag("--resume", o->batch.resume, "finish or extend the batch in --out");
   sub->add_option("--threads", o->batch.threads, "worker threads [default: all cores]")
       ->check(CLI::Range(0, 4096));
+  CLI::Option* precision =
+      sub->add_option("--precision", o->batch.precision,
+                      "run each (shape, D) point until its J_N intervals are about +-H, as batch "
+                      "--precision (--runs is then the most per point)")
+          ->type_name("H");
+  CLI::Option* min_runs = sub->add_option("--min-runs", o->batch.min_runs,
+                                          "with --precision: the pilot's runs per point")
+                              ->type_name("M");
+  CLI::Option* max_runs =
+      sub->add_option("--max-runs", o->batch.max_runs,
+                      "with --precision: the most runs per point [default: --runs]")
+          ->type_name("M");
   sub->add_flag("--quiet", o->batch.quiet, "no progress on stderr");
   add_config_flags(*sub, o->batch.config);
-  sub->callback([o] { validate_command(*o); });
+  sub->callback([o, precision, min_runs, max_runs] {
+    o->batch.precision_given = precision->count() > 0;
+    o->batch.min_runs_given = min_runs->count() > 0;
+    o->batch.max_runs_given = max_runs->count() > 0;
+    validate_command(*o);
+  });
 }
 
 }  // namespace clogbox::cli

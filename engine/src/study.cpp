@@ -80,13 +80,20 @@ StudyPlan parse_study(std::string_view text, const std::string& source) {
         source + ": not valid JSON: " + (pos == std::string::npos ? what : what.substr(pos + 2)));
   }
   if (!j.is_object()) throw StudyError(source + ": must be a JSON object");
-  check_keys(j, {"description", "runs", "set", "sweeps", "arms"}, source);
+  check_keys(j, {"description", "runs", "precision", "set", "sweeps", "arms"}, source);
   StudyPlan plan;
   plan.description = get_string(j, "description", source, false);
   if (!j.contains("runs") || !j.at("runs").is_number_integer() || j.at("runs").get<int64_t>() < 1 ||
       j.at("runs").get<int64_t>() > 100000000)
     throw StudyError(source + ": runs must be an integer from 1 to 100000000");
   plan.runs = j.at("runs").get<int64_t>();
+  if (j.contains("precision")) {
+    const auto& p = j.at("precision");
+    if (!p.is_number() || !(p.get<double>() > 0 && p.get<double>() <= 0.5))
+      throw StudyError(source + ": precision " + p.dump() +
+                       "; allowed: a half-width in (0, 0.5] (runs is then the most per point)");
+    plan.precision = p.get<double>();
+  }
   if (j.contains("set")) plan.set = read_settings(j.at("set"), source + ": set");
   if (!j.contains("sweeps") || !j.at("sweeps").is_array() || j.at("sweeps").empty())
     throw StudyError(source + ": sweeps must be a non-empty array");

@@ -69,6 +69,18 @@ TEST(Study, RefusesBadFilesNamingTheKey) {
   EXPECT_NE(error_with("\"runs\": 12", "\"runs\": 0").find("runs must be"), std::string::npos);
 }
 
+TEST(Study, PrecisionIsAnOptionalHalfWidth) {
+  EXPECT_EQ(parse_study(kGood, "s.json").precision, 0);  // absent: a fixed number of runs
+  EXPECT_EQ(parse_study(with(kGood, "\"runs\": 12", "\"runs\": 12, \"precision\": 0.1"), "s.json")
+                .precision,
+            0.1);
+  for (const std::string bad : {"0", "0.6", "-0.1", "\"0.1\"", "null"})
+    EXPECT_NE(error_of(with(kGood, "\"runs\": 12", "\"runs\": 12, \"precision\": " + bad))
+                  .find("s.json: precision " + bad + "; allowed: a half-width in (0, 0.5]"),
+              std::string::npos)
+        << bad;
+}
+
 TEST(Study, TheShippedStudiesParse) {
   // Every study file shipped in assets/studies/, whatever its name.
   int files = 0;

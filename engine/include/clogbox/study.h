@@ -2,10 +2,12 @@
 // over the same sweeps of shapes x apertures with the same seeds, so every arm is compared with
 // the default run for run (paired). Each arm x sweep is an ordinary batch directory,
 // OUT/<arm>/<sweep>/, resumable and extendable to more runs. The study file is JSON:
-//   { "description": "...", "runs": 10, "set": {config key: value, ...},
+//   { "description": "...", "runs": 10, "precision": 0.1, "set": {config key: value, ...},
 //     "sweeps": [{"name": "heptagon-4.5", "shapes": "heptagon", "apertures": "4.5"}, ...],
 //     "arms":   [{"name": "default", "set": {}}, {"name": "walls-box", "set": {"walls": "box"},
 //                 "sweeps": ["heptagon-4.5"]}] }          (an arm's "sweeps": only those)
+// "precision" (optional) makes every batch a `batch --precision H` one, "runs" its most runs per
+// point.
 #pragma once
 
 #include <stdexcept>
@@ -37,8 +39,9 @@ struct StudyArm {
 
 struct StudyPlan {
   std::string description;
-  int64_t runs = 0;  // per shape and aperture
-  Settings set;      // every arm's base
+  int64_t runs = 0;      // per shape and aperture (with precision: at most)
+  double precision = 0;  // --precision H of every batch; 0: a fixed number of runs
+  Settings set;          // every arm's base
   std::vector<StudySweep> sweeps;
   std::vector<StudyArm> arms;
 };
