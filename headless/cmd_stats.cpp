@@ -129,9 +129,13 @@ void stats_command(const StatsOptions& o) {
     }
     meta.manifest = whole;
     meta.expected_runs = planned_runs(whole, targets);
+    // A run is one fill: under unclog it has a line per avalanche and is done once its sequence
+    // ended, so runs are counted by their last lines, not by lines.
+    const auto runs_done = static_cast<size_t>(std::count_if(
+        records.begin(), records.end(), [](const JournalRecord& r) { return r.sequence_end; }));
     const size_t points = whole.sweep.shapes.size() * whole.sweep.apertures.size();
     meta.complete =
-        static_cast<int64_t>(records.size()) == meta.expected_runs && targets.size() == points;
+        static_cast<int64_t>(runs_done) == meta.expected_runs && targets.size() == points;
     if (whole.precision.enabled() && targets.size() < points)
       std::fprintf(stderr,
                    "clogbox stats: precision: %zu of the %zu points' pilots are complete in the "
@@ -139,7 +143,7 @@ void stats_command(const StatsOptions& o) {
                    targets.size(), points);
     else if (!meta.complete)
       std::fprintf(stderr, "clogbox stats: %zu of the sweep's %lld runs are in the journals\n",
-                   records.size(), static_cast<long long>(meta.expected_runs));
+                   runs_done, static_cast<long long>(meta.expected_runs));
   } else {
     meta.expected_runs = static_cast<int64_t>(records.size());
   }

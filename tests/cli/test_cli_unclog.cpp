@@ -70,6 +70,12 @@ TEST(CliUnclog, SequencesInTheJournalAndFirstAvalanchesDroppedFromTheSummary) {
   EXPECT_EQ(summary[1][column(summary[0], "protocol")], "unclog");
   EXPECT_EQ(summary[1][column(summary[0], "dropped_first_of_fill")], "3");
   EXPECT_EQ(std::stoi(summary[1][column(summary[0], "runs")]), int(journal.size()) - 1 - 3);
+  // `stats` on it: the three runs (fills) are all there, however many lines their sequences took.
+  const Output st = clitest::run({"stats", dir / "b"});
+  ASSERT_EQ(st.code, 0) << st.err;
+  EXPECT_EQ(st.err.find("runs are in the journals"), std::string::npos) << st.err;
+  EXPECT_NE(slurp(dir / "b/metadata.json").find("\"complete\": true"), std::string::npos)
+      << slurp(dir / "b/metadata.json");
 }
 
 TEST(CliUnclog, ResumeFinishesACutSequenceWithoutRepeatingLines) {
