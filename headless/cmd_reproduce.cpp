@@ -131,8 +131,12 @@ void reproduce_command(const ReproduceOptions& o) {
       "--N",         ns_text(settings.ns),
       "--quiet"};  // the batch's bar is replaced by ReproduceProgress
   if (o.resume) args.push_back("--resume");
+  // The preset's sweep.precision / sweep.min_runs unless the flags say otherwise.
+  const std::string& precision = o.precision.empty() ? preset.precision : o.precision;
+  const std::string& min_runs =
+      o.min_runs.empty() && o.precision.empty() ? preset.min_runs : o.min_runs;
   for (const auto& [flag, value] :
-       {std::pair{"--precision", &o.precision}, std::pair{"--min-runs", &o.min_runs},
+       {std::pair{"--precision", &precision}, std::pair{"--min-runs", &min_runs},
         std::pair{"--max-runs", &o.max_runs}, std::pair{"--targets", &o.targets}})
     if (!value->empty()) args.insert(args.end(), {flag, *value});
   for (auto& flag : config_as_flags(config)) args.push_back(std::move(flag));

@@ -141,9 +141,13 @@ Preset parse_preset(const std::string& text, const std::string& source) {
             p.apertures = string_at(s, source, "sweep." + k);
           else if (k == "runs")
             p.runs = integer_at(s, source, "sweep." + k, 1, 100000000);
+          else if (k == "precision")
+            p.precision = format_double(number_at(s, source, "sweep." + k));
+          else if (k == "min_runs")
+            p.min_runs = std::to_string(integer_at(s, source, "sweep." + k, 1, 100000000));
           else
             throw UsageError(source + ": unknown key sweep." + k +
-                             "; allowed: shapes, apertures, runs");
+                             "; allowed: shapes, apertures, runs, precision, min_runs");
         }
       } else if (key == "config") {
         p.config_json = v.dump();

@@ -300,6 +300,33 @@ TEST_F(Reproduce, KilledAndResumedEqualsUninterrupted) {
     EXPECT_EQ(slurp(dir / ("k/" + std::string(f))), slurp(ref(f))) << f;
 }
 
+// A preset may carry the precision rule (sweep.precision, sweep.min_runs): the batch runs under
+// it and records it; a flag given to reproduce wins; a bad value is refused before anything runs.
+TEST(ReproducePresets, APresetsPrecisionRuleReachesTheBatch) {
+  TempDir dir("preset-precision");
+  std::string text = kPreset;
+  const std::string runs = "\"runs\": 3";
+  text.replace(text.find(runs), runs.size(), "\"runs\": 3, \"precision\": 0.3, \"min_runs\": 2");
+  std::ofstream(dir / "p.json") << text;
+  const Output o = run(reproduce(dir / "p.json", dir / "r"));
+  ASSERT_EQ(o.code, 0) << o.err;
+  const std::string manifest = slurp(dir / "r/batch.json");
+  EXPECT_NE(manifest.find("\"halfwidth\": 0.3"), std::string::npos) << manifest;
+  EXPECT_NE(manifest.find("\"min_runs\": 2"), std::string::npos) << manifest;
+  const Output flag = run(reproduce(dir / "p.json", dir / "f", {"--precision", "0.4"}));
+  ASSERT_EQ(flag.code, 0) << flag.err;
+  EXPECT_NE(slurp(dir / "f/batch.json").find("\"halfwidth\": 0.4"), std::string::npos);
+  std::string bad = text;
+  bad.replace(bad.find("0.3"), 3, "0.7");
+  std::ofstream(dir / "bad.json") << bad;
+  const Output refused = run(reproduce(dir / "bad.json", dir / "b"));
+  EXPECT_EQ(refused.code, 2);
+  EXPECT_NE(refused.err.find("--precision: 0.7; allowed: a half-width in (0, 0.5]"),
+            std::string::npos)
+      << refused.err;
+  EXPECT_FALSE(exists(dir / "b/runs.csv"));
+}
+
 TEST(ReproduceErrors, UnknownPresetListsThePresets) {
   TempDir dir("errors");
   const Output o = run({"reproduce", "--preset", "nosuch", "--out", dir / "x"});
