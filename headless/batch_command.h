@@ -1,5 +1,6 @@
-// `clogbox batch` as a function: the options of one batch directory and the call that runs it
-// (create or resume, journal, summaries). `study` and `validate` run their batches through it.
+// `clogbox batch` as a function: the options of one batch directory, the library request they
+// make (clogbox/batch_directory.h) and the call that runs it (create or resume, journal,
+// summaries). `study`, `validate` and `reproduce` run their batches through it.
 #pragma once
 
 #include <memory>
@@ -7,6 +8,7 @@
 #include <vector>
 
 #include "batch_plugin.h"
+#include "clogbox/batch_directory.h"
 #include "clogbox/precision_rule.h"
 #include "commands.h"
 
@@ -35,8 +37,19 @@ struct BatchOptions {
 // call it first to refuse bad flags before they write anything.
 PrecisionRule batch_precision_rule(const BatchOptions& o);
 
-// Runs (or, with resume, finishes or extends to more runs) the batch in o.out. Throws
-// UsageError on bad input before anything is written; ExitStatus when stopped by a signal.
+// The request of the options over `base`, the configuration the caller resolved (`origin`, its
+// flags and --config file, names the file in the errors of values it set): the checks of
+// `batch`'s flags, in their order, each a UsageError naming the flag. o.config is not read.
+BatchRequest batch_request(const BatchOptions& o, const Config& base, const ConfigOptions& origin);
+
+// Opens and runs the request (progress on stderr unless quiet), then prints the summary table
+// on stdout. Bad input: BatchError or UsageError before anything is written. Stopped by SIGINT
+// or SIGTERM: says so, then ExitStatus 128 + the signal. Returns the directory's lock, for a
+// caller that writes more there.
+std::shared_ptr<DirectoryLock> run_batch_request(BatchRequest request);
+
+// Runs (or, with resume, finishes or extends to more runs) the batch in o.out: the two above
+// over o.config.
 void batch_command(const BatchOptions& o);
 
 }  // namespace clogbox::cli

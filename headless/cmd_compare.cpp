@@ -12,7 +12,7 @@
 #include <string>
 #include <vector>
 
-#include "batch_files.h"
+#include "clogbox/batch_files.h"
 #include "clogbox/config_io.h"
 #include "clogbox/journal.h"
 #include "clogbox/render/figures.h"

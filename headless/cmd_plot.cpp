@@ -1,20 +1,20 @@
 // `clogbox plot DIR...`: the figures of `clogbox reproduce` again, from journals alone. One
-// directory: figures written there. Several (the shards of one sweep): merged by the stats
-// subcommand into --out (runs.csv, batch.json, summaries), then figures there.
+// directory: figures written there. Several (the shards of one sweep): merged as `clogbox stats`
+// merges them (stats_command.h) into --out (runs.csv, batch.json, summaries), then figures there.
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <memory>
 #include <sstream>
 
-#include "batch_files.h"
+#include "clogbox/batch_files.h"
+#include "clogbox/dir_lock.h"
 #include "commands.h"
-#include "dir_lock.h"
 #include "gl_flag.h"
-#include "reproduce_batch.h"
 #include "reproduce_flags.h"
 #include "reproduce_outputs.h"
 #include "reproduce_preset.h"
+#include "stats_command.h"
 
 namespace clogbox::cli {
 
@@ -65,11 +65,9 @@ void plot_command(const PlotOptions& o) {
   std::shared_ptr<DirectoryLock> lock;
   if (o.out.empty()) lock = lock_directory(dir, "plot", "");
   if (!o.out.empty()) {
-    std::vector<std::string> args = o.inputs;
-    std::string ns;
-    for (int n : settings.ns) ns += (ns.empty() ? "" : ",") + std::to_string(n);
-    args.insert(args.end(), {"--out", o.out, "--N", ns});
-    run_stats_subcommand(args);  // checks the shards belong together; prints the table
+    StatsOptions merge{o.inputs, settings.ns, o.out};
+    drop_duplicates(merge.ns);
+    stats_command(merge);  // checks the shards belong together; prints the table
     lock = lock_directory(o.out, "plot");
     if (!info_text.empty()) write_file_atomically(o.out + "/reproduce.json", info_text);
     dir = o.out;

@@ -1,18 +1,18 @@
 // `clogbox reproduce --preset paper|quick --out DIR`: the seed paper's study in one command. A
-// batch over the preset's sweep (run by the batch subcommand itself: same journal, resume, shards,
-// summaries), then Figures 2 and 3 and a Figure 1 montage from the sweep's own clogs, each PNG
-// next to the CSV it is drawn from. Any grid, sample size or config flag overrides the preset.
+// batch over the preset's sweep (run as `clogbox batch` runs one, batch_command.h: same journal,
+// resume, shards, summaries), then Figures 2 and 3 and a Figure 1 montage from the sweep's own
+// clogs, each PNG next to the CSV it is drawn from. Any grid, sample size or config flag overrides
+// the preset.
 #include <cstdio>
 #include <filesystem>
 #include <memory>
 
-#include "batch_files.h"
+#include "batch_command.h"
 #include "clogbox/config_io.h"
+#include "clogbox/dir_lock.h"
 #include "clogbox/journal.h"
 #include "commands.h"
-#include "dir_lock.h"
 #include "gl_flag.h"
-#include "reproduce_batch.h"
 #include "reproduce_flags.h"
 #include "reproduce_outputs.h"
 #include "reproduce_preset.h"
@@ -27,21 +27,14 @@ struct ReproduceOptions {
   int64_t runs = 0;  // 0: the preset's
   int threads = 0;
   bool resume = false, quiet = false;
-  // --precision, --min-runs, --max-runs, --targets as typed: the batch checks them (max-runs
-  // defaults to the preset's runs, the batch's --runs).
-  std::string precision, min_runs, max_runs, targets;
+  // --precision, --min-runs, --max-runs, --targets: the batch checks them (max-runs defaults to
+  // the preset's runs, the batch's --runs).
+  double precision = 0;
+  int64_t min_runs = 0, max_runs = 0;
+  bool precision_given = false, min_runs_given = false, max_runs_given = false;
+  std::string targets;
   ConfigOptions config;
   FigureFlags figures;
-};
-
-// Keeps the batch's lock on DIR (shared within the process) once the batch holds it.
-struct HoldDirectoryLock : BatchPlugin {
-  explicit HoldDirectoryLock(std::shared_ptr<DirectoryLock>& slot) : slot_(slot) {}
-  void add_flags(CLI::App&) override {}
-  void start(const BatchStartInfo& info) override {
-    if (!slot_) slot_ = lock_directory(info.out_dir, "reproduce");
-  }
-  std::shared_ptr<DirectoryLock>& slot_;
 };
 
 // defaults < preset's config < --config FILE < flags.
@@ -54,22 +47,29 @@ Config resolve_over_preset(const ReproduceOptions& o, const Preset& preset) {
   return c;
 }
 
-// The resolved configuration as batch flags: every field that differs from the defaults, written
-// so that it parses back to the same value (shortest round-trip form), so the batch (and its
-// batch.json, which --resume compares) sees exactly this configuration.
-std::vector<std::string> config_as_flags(const Config& c) {
-  std::vector<std::string> args;
-  for (const auto& field : config_differences(Config{}, c)) {
-    args.push_back("--" + field);
-    args.push_back(get_config_field(c, field));
-  }
-  return args;
-}
-
-std::string ns_text(const std::vector<int>& ns) {
-  std::string s;
-  for (int n : ns) s += (s.empty() ? "" : ",") + std::to_string(n);
-  return s;
+// The batch of the preset's sweep, with the flags given to reproduce over the preset's values.
+BatchOptions batch_options(const ReproduceOptions& o, const Preset& preset,
+                           const std::vector<int>& ns) {
+  BatchOptions b;
+  b.out = o.out;
+  b.shapes = o.shapes.empty() ? preset.shapes : o.shapes;
+  b.apertures = o.apertures.empty() ? preset.apertures : o.apertures;
+  b.runs = o.runs > 0 ? o.runs : preset.runs;
+  b.threads = o.threads;
+  b.shard = o.shard;
+  b.resume = o.resume;
+  b.quiet = true;  // the batch's bar is replaced by ReproduceProgress
+  b.ns = ns;
+  drop_duplicates(b.ns);
+  // The preset's sweep.precision / sweep.min_runs unless the flags say otherwise.
+  b.precision_given = o.precision_given || preset.precision.has_value();
+  b.precision = o.precision_given ? o.precision : preset.precision.value_or(0);
+  b.min_runs_given = o.min_runs_given || (!o.precision_given && preset.min_runs.has_value());
+  b.min_runs = o.min_runs_given ? o.min_runs : preset.min_runs.value_or(0);
+  b.max_runs_given = o.max_runs_given;
+  b.max_runs = o.max_runs;
+  b.targets = o.targets;
+  return b;
 }
 
 // The sweep actually run, with the preset's value beside each override, so a log of a trimmed
@@ -121,32 +121,16 @@ void reproduce_command(const ReproduceOptions& o) {
             "\nsweep: " + sweep_text(o, preset) + "\n";
   start_gl();  // the figures' backend, decided before the batch (metadata.json names it)
 
-  std::vector<std::string> args = {
-      "--out",       o.out,
-      "--shapes",    o.shapes.empty() ? preset.shapes : o.shapes,
-      "--apertures", o.apertures.empty() ? preset.apertures : o.apertures,
-      "--runs",      std::to_string(o.runs > 0 ? o.runs : preset.runs),
-      "--threads",   std::to_string(o.threads),
-      "--shard",     o.shard,
-      "--N",         ns_text(settings.ns),
-      "--quiet"};  // the batch's bar is replaced by ReproduceProgress
-  if (o.resume) args.push_back("--resume");
-  // The preset's sweep.precision / sweep.min_runs unless the flags say otherwise.
-  const std::string& precision = o.precision.empty() ? preset.precision : o.precision;
-  const std::string& min_runs =
-      o.min_runs.empty() && o.precision.empty() ? preset.min_runs : o.min_runs;
-  for (const auto& [flag, value] :
-       {std::pair{"--precision", &precision}, std::pair{"--min-runs", &min_runs},
-        std::pair{"--max-runs", &o.max_runs}, std::pair{"--targets", &o.targets}})
-    if (!value->empty()) args.insert(args.end(), {flag, *value});
-  for (auto& flag : config_as_flags(config)) args.push_back(std::move(flag));
   // DIR stays locked from the batch's start to the last figure: an existing directory from now
   // on, a new one from the moment the batch has created and locked it.
   std::shared_ptr<DirectoryLock> lock;
   std::error_code ec;
   if (std::filesystem::is_directory(o.out, ec)) lock = lock_directory(o.out, "reproduce");
-  run_batch_subcommand(args, {std::make_shared<ReproduceProgress>(o.quiet, header),
-                              std::make_shared<HoldDirectoryLock>(lock)});
+  // The resolved configuration itself: no --config file names the values it set.
+  BatchRequest request = batch_request(batch_options(o, preset, settings.ns), config, {});
+  request.hooks = {std::make_shared<ReproduceProgress>(o.quiet, header)};
+  const auto batch_lock = run_batch_request(std::move(request));
+  if (!lock) lock = batch_lock;
 
   // The figures and window counts come from the files alone, as `clogbox plot DIR` makes them.
   write_file_atomically(o.out + "/reproduce.json", reproduce_info_json(preset, settings));
@@ -186,15 +170,18 @@ void add_reproduce_command(CLI::App& app) {
       ->capture_default_str()
       ->type_name("i/n");
   sub->add_flag("--resume", o->resume, "finish a killed or stopped reproduce in --out");
-  sub->add_option("--precision", o->precision,
-                  "each (shape, D) point runs until its J_N intervals are about +-H (as for batch; "
-                  "the preset's runs are the most per point)")
-      ->type_name("H");
-  sub->add_option("--min-runs", o->min_runs, "with --precision: the pilot's runs per point")
-      ->type_name("M");
-  sub->add_option("--max-runs", o->max_runs,
-                  "with --precision: the most runs per point [default: the preset's runs]")
-      ->type_name("M");
+  CLI::Option* precision =
+      sub->add_option("--precision", o->precision,
+                      "each (shape, D) point runs until its J_N intervals are about +-H (as for "
+                      "batch; the preset's runs are the most per point)")
+          ->type_name("H");
+  CLI::Option* min_runs =
+      sub->add_option("--min-runs", o->min_runs, "with --precision: the pilot's runs per point")
+          ->type_name("M");
+  CLI::Option* max_runs =
+      sub->add_option("--max-runs", o->max_runs,
+                      "with --precision: the most runs per point [default: the preset's runs]")
+          ->type_name("M");
   sub->add_option("--targets", o->targets,
                   "with --precision and --shard: the points' final sizes fixed by a merge of the "
                   "shards' pilots (as for batch)")
@@ -203,7 +190,12 @@ void add_reproduce_command(CLI::App& app) {
   o->figures.add_to(*sub);
   add_gl_flag(*sub);
   add_config_flags(*sub, o->config);
-  sub->callback([o] { reproduce_command(*o); });
+  sub->callback([o, precision, min_runs, max_runs] {
+    o->precision_given = precision->count() > 0;
+    o->min_runs_given = min_runs->count() > 0;
+    o->max_runs_given = max_runs->count() > 0;
+    reproduce_command(*o);
+  });
 }
 
 }  // namespace clogbox::cli

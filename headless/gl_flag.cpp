@@ -17,6 +17,14 @@ std::string built_list() {
 
 }  // namespace
 
+std::optional<DrawingBackend> drawing_backend() {
+  const auto gl = offscreen::resolved_backend();
+  if (!gl) return std::nullopt;
+  return DrawingBackend{offscreen::backend_name(*gl),
+                        offscreen::backend_name(offscreen::requested_backend()),
+                        offscreen::resolved_backend_description()};
+}
+
 void add_gl_flag(CLI::App& app) {
   const CLI::Validator valid(
       [](std::string& text) -> std::string {

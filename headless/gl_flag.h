@@ -3,7 +3,10 @@
 #pragma once
 
 #include <CLI/CLI.hpp>
+#include <optional>
 #include <string>
+
+#include "clogbox/batch_files.h"
 
 namespace clogbox::cli {
 
@@ -14,6 +17,10 @@ void add_gl_flag(CLI::App& app);
 // runs, and metadata.json can say which one draws). Throws std::runtime_error (exit 1) when the
 // requested backend cannot make a context here.
 void start_gl();
+
+// The backend decided so far (nothing before start_gl, or a snapshot, decided one), for
+// metadata.json: what BatchRequest::drawing_backend and MergeRequest::drawing_backend ask.
+std::optional<DrawingBackend> drawing_backend();
 
 // The --version text: program version, the backends built, and the one `--gl auto` takes here.
 std::string version_text();

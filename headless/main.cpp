@@ -73,6 +73,9 @@ int main(int argc, char** argv) {
   } catch (const UsageError& e) {
     std::fprintf(stderr, "clogbox: error: %s\n", clogbox::escape_control(e.what()).c_str());
     return kUsageExitCode;
+  } catch (const clogbox::BatchError& e) {  // the batch library's usage errors
+    std::fprintf(stderr, "clogbox: error: %s\n", clogbox::escape_control(e.what()).c_str());
+    return kUsageExitCode;
   } catch (const clogbox::ConfigFileError& e) {
     std::fprintf(stderr, "clogbox: error: %s\n", clogbox::escape_control(e.what()).c_str());
     return kUsageExitCode;

@@ -2,7 +2,7 @@
 
 #include <cstdio>
 
-#include "batch_files.h"
+#include "clogbox/batch_files.h"
 #include "clogbox/journal.h"
 #include "commands.h"
 #include "reproduce_window.h"

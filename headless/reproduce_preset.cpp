@@ -142,9 +142,9 @@ Preset parse_preset(const std::string& text, const std::string& source) {
           else if (k == "runs")
             p.runs = integer_at(s, source, "sweep." + k, 1, 100000000);
           else if (k == "precision")
-            p.precision = format_double(number_at(s, source, "sweep." + k));
+            p.precision = number_at(s, source, "sweep." + k);
           else if (k == "min_runs")
-            p.min_runs = std::to_string(integer_at(s, source, "sweep." + k, 1, 100000000));
+            p.min_runs = integer_at(s, source, "sweep." + k, 1, 100000000);
           else
             throw UsageError(source + ": unknown key sweep." + k +
                              "; allowed: shapes, apertures, runs, precision, min_runs");

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -28,9 +29,10 @@ struct Preset {
   std::string shapes;     // as --shapes takes them
   std::string apertures;  // as --apertures takes them
   int64_t runs = 0;
-  // sweep.precision and sweep.min_runs: the preset's --precision H and --min-runs M (empty: off,
+  // sweep.precision and sweep.min_runs: the preset's --precision H and --min-runs M (none: off,
   // or the default pilot); flags given to reproduce win. The batch checks the values.
-  std::string precision, min_runs;
+  std::optional<double> precision;
+  std::optional<int64_t> min_runs;
   std::string config_json = "{}";  // the overrides of the paper's defaults, a JSON object
   FigureSettings figures;
 };

@@ -5,7 +5,7 @@
 #include <algorithm>
 #include <filesystem>
 
-#include "batch_files.h"
+#include "clogbox/batch_files.h"
 #include "clogbox/config_io.h"
 #include "clogbox/journal.h"
 

@@ -1,7 +1,7 @@
 // Progress of a whole reproduce sweep on stderr: the overall bar with rate and ETA (progress.h)
 // a line each time every point has one more run, with the ETA, and a line for every (shape, D)
 // point as it completes, with its own J_N so far and how long the
-// point took. Plugged into the batch as a BatchPlugin, so it sees every finished run.
+// point took. One of the batch's hooks (clogbox/batch_directory.h), so it sees every finished run.
 #pragma once
 
 #include <chrono>
@@ -12,18 +12,17 @@
 #include <string>
 #include <utility>
 
-#include "batch_plugin.h"
+#include "clogbox/batch_directory.h"
 #include "progress.h"
 
 namespace clogbox::cli {
 
-class ReproduceProgress : public BatchPlugin {
+class ReproduceProgress : public BatchHooks {
  public:
   // `header` (the preset and what was changed) is printed at start(), once the batch has checked
   // every flag, so a rejected command prints its error alone.
   explicit ReproduceProgress(bool quiet, std::string header = {}, std::FILE* out = stderr)
       : quiet_(quiet), header_(std::move(header)), out_(out) {}
-  void add_flags(CLI::App& /*batch*/) override {}
   void start(const BatchStartInfo& info) override;
   void on_run(const FinishedRun& run) override;
   void finish() override;

@@ -1,4 +1,4 @@
-#include "dir_lock.h"
+#include "clogbox/dir_lock.h"
 
 #include <fcntl.h>
 #include <sys/file.h>
@@ -14,9 +14,9 @@
 #include <stdexcept>
 #include <thread>
 
-#include "commands.h"
+#include "clogbox/batch_files.h"
 
-namespace clogbox::cli {
+namespace clogbox {
 
 namespace {
 
@@ -75,7 +75,7 @@ std::shared_ptr<DirectoryLock> lock_directory(const std::string& dir, const std:
       if (err == EWOULDBLOCK) {
         const std::string holder = holder_of(fd);
         ::close(fd);
-        throw UsageError((flag.empty() ? "" : flag + ": ") + dir +
+        throw BatchError((flag.empty() ? "" : flag + ": ") + dir +
                          " is in use by another clogbox process (" + holder + ", lock file " +
                          path + "); wait for it to finish or stop it");
       }
@@ -114,4 +114,4 @@ DirectoryLock::~DirectoryLock() {
   ::close(fd_);
 }
 
-}  // namespace clogbox::cli
+}  // namespace clogbox

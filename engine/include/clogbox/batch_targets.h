@@ -12,7 +12,7 @@
 #include "clogbox/journal.h"
 #include "clogbox/precision.h"
 
-namespace clogbox::cli {
+namespace clogbox {
 
 // The final size of every point whose size is known: the sweep's runs without --precision; with
 // it, the points whose pilot is all in `records`, and those the manifest's targets fix (the
@@ -20,7 +20,7 @@ namespace clogbox::cli {
 std::map<PointKey, int64_t> known_targets(const BatchManifest& manifest,
                                           const std::vector<JournalRecord>& records);
 
-// `into` with the targets of `more` added. A point in both with another size throws UsageError
+// `into` with the targets of `more` added. A point in both with another size throws BatchError
 // naming it and the two sources: "disk D=2.5: 11 runs in A vs 12 in B" (the sizes are fixed from
 // the same pilot runs, so they can differ only if the journals or manifests were edited).
 void merge_targets(std::map<PointKey, int64_t>& into, const std::string& into_source,
@@ -47,4 +47,4 @@ std::string target_lines(const std::string& command, const PrecisionRule& rule,
                          const std::map<PointKey, int64_t>& fresh,
                          const std::vector<JournalRecord>& records);
 
-}  // namespace clogbox::cli
+}  // namespace clogbox

@@ -9,7 +9,7 @@
 #include <string>
 #include <utility>
 
-namespace clogbox::cli {
+namespace clogbox {
 
 // Name of the lock file inside a batch directory.
 inline constexpr const char* kLockFileName = "clogbox.lock";
@@ -18,8 +18,9 @@ class DirectoryLock;
 
 // Locks the existing directory `dir` for `command` ("batch", "stats", ...). Within one process
 // the lock is shared: a second call for the same directory (reproduce running its batch) returns
-// the same lock, released when the last handle goes. Throws UsageError naming the holder's pid
-// when another process holds it (`flag`, if not empty, names where the directory came from, e.g.
+// the same lock, released when the last handle goes. Throws BatchError (batch_files.h) naming the
+// holder's pid when another process holds it (`flag`, if not empty, names where the directory came
+// from, e.g.
 // "--out"), and std::runtime_error when the lock file cannot be created.
 std::shared_ptr<DirectoryLock> lock_directory(const std::string& dir, const std::string& command,
                                               const std::string& flag = "--out");
@@ -41,4 +42,4 @@ class DirectoryLock {
   int fd_ = -1;
 };
 
-}  // namespace clogbox::cli
+}  // namespace clogbox

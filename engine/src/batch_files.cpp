@@ -1,4 +1,4 @@
-#include "batch_files.h"
+#include "clogbox/batch_files.h"
 
 #include <ctime>
 #include <filesystem>
@@ -6,12 +6,10 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
-#include "batch_precision.h"
+#include "clogbox/batch_targets.h"
 #include "clogbox/config_io.h"
-#include "commands.h"
-#include "offscreen/offscreen_context.h"
 
-namespace clogbox::cli {
+namespace clogbox {
 
 BatchPaths::BatchPaths(const std::string& d)
     : dir(d),
@@ -25,13 +23,13 @@ std::optional<BatchManifest> read_manifest(const std::string& path) {
   std::error_code ec;
   if (!std::filesystem::exists(path, ec)) return std::nullopt;
   std::ifstream in(path, std::ios::binary);
-  if (!in) throw UsageError(path + ": cannot read the batch manifest");
+  if (!in) throw BatchError(path + ": cannot read the batch manifest");
   std::ostringstream ss;
   ss << in.rdbuf();
   try {
     return manifest_from_json(ss.str(), path);
   } catch (const std::invalid_argument& e) {
-    throw UsageError(e.what());
+    throw BatchError(e.what());
   }
 }
 
@@ -71,10 +69,9 @@ std::string metadata_json(const std::vector<JournalRecord>& records, const std::
   j["complete"] = info.complete;
   j["J_N"] = ns;
   // The off-screen GL backend, when this command draws pictures (--gl; issue 14).
-  if (const auto gl = offscreen::resolved_backend())
-    j["gl"] = {{"backend", offscreen::backend_name(*gl)},
-               {"requested", offscreen::backend_name(offscreen::requested_backend())},
-               {"description", offscreen::resolved_backend_description()}};
+  if (const auto& gl = info.gl)
+    j["gl"] = {
+        {"backend", gl->backend}, {"requested", gl->requested}, {"description", gl->description}};
   // How the clog windows closed: the exact early end (every grain asleep), the optional
   // quiescence shortcut, or the full clog timeout (issue 5 asks how often each happens).
   int64_t asleep = 0, quiescent = 0, discharged = 0;
@@ -115,4 +112,4 @@ std::vector<GroupStatistics> write_outputs(const std::string& dir,
   return groups;
 }
 
-}  // namespace clogbox::cli
+}  // namespace clogbox

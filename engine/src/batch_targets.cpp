@@ -1,12 +1,12 @@
-#include "batch_precision.h"
+#include "clogbox/batch_targets.h"
 
 #include <cstdio>
 #include <set>
 
+#include "clogbox/batch_files.h"
 #include "clogbox/config_io.h"
-#include "commands.h"
 
-namespace clogbox::cli {
+namespace clogbox {
 
 std::map<PointKey, int64_t> known_targets(const BatchManifest& manifest,
                                           const std::vector<JournalRecord>& records) {
@@ -26,7 +26,7 @@ void merge_targets(std::map<PointKey, int64_t>& into, const std::string& into_so
   for (const auto& [point, runs] : more) {
     const auto [it, added] = into.emplace(point, runs);
     if (!added && it->second != runs)
-      throw UsageError(shape_name(point.first) + " D=" + format_double(point.second) + ": " +
+      throw BatchError(shape_name(point.first) + " D=" + format_double(point.second) + ": " +
                        std::to_string(it->second) + " runs in " + into_source + " vs " +
                        std::to_string(runs) + " in " + more_source +
                        "; the same pilot cannot fix two sizes (edited files?)");
@@ -91,4 +91,4 @@ std::string target_lines(const std::string& command, const PrecisionRule& rule,
   return out;
 }
 
-}  // namespace clogbox::cli
+}  // namespace clogbox

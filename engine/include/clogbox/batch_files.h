@@ -5,21 +5,34 @@
 #pragma once
 
 #include <optional>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
 #include "clogbox/batch.h"
 #include "clogbox/journal.h"
 
-namespace clogbox::cli {
+namespace clogbox {
+
+// What is wrong with a batch directory or a request for one, in one line naming the value and
+// what is allowed (the flag it came from, as the command line spells it: "--resume: ..."). The
+// front ends report it as a usage error (the clogbox program exits 2); nothing has been written.
+struct BatchError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
 
 struct BatchPaths {
   explicit BatchPaths(const std::string& dir);
   std::string dir, manifest, journal, summary, distribution, metadata;
 };
 
-// The manifest of a batch directory, or nothing if it has none. A malformed one throws UsageError.
+// The manifest of a batch directory, or nothing if it has none. A malformed one throws BatchError.
 std::optional<BatchManifest> read_manifest(const std::string& path);
+
+// The off-screen GL backend of a command that draws pictures (metadata.json's "gl"; issue 14).
+struct DrawingBackend {
+  std::string backend, requested, description;  // "egl", "auto", the driver's words
+};
 
 // What metadata.json says beyond the statistics.
 struct MetadataInfo {
@@ -31,6 +44,7 @@ struct MetadataInfo {
   double wall_seconds = 0;                // batch only: this session's real time
   bool complete = true;                   // every run of the sweep is in the journals
   int64_t expected_runs = 0;
+  std::optional<DrawingBackend> gl;  // when the command draws pictures
 };
 
 // Writes summary.csv, distribution.csv and metadata.json into `dir`, each atomically, and returns
@@ -39,4 +53,4 @@ std::vector<GroupStatistics> write_outputs(const std::string& dir,
                                            const std::vector<JournalRecord>& records,
                                            const std::vector<int>& ns, const MetadataInfo& info);
 
-}  // namespace clogbox::cli
+}  // namespace clogbox
