@@ -152,6 +152,29 @@ void batch_command(const BatchOptions& o) {
   run_batch_request(batch_request(o, resolve_config(o.config, /*check=*/false), o.config));
 }
 
+namespace {
+
+// --shapes, --apertures, --runs: the sweep of a batch.
+void add_sweep_flags(CLI::App& sub, BatchOptions& o) {
+  sub.add_option("--shapes", o.shapes,
+                 "comma-separated shapes (" + shape_names_joined() + ") or all [default: --shape]")
+      ->type_name("LIST")
+      ->check(non_empty_list("shape names, comma-separated, or all"))
+      ->multi_option_policy(CLI::MultiOptionPolicy::TakeLast);
+  sub.add_option("--apertures", o.apertures,
+                 "comma-separated apertures in d, each a number or start:stop:step (inclusive) "
+                 "[default: --aperture]")
+      ->type_name("LIST")
+      ->check(non_empty_list("apertures in d, comma-separated, each a number or start:stop:step"))
+      ->multi_option_policy(CLI::MultiOptionPolicy::TakeLast);
+  sub.add_option("--runs", o.runs, "runs per shape and aperture")
+      ->capture_default_str()
+      ->check(CLI::Range(int64_t{1}, int64_t{100000000}))
+      ->multi_option_policy(CLI::MultiOptionPolicy::TakeLast);
+}
+
+}  // namespace
+
 void add_batch_command(CLI::App& app, std::vector<std::shared_ptr<BatchPlugin>> plugins) {
   auto o = std::make_shared<BatchOptions>();
   o->plugins = std::move(plugins);
@@ -161,21 +184,7 @@ void add_batch_command(CLI::App& app, std::vector<std::shared_ptr<BatchPlugin>> 
       "(shape, run) packing is settled once and discharged through every aperture. Writes "
       "DIR/runs.csv as runs finish, then DIR/summary.csv, DIR/distribution.csv, "
       "DIR/metadata.json; prints the summary.");
-  sub->add_option("--shapes", o->shapes,
-                  "comma-separated shapes (" + shape_names_joined() + ") or all [default: --shape]")
-      ->type_name("LIST")
-      ->check(non_empty_list("shape names, comma-separated, or all"))
-      ->multi_option_policy(CLI::MultiOptionPolicy::TakeLast);
-  sub->add_option("--apertures", o->apertures,
-                  "comma-separated apertures in d, each a number or start:stop:step (inclusive) "
-                  "[default: --aperture]")
-      ->type_name("LIST")
-      ->check(non_empty_list("apertures in d, comma-separated, each a number or start:stop:step"))
-      ->multi_option_policy(CLI::MultiOptionPolicy::TakeLast);
-  sub->add_option("--runs", o->runs, "runs per shape and aperture")
-      ->capture_default_str()
-      ->check(CLI::Range(int64_t{1}, int64_t{100000000}))
-      ->multi_option_policy(CLI::MultiOptionPolicy::TakeLast);
+  add_sweep_flags(*sub, *o);
   sub->add_option("--out", o->out, "output directory (created if needed)")
       ->required()
       ->type_name("DIR")

@@ -124,6 +124,54 @@ TEST(BatchDirectory, AStoppedBatchResumedEndsAsAnUninterruptedOne) {
   EXPECT_EQ(slurp(dir / "cut/distribution.csv"), slurp(dir / "whole/distribution.csv"));
 }
 
+// Under a precision rule the batch runs in two stages (the pilots fix each point's size, then
+// the rest): stopped in the pilots and resumed, it runs the same runs.
+TEST(BatchDirectory, APrecisionBatchStoppedInItsPilotsResumesToTheSameRuns) {
+  Scratch dir("precision");
+  auto precise = [&](const std::string& leaf) {
+    BatchRequest r = tiny_request(dir / leaf);
+    r.sweep.runs = 6;
+    r.precision = {0.3, 2, 6, {15, 50}};
+    r.threads = 1;
+    return r;
+  };
+  const BatchOutcome whole = run(precise("whole"));
+  EXPECT_TRUE(whole.complete);
+  int64_t beyond_pilots = 0;  // stage 2 ran: some point needs more runs than its pilot
+  for (const auto& g : whole.groups) {
+    EXPECT_GE(g.runs_target, 2);
+    beyond_pilots += g.runs_target - 2;
+  }
+  std::string sizes;
+  for (const auto& g : whole.groups) sizes += " " + std::to_string(g.runs_target);
+  EXPECT_GT(beyond_pilots, 0) << sizes;
+  BatchRequest first = precise("cut");
+  auto counter = std::make_shared<RunCounter>();
+  first.hooks = {counter};
+  EXPECT_TRUE(run(first, [&] { return counter->runs >= 3; }).stopped);
+  EXPECT_LT(journal_lines(dir / "cut").size(), 8u);  // within the 4 points' pilots of 2
+  BatchRequest again = precise("cut");
+  again.resume = true;
+  EXPECT_TRUE(run(again).complete);
+  EXPECT_EQ(journal_lines(dir / "cut"), journal_lines(dir / "whole"));
+  EXPECT_EQ(slurp(dir / "cut/summary.csv"), slurp(dir / "whole/summary.csv"));
+}
+
+// A hook refusing the batch (a front end's bad flag) stops it before anything is written.
+TEST(BatchDirectory, AHookThatRefusesLeavesNoDirectory) {
+  struct Refuse : BatchHooks {
+    void check(const BatchStartInfo& info) override {
+      EXPECT_FALSE(info.resumed);
+      throw BatchError("--snapshots: refused");
+    }
+  };
+  Scratch dir("hook");
+  BatchRequest request = tiny_request(dir / "b");
+  request.hooks = {std::make_shared<Refuse>()};
+  EXPECT_THROW(open_batch(request), BatchError);
+  EXPECT_FALSE(fs::exists(dir / "b"));
+}
+
 TEST(BatchDirectory, BadRequestsAreRefusedWithNothingWritten) {
   Scratch dir("bad");
   BatchRequest request = tiny_request(dir / "b");
