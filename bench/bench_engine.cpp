@@ -83,11 +83,12 @@ struct BareWorld {
     b2PolygonShape poly;
     b2CircleShape circle;
     circle.m_radius = 0.5f;
-    if (g.vertices) {
+    if (!g.round) {
       b2Vec2 v[b2_maxPolygonVertices];
-      for (int i = 0; i < g.vertices; ++i)
+      const int n = static_cast<int>(g.local_vertices.size());
+      for (int i = 0; i < n; ++i)
         v[i].Set(float(g.local_vertices[i].x), float(g.local_vertices[i].y));
-      poly.Set(v, g.vertices);
+      poly.Set(v, n);
     }
     for (const Packing::Body& pb : p.bodies) {
       b2BodyDef d;
@@ -96,7 +97,7 @@ struct BareWorld {
       d.angle = pb.angle;
       b2Body* b = world.CreateBody(&d);
       b2FixtureDef fd;
-      fd.shape = g.vertices ? static_cast<b2Shape*>(&poly) : &circle;
+      fd.shape = g.round ? static_cast<b2Shape*>(&circle) : &poly;
       fd.density = float(c.density * c.grain_size * c.grain_size);
       fd.friction = float(c.friction);
       fd.restitution = float(c.restitution);

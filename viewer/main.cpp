@@ -143,11 +143,111 @@ struct Profile {
   }
 };
 
-int run(const ViewerOptions& options) {
-  Window window(options.window_width, options.window_height, "clogbox-viewer");
-  render::GlRenderer renderer;
-  GlCallbacks gl(renderer);
-  App app(options);
+// Saves the view alone, as the S key does: render_frame_to_image draws through the window's
+// framebuffer (it is redrawn afterwards), supersampled like the headless snapshots.
+void save_view_png(App& app, const Snapshot& snap, const render::Camera& camera,
+                   const render::Style& style, const Window& window, render::GlRenderer& renderer) {
+  app.save_view_requested = false;
+  render::Camera image_camera = camera;
+  image_camera.viewport = {0, 0, camera.viewport.width, camera.viewport.height};
+  render::RenderOptions ro;
+  ro.drawable_width = window.framebuffer_width();
+  ro.drawable_height = window.framebuffer_height();
+  ro.background = style.background;
+  const std::string path = app.save_view_path.empty() ? view_file_name(snap) : app.save_view_path;
+  app.save_view_path.clear();
+  try {
+    const render::Image image = render::render_frame_to_image(
+        snap.frame, image_camera, style, static_cast<int>(camera.viewport.width),
+        static_cast<int>(camera.viewport.height), renderer, ro);
+    render::write_png(image, path);
+    app.ui_message = "saved " + path;
+  } catch (const std::exception& e) {
+    app.ui_message = std::string("Save PNG failed: ") + e.what();
+  }
+}
+
+void draw_panels(App& app, const Snapshot& snap, const Layout& layout, GlCallbacks& gl,
+                 const Window& window) {
+  begin_panel("silo: controls and parameters", layout.left);
+  if (app.replay_table && ImGui::CollapsingHeader("replay", ImGuiTreeNodeFlags_DefaultOpen))
+    draw_replay_panel(app);
+  draw_controls_panel(app, snap);
+  if (ImGui::CollapsingHeader("parameters", ImGuiTreeNodeFlags_DefaultOpen))
+    draw_params_panel(app, snap);
+  ImGui::End();
+  begin_panel("status and statistics", layout.right);
+  draw_status_panel(app, snap, gl, window.ui_scale());
+  ImGui::End();
+}
+
+// The silo, through the same scene builder and GL backend as the headless snapshots.
+render::DrawList build_silo_scene(App& app, const Snapshot& snap, const Layout& layout,
+                                  const Window& window, render::GlRenderer& renderer) {
+  const float fbs = window.framebuffer_scale();
+  render::Style style = app.style;
+  // Read only while tapping, a phase no other protocol enters.
+  style.taps_planned = snap.running.taps;
+  const float px = std::max(window.content_scale(), fbs);  // HiDPI: annotations stay readable
+  style.font_px *= px;
+  style.annotation_px *= px;
+  style.outline_px *= px;
+  const render::Viewport viewport{layout.scene.x * fbs, layout.scene.y * fbs, layout.scene.w * fbs,
+                                  layout.scene.h * fbs};
+  render::DrawList scene;
+  if (!snap.has_frame) return scene;
+  const render::Camera& camera = app.view.update(snap.frame, viewport, style);
+  if (app.save_view_requested) save_view_png(app, snap, camera, style, window, renderer);
+  render::build_scene(snap.frame, camera, style, scene);
+  return scene;
+}
+
+// The command line's automated checks (--screenshot, --exit-after-*, --timeout): the exit code
+// once one has decided, else -1.
+struct AutomatedChecks {
+  const ViewerOptions& options;
+  Clock::time_point start = Clock::now();
+  bool shot_taken = false, exit_after_shot = false;
+
+  int after_frame(int64_t frame_index, App& app, const Snapshot& snap, Window& window) {
+    // The whole window (panels included), once the moment has come.
+    if (!options.screenshot.empty() && !shot_taken && frame_index >= 2 && shot_due(options, snap)) {
+      render::write_png(window.read_back_buffer(), options.screenshot);
+      shot_taken = true;
+      std::cout << "screenshot: " << options.screenshot << " (" << snap.status.phase_text << ")\n";
+      // --save-view: the S key's picture of the same moment, saved on the next frame.
+      if (!options.save_view.empty()) {
+        app.save_view_requested = true;
+        app.save_view_path = options.save_view;
+      }
+      exit_after_shot = options.exit_after_screenshot;
+    }
+    const bool view_pending = app.save_view_requested;
+    const bool shot_done = options.screenshot.empty() || shot_taken;
+    int exit_code = -1;
+    if (exit_after_shot && !view_pending) exit_code = 0;
+    if (options.exit_after_clog && !view_pending && phase_is_final(snap.status.phase) &&
+        snap.total_runs >= options.screenshot_runs && shot_done) {
+      std::cout << "verdict: " << snap.status.verdict << '\n';
+      exit_code = snap.status.phase == Phase::kClogged ? 0 : 1;
+    }
+    if (options.exit_after_replay && !view_pending && snap.status.replay_exact >= 0 && shot_done) {
+      std::cout << snap.status.replay_text << '\n';
+      exit_code = snap.status.replay_exact ? 0 : 1;
+    }
+    if (options.timeout > 0 &&
+        std::chrono::duration<double>(Clock::now() - start).count() > options.timeout) {
+      std::cerr << "clogbox-viewer: --timeout " << options.timeout << " s reached while "
+                << snap.status.phase_text << '\n';
+      if (!options.screenshot.empty() && !shot_taken)
+        render::write_png(window.read_back_buffer(), options.screenshot);
+      exit_code = 1;
+    }
+    return exit_code;
+  }
+};
+
+void start_app(App& app, const ViewerOptions& options) {
   app.style.color = render::parse_color_mode(options.colour).value_or(render::ColorMode::kPlain);
   if (options.zoom_aperture) app.view.show_aperture();
   app.runner.set_auto_hold(app.auto_hold);
@@ -159,10 +259,18 @@ int run(const ViewerOptions& options) {
   else
     app.new_fill();
   if (options.start_paused) app.toggle_run();
+}
 
-  const auto start = Clock::now();
-  auto last_frame = start;
-  bool dragging = false, shot_taken = false, exit_after_shot = false;
+int run(const ViewerOptions& options) {
+  Window window(options.window_width, options.window_height, "clogbox-viewer");
+  render::GlRenderer renderer;
+  GlCallbacks gl(renderer);
+  App app(options);
+  start_app(app, options);
+
+  AutomatedChecks checks{options};
+  auto last_frame = checks.start;
+  bool dragging = false;
   Profile profile;
   int exit_code = -1;
   for (int64_t frame_index = 0; !window.should_close() && exit_code < 0; ++frame_index) {
@@ -180,58 +288,10 @@ int run(const ViewerOptions& options) {
     const Layout layout = layout_window(display.x, display.y, window.ui_scale());
     handle_mouse(app, layout.scene, fbs, dragging);
     gl.begin_frame(window.framebuffer_width(), window.framebuffer_height(), fbs);
+    draw_panels(app, *snap, layout, gl, window);
 
-    begin_panel("silo: controls and parameters", layout.left);
-    if (app.replay_table && ImGui::CollapsingHeader("replay", ImGuiTreeNodeFlags_DefaultOpen))
-      draw_replay_panel(app);
-    draw_controls_panel(app, *snap);
-    if (ImGui::CollapsingHeader("parameters", ImGuiTreeNodeFlags_DefaultOpen))
-      draw_params_panel(app, *snap);
-    ImGui::End();
-    begin_panel("status and statistics", layout.right);
-    draw_status_panel(app, *snap, gl, window.ui_scale());
-    ImGui::End();
-
-    // The silo, through the same scene builder and GL backend as the headless snapshots.
-    render::Style style = app.style;
-    // Read only while tapping, a phase no other protocol enters.
-    style.taps_planned = snap->running.taps;
-    const float px = std::max(window.content_scale(), fbs);  // HiDPI: annotations stay readable
-    style.font_px *= px;
-    style.annotation_px *= px;
-    style.outline_px *= px;
-    const render::Viewport viewport{layout.scene.x * fbs, layout.scene.y * fbs,
-                                    layout.scene.w * fbs, layout.scene.h * fbs};
-    render::DrawList scene;
     const auto t_scene = Clock::now();
-    if (snap->has_frame) {
-      const render::Camera& camera = app.view.update(snap->frame, viewport, style);
-      if (app.save_view_requested) {
-        app.save_view_requested = false;
-        // The view as its own picture: render_frame_to_image draws through this framebuffer (it
-        // is redrawn below), supersampled like the headless snapshots.
-        render::Camera image_camera = camera;
-        image_camera.viewport = {0, 0, viewport.width, viewport.height};
-        render::RenderOptions ro;
-        ro.drawable_width = window.framebuffer_width();
-        ro.drawable_height = window.framebuffer_height();
-        ro.background = style.background;
-        const std::string path =
-            app.save_view_path.empty() ? view_file_name(*snap) : app.save_view_path;
-        app.save_view_path.clear();
-        try {
-          const render::Image image = render::render_frame_to_image(
-              snap->frame, image_camera, style, static_cast<int>(viewport.width),
-              static_cast<int>(viewport.height), renderer, ro);
-          render::write_png(image, path);
-          app.ui_message = "saved " + path;
-        } catch (const std::exception& e) {
-          app.ui_message = std::string("Save PNG failed: ") + e.what();
-        }
-      }
-      render::build_scene(snap->frame, camera, style, scene);
-    }
-
+    const render::DrawList scene = build_silo_scene(app, *snap, layout, window, renderer);
     const auto t_draw = Clock::now();
     window.clear(0.12f, 0.12f, 0.13f);
     render::GlTarget target;
@@ -248,40 +308,7 @@ int run(const ViewerOptions& options) {
       profile.draw += Profile::ms(t_draw, t_ui);
       profile.ui += Profile::ms(t_ui, t_end);
     }
-
-    // Automated checks: the whole window (panels included), once the moment has come.
-    if (!options.screenshot.empty() && !shot_taken && frame_index >= 2 &&
-        shot_due(options, *snap)) {
-      render::write_png(window.read_back_buffer(), options.screenshot);
-      shot_taken = true;
-      std::cout << "screenshot: " << options.screenshot << " (" << snap->status.phase_text << ")\n";
-      // --save-view: the S key's picture of the same moment, saved on the next frame.
-      if (!options.save_view.empty()) {
-        app.save_view_requested = true;
-        app.save_view_path = options.save_view;
-      }
-      exit_after_shot = options.exit_after_screenshot;
-    }
-    const bool view_pending = app.save_view_requested;
-    if (exit_after_shot && !view_pending) exit_code = 0;
-    if (options.exit_after_clog && !view_pending && phase_is_final(snap->status.phase) &&
-        snap->total_runs >= options.screenshot_runs && (options.screenshot.empty() || shot_taken)) {
-      std::cout << "verdict: " << snap->status.verdict << '\n';
-      exit_code = snap->status.phase == Phase::kClogged ? 0 : 1;
-    }
-    if (options.exit_after_replay && !view_pending && snap->status.replay_exact >= 0 &&
-        (options.screenshot.empty() || shot_taken)) {
-      std::cout << snap->status.replay_text << '\n';
-      exit_code = snap->status.replay_exact ? 0 : 1;
-    }
-    if (options.timeout > 0 &&
-        std::chrono::duration<double>(Clock::now() - start).count() > options.timeout) {
-      std::cerr << "clogbox-viewer: --timeout " << options.timeout << " s reached while "
-                << snap->status.phase_text << '\n';
-      if (!options.screenshot.empty() && !shot_taken)
-        render::write_png(window.read_back_buffer(), options.screenshot);
-      exit_code = 1;
-    }
+    exit_code = checks.after_frame(frame_index, app, *snap, window);
     const auto t_swap = Clock::now();
     window.swap();
     if (options.profile) {

@@ -72,19 +72,9 @@ ParseResult parse_options(int argc, const char* const* argv, ViewerOptions& opti
 
 namespace {
 
-ParseResult parse_options_or_throw(int argc, const char* const* argv, ViewerOptions& options) {
-  CLI::App app{"clogbox-viewer: watch grains clog a 2D silo (Box2D), one avalanche at a time"};
-  app.set_version_flag("--version", CLOGBOX_VERSION);
-
-  // The configuration flags are clogbox's own (clogbox_flags): the engine's field table, so they
-  // match clogbox's flags and config-file keys, with the same parsing and error wording.
-  flags::ConfigOptions config_options;
-  flags::add_config_flags(app, config_options);
-  const std::string& config_file = config_options.config_file;
-  const auto& overrides = config_options.overrides;
-
-  std::string shot_when = "end";
-  std::string colour = options.colour;
+// How the window starts, what it saves and when it exits (the automated checks).
+void add_session_flags(CLI::App& app, ViewerOptions& options, std::string& shot_when,
+                       std::string& colour) {
   app.add_flag("--auto-open", options.auto_open, "open the aperture as soon as the silo settles");
   app.add_flag("--auto", options.auto_mode,
                "start in Auto: refill, settle, open, clog, record, repeat");
@@ -119,7 +109,9 @@ ParseResult parse_options_or_throw(int argc, const char* const* argv, ViewerOpti
   app.add_flag("--profile", options.profile,
                "print UI frame rate, drawing and simulation timings once a second");
   app.add_flag("--paused", options.start_paused, "start paused (the fill is placed, not stepped)");
-  ReplayRequest replay;
+}
+
+void add_replay_flags(CLI::App& app, ReplayRequest& replay, ViewerOptions& options) {
   app.add_option("--replay", replay.dir,
                  "open a batch or reproduce directory (batch.json, runs.csv): its runs in a table, "
                  "the chosen one replayed from its seed and checked against its journal line")
@@ -137,6 +129,24 @@ ParseResult parse_options_or_throw(int argc, const char* const* argv, ViewerOpti
   app.add_flag("--exit-after-replay", options.exit_after_replay,
                "print the replay's verdict as one line and exit: 0 if exact, 1 if not")
       ->group("Replay");
+}
+
+ParseResult parse_options_or_throw(int argc, const char* const* argv, ViewerOptions& options) {
+  CLI::App app{"clogbox-viewer: watch grains clog a 2D silo (Box2D), one avalanche at a time"};
+  app.set_version_flag("--version", CLOGBOX_VERSION);
+
+  // The configuration flags are clogbox's own (clogbox_flags): the engine's field table, so they
+  // match clogbox's flags and config-file keys, with the same parsing and error wording.
+  flags::ConfigOptions config_options;
+  flags::add_config_flags(app, config_options);
+  const std::string& config_file = config_options.config_file;
+  const auto& overrides = config_options.overrides;
+
+  std::string shot_when = "end";
+  std::string colour = options.colour;
+  add_session_flags(app, options, shot_when, colour);
+  ReplayRequest replay;
+  add_replay_flags(app, replay, options);
 
   try {
     app.parse(argc, argv);

@@ -27,7 +27,10 @@ bool button(const char* label, const char* key_hint, bool enabled = true) {
 
 }  // namespace
 
-void draw_controls_panel(App& app, const Snapshot& snap) {
+namespace {
+
+// The buttons and the auto mode: what the silo does next.
+void draw_actions(App& app, const Snapshot& snap) {
   const Phase phase = snap.status.phase;
   const bool can_open =
       snap.status.has_silo && (phase == Phase::kSettled || phase == Phase::kSettling);
@@ -70,7 +73,10 @@ void draw_controls_panel(App& app, const Snapshot& snap) {
     if (ImGui::SliderFloat("hold each verdict (s)", &app.auto_hold, 0, 3, "%.2f"))
       app.runner.set_auto_hold(app.auto_hold);
   }
+}
 
+// How fast the simulation runs against the UI.
+void draw_speed(App& app, const Snapshot& snap) {
   ImGui::Separator();
   ImGui::TextUnformatted("speed");
   int mode = static_cast<int>(app.speed_mode);
@@ -93,7 +99,10 @@ void draw_controls_panel(App& app, const Snapshot& snap) {
                       snap.steps_per_second, snap.steps_per_second * snap.running.dt(),
                       ImGui::GetIO().Framerate);
   ImGui::PopTextWrapPos();
+}
 
+// What the silo view shows, and its PNG.
+void draw_view(App& app, const Snapshot& snap) {
   ImGui::Separator();
   ImGui::TextUnformatted("view");
   int framing = static_cast<int>(app.view.framing());
@@ -119,6 +128,14 @@ void draw_controls_panel(App& app, const Snapshot& snap) {
   app.style.color = static_cast<render::ColorMode>(colour);
   if (button("Save PNG", "S: the view, drawn as the headless snapshots", snap.has_frame))
     app.save_view_requested = true;
+}
+
+}  // namespace
+
+void draw_controls_panel(App& app, const Snapshot& snap) {
+  draw_actions(app, snap);
+  draw_speed(app, snap);
+  draw_view(app, snap);
 }
 
 }  // namespace clogbox::viewer

@@ -115,90 +115,99 @@ void SimRunner::publish(bool filling, const std::string* message) {
   published_.notify_all();
 }
 
+bool SimRunner::take_work(std::vector<std::pair<Command, bool>>& commands, int64_t& budget) {
+  budget = 0;
+  std::unique_lock lock(mutex_);
+  const auto until = std::max(Clock::now() + std::chrono::milliseconds(50), hold_until_);
+  wake_.wait_until(lock, until, [&] { return has_work_locked(); });
+  if (quit_) return false;
+  commands.swap(queue_);
+  if (runnable_ && Clock::now() >= hold_until_) {
+    if (step_once_) {
+      budget = 1;
+      step_once_ = false;
+    } else if (running_) {
+      budget = unlimited_ ? std::numeric_limits<int64_t>::max() : credits_;
+    }
+  }
+  return true;
+}
+
+void SimRunner::run_commands(std::vector<std::pair<Command, bool>>& commands, Publication& pub) {
+  for (auto& [command, fills] : commands) {
+    if (fills) publish(true, nullptr);
+    const std::string message = command(session_);
+    {
+      std::lock_guard lock(mutex_);
+      ++done_;
+      runnable_ = session_.runnable();
+      hold_until_ = {};
+    }
+    publish(false, &message);
+    pub.last = Clock::now();
+    pub.dirty = false;
+  }
+}
+
+void SimRunner::step_chunk(int64_t budget, Publication& pub) {
+  // A chunk of about kChunkSeconds, so commands and pauses are seen promptly.
+  const int64_t chunk = std::clamp<int64_t>(
+      static_cast<int64_t>(kChunkSeconds / std::max(1e-7, step_seconds_)), 1, budget);
+  const auto start = Clock::now();
+  const int64_t steps = session_.advance(chunk);
+  const auto end = Clock::now();
+  if (steps > 0) {
+    const double per_step = std::chrono::duration<double>(end - start).count() / steps;
+    step_seconds_ = 0.8 * step_seconds_ + 0.2 * per_step;
+  }
+
+  const bool finished = session_.finished() != nullptr;
+  const bool new_verdict = finished && !was_finished_;
+  was_finished_ = finished;
+  const Phase phase = session_.simulation() ? session_.simulation()->phase() : Phase::kEmpty;
+  bool going_idle = false;
+  {
+    std::lock_guard lock(mutex_);
+    if (!unlimited_) credits_ = std::max<int64_t>(0, credits_ - steps);
+    runnable_ = session_.runnable();
+    // Auto keeps each verdict (and its arch) on screen for a moment before refilling.
+    if (new_verdict && session_.auto_mode() && auto_hold_ > 0)
+      hold_until_ = end + std::chrono::duration_cast<Clock::duration>(
+                              std::chrono::duration<double>(auto_hold_));
+    going_idle = !has_work_locked();
+  }
+  pub.dirty = pub.dirty || steps > 0;
+  if (going_idle || phase != pub.phase || new_verdict ||
+      end - pub.last >= std::chrono::milliseconds(15)) {
+    publish(false, nullptr);
+    pub.last = Clock::now();
+    pub.phase = phase;
+    pub.dirty = false;
+  }
+}
+
 void SimRunner::loop() {
-  auto last_publish = Clock::now();
-  Phase last_phase = Phase::kEmpty;
-  bool dirty = false;  // stepped since the last publication
+  Publication pub;
   for (;;) {
     std::vector<std::pair<Command, bool>> commands;
     int64_t budget = 0;
-    {
-      std::unique_lock lock(mutex_);
-      const auto until = std::max(Clock::now() + std::chrono::milliseconds(50), hold_until_);
-      wake_.wait_until(lock, until, [&] { return has_work_locked(); });
-      if (quit_) return;
-      commands.swap(queue_);
-      if (runnable_ && Clock::now() >= hold_until_) {
-        if (step_once_) {
-          budget = 1;
-          step_once_ = false;
-        } else if (running_) {
-          budget = unlimited_ ? std::numeric_limits<int64_t>::max() : credits_;
-        }
-      }
-    }
-
-    for (auto& [command, fills] : commands) {
-      if (fills) publish(true, nullptr);
-      const std::string message = command(session_);
-      {
-        std::lock_guard lock(mutex_);
-        ++done_;
-        runnable_ = session_.runnable();
-        hold_until_ = {};
-      }
-      publish(false, &message);
-      last_publish = Clock::now();
-      dirty = false;
-      budget = 0;  // look at the new state (and the wait predicate) before stepping it
-    }
-    if (budget <= 0) {
-      {
-        std::lock_guard lock(mutex_);
-        runnable_ = session_.runnable();
-      }
-      // Going idle: the UI must see where the last chunk stopped.
-      if (dirty) {
-        publish(false, nullptr);
-        last_publish = Clock::now();
-        dirty = false;
-      }
+    if (!take_work(commands, budget)) return;
+    run_commands(commands, pub);
+    // After a command, look at the new state (and the wait predicate) before stepping it.
+    if (!commands.empty()) budget = 0;
+    if (budget > 0) {
+      step_chunk(budget, pub);
       continue;
     }
-
-    // A chunk of about kChunkSeconds, so commands and pauses are seen promptly.
-    const int64_t chunk = std::clamp<int64_t>(
-        static_cast<int64_t>(kChunkSeconds / std::max(1e-7, step_seconds_)), 1, budget);
-    const auto start = Clock::now();
-    const int64_t steps = session_.advance(chunk);
-    const auto end = Clock::now();
-    if (steps > 0) {
-      const double per_step = std::chrono::duration<double>(end - start).count() / steps;
-      step_seconds_ = 0.8 * step_seconds_ + 0.2 * per_step;
-    }
-
-    const bool finished = session_.finished() != nullptr;
-    const bool new_verdict = finished && !was_finished_;
-    was_finished_ = finished;
-    const Phase phase = session_.simulation() ? session_.simulation()->phase() : Phase::kEmpty;
-    bool going_idle = false;
     {
       std::lock_guard lock(mutex_);
-      if (!unlimited_) credits_ = std::max<int64_t>(0, credits_ - steps);
       runnable_ = session_.runnable();
-      // Auto keeps each verdict (and its arch) on screen for a moment before refilling.
-      if (new_verdict && session_.auto_mode() && auto_hold_ > 0)
-        hold_until_ = end + std::chrono::duration_cast<Clock::duration>(
-                                std::chrono::duration<double>(auto_hold_));
-      going_idle = !has_work_locked();
     }
-    dirty = dirty || steps > 0;
-    if (going_idle || phase != last_phase || new_verdict ||
-        end - last_publish >= std::chrono::milliseconds(15)) {
+    // Going idle: the UI must see where the last chunk stopped.
+    if (pub.dirty) {
       publish(false, nullptr);
-      last_publish = Clock::now();
-      last_phase = phase;
-      dirty = false;
+      pub.last = Clock::now();
+      pub.dirty = false;
     }
   }
 }

@@ -73,6 +73,16 @@ class SimRunner {
 
  private:
   void loop();
+  // The loop's parts: wait for work and take it (false: quit), run the queued commands, step one
+  // chunk of at most `budget` steps. Each publishes what the UI must see.
+  struct Publication {
+    std::chrono::steady_clock::time_point last = std::chrono::steady_clock::now();
+    Phase phase = Phase::kEmpty;
+    bool dirty = false;  // stepped since the last publication
+  };
+  bool take_work(std::vector<std::pair<Command, bool>>& commands, int64_t& budget);
+  void run_commands(std::vector<std::pair<Command, bool>>& commands, Publication& pub);
+  void step_chunk(int64_t budget, Publication& pub);
   void publish(bool filling, const std::string* message);
   bool has_work_locked() const;
 

@@ -11,15 +11,6 @@ namespace clogbox {
 
 namespace {
 
-struct ShapeName {
-  Shape shape;
-  const char* name;
-};
-constexpr ShapeName kShapeNames[] = {{Shape::kDisk, "disk"},       {Shape::kTriangle, "triangle"},
-                                     {Shape::kSquare, "square"},   {Shape::kPentagon, "pentagon"},
-                                     {Shape::kHexagon, "hexagon"}, {Shape::kHeptagon, "heptagon"},
-                                     {Shape::kOctagon, "octagon"}};
-
 std::string num(double v) {
   std::ostringstream os;
   os << v;
@@ -27,38 +18,6 @@ std::string num(double v) {
 }
 
 }  // namespace
-
-int vertex_count(Shape shape) { return static_cast<int>(shape); }
-
-std::string shape_name(Shape shape) {
-  for (const auto& s : kShapeNames)
-    if (s.shape == shape) return s.name;
-  return "unknown";
-}
-
-std::optional<Shape> parse_shape(std::string_view name) {
-  for (const auto& s : kShapeNames)
-    if (name == s.name) return s.shape;
-  return std::nullopt;
-}
-
-const std::vector<Shape>& all_shapes() {
-  static const std::vector<Shape> shapes = [] {
-    std::vector<Shape> v;
-    for (const auto& s : kShapeNames) v.push_back(s.shape);
-    return v;
-  }();
-  return shapes;
-}
-
-std::string shape_names_joined() {
-  std::string out;
-  for (const auto& s : kShapeNames) {
-    if (!out.empty()) out += ", ";
-    out += s.name;
-  }
-  return out;
-}
 
 std::string criterion_name(SizeCriterion c) {
   switch (c) {
@@ -101,18 +60,27 @@ std::string fill_mode_name(FillMode f) {
   return f == FillMode::kColumn ? "column" : f == FillMode::kLayers ? "layers" : "box";
 }
 
-std::vector<ConfigError> validate(const Config& c) {
-  std::vector<ConfigError> errors;
-  auto fail = [&](const char* field, std::string message) {
-    errors.push_back({field, std::move(message)});
-  };
-  // NaN fails every comparison, so each check is written as "accept only if in range".
-  auto in_range = [](double v, double lo, double hi) {
-    return std::isfinite(v) && v >= lo && v <= hi;
-  };
+namespace {
 
-  if (vertex_count(c.shape) != 0 && (vertex_count(c.shape) < 3 || vertex_count(c.shape) > 8))
-    fail("shape", "unknown shape; allowed: " + shape_names_joined());
+// Collects the errors of one validate() call, in the order the checks run.
+struct Checks {
+  const Config& c;
+  std::vector<ConfigError> errors;
+  void fail(const char* field, std::string message) {
+    errors.push_back({field, std::move(message)});
+  }
+  // NaN fails every comparison, so each check is written as "accept only if in range".
+  static bool in_range(double v, double lo, double hi) {
+    return std::isfinite(v) && v >= lo && v <= hi;
+  }
+};
+
+// The grains and their material.
+void check_grains(Checks& k) {
+  const Config& c = k.c;
+  auto fail = [&](const char* f, std::string m) { k.fail(f, std::move(m)); };
+  auto in_range = Checks::in_range;
+  if (!is_known_shape(c.shape)) fail("shape", "unknown shape; allowed: " + shape_names_joined());
   if (!(c.grains >= 1 && c.grains <= 200000))
     fail("grains", std::to_string(c.grains) + " grains; allowed: 1 to 200000");
   if (!in_range(c.density, 1e-9, 1e9) || c.density <= 0)
@@ -123,15 +91,23 @@ std::vector<ConfigError> validate(const Config& c) {
     fail("grain-size", num(c.grain_size) + " m; allowed: 1e-6 to 1000 m");
   if (!in_range(c.gravity, 1e-6, 1e6))
     fail("gravity", num(c.gravity) + " m/s^2; allowed: 1e-6 to 1e6 m/s^2");
+}
 
-  const GrainGeometry g = make_grain_geometry(c.shape, c.criterion);
+// The box and the aperture, against the grain's size.
+void check_box(Checks& k) {
+  const Config& c = k.c;
+  auto fail = [&](const char* f, std::string m) { k.fail(f, std::move(m)); };
+  auto in_range = Checks::in_range;
+  const bool known_shape = is_known_shape(c.shape);
+  // The size checks below need a geometry: the disk's stands in for an unknown shape.
+  const GrainGeometry g = make_grain_geometry(known_shape ? c.shape : Shape::kDisk, c.criterion);
   const double grain_width = 2 * g.circumradius;
   if (!in_range(c.width, 2.0, 1000.0)) fail("width", num(c.width) + " d; allowed: 2 to 1000 d");
   if (!in_range(c.height, 2.0, 10000.0))
     fail("height", num(c.height) + " d; allowed: 2 to 10000 d");
   // Narrower than the grain at its narrowest, no grain can ever pass (and the clog rule finds no
   // grain over a vanishing gap): refused rather than recorded as s = 0.
-  const double narrowest = g.vertices % 2 == 1 ? g.inradius + g.circumradius : 2 * g.inradius;
+  const double narrowest = g.min_width;
   if (!std::isfinite(c.aperture) || c.aperture <= 0)
     fail("aperture", num(c.aperture) + " d; allowed: greater than 0 and less than the width");
   else if (c.aperture < narrowest)
@@ -150,6 +126,13 @@ std::vector<ConfigError> validate(const Config& c) {
     fail("aperture", num(c.aperture) + " d is too wide for a silo " + num(c.width) +
                          " d wide; allowed: up to width - 2 grain widths = " +
                          num(c.width - 2 * grain_width) + " d");
+}
+
+// The solver and the durations of the phases.
+void check_solver(Checks& k) {
+  const Config& c = k.c;
+  auto fail = [&](const char* f, std::string m) { k.fail(f, std::move(m)); };
+  auto in_range = Checks::in_range;
   if (!in_range(c.dt_factor, 1e-5, 0.5))
     fail("dt-factor", num(c.dt_factor) + "; allowed: 1e-5 to 0.5 (units of sqrt(d/g))");
   if (!(c.velocity_iterations >= 1 && c.velocity_iterations <= 1000))
@@ -173,6 +156,13 @@ std::vector<ConfigError> validate(const Config& c) {
          num(c.quiescence_speed) + "; allowed: 1e-12 to 1 (units of sqrt(g d))");
   if (!in_range(c.quiescence_time, 0, 1e5))
     fail("quiescence-time", num(c.quiescence_time) + " s; allowed: 0 to 100000 s");
+}
+
+// The protocols' parameters and the knobs of docs/fidelity.md.
+void check_protocol_and_knobs(Checks& k) {
+  const Config& c = k.c;
+  auto fail = [&](const char* f, std::string m) { k.fail(f, std::move(m)); };
+  auto in_range = Checks::in_range;
   if (!(c.avalanches >= 1 && c.avalanches <= 1000000))
     fail("avalanches", std::to_string(c.avalanches) + "; allowed: 1 to 1000000");
   if (!(c.taps >= 0 && c.taps <= 100000))
@@ -190,7 +180,14 @@ std::vector<ConfigError> validate(const Config& c) {
     fail("polygon-skin", num(c.polygon_skin) + " d; allowed: 0.001 to 0.25 d");
   if (c.settle_rule == SettleRule::kAsleep && !c.sleep)
     fail("settle-rule", "'asleep' needs sleeping; allowed with --sleep off: speed, energy");
+}
 
+// More grains than can ever be placed.
+void check_capacity(Checks& k) {
+  const Config& c = k.c;
+  auto fail = [&](const char* f, std::string m) { k.fail(f, std::move(m)); };
+  const GrainGeometry g =
+      make_grain_geometry(is_known_shape(c.shape) ? c.shape : Shape::kDisk, c.criterion);
   // More grains than can ever be placed: the fill extends the walls upward, but a column
   // more than 50 times the silo's height is not a silo any more.
   if (std::isfinite(c.width) && std::isfinite(c.height) && c.width >= 2 && c.height >= 2 &&
@@ -202,7 +199,18 @@ std::vector<ConfigError> validate(const Config& c) {
                          num(c.width) + " d wide (walls extended to 50 x height); allowed: up to " +
                          std::to_string(static_cast<long long>(capacity)));
   }
-  return errors;
+}
+
+}  // namespace
+
+std::vector<ConfigError> validate(const Config& c) {
+  Checks k{c, {}};
+  check_grains(k);
+  check_box(k);
+  check_solver(k);
+  check_protocol_and_knobs(k);
+  check_capacity(k);
+  return std::move(k.errors);
 }
 
 std::string format_errors(const std::vector<ConfigError>& errors) {

@@ -2,17 +2,18 @@
 
 #include <algorithm>
 
+#include "touching_contacts.h"
+
 namespace clogbox {
 
 std::vector<int> contact_counts(const SiloWorld& silo, int grains) {
   std::vector<int> count(grains, 0);
-  for (const b2Contact* c = silo.world().GetContactList(); c; c = c->GetNext()) {
-    if (!c->IsTouching()) continue;
-    for (const b2Fixture* f : {c->GetFixtureA(), c->GetFixtureB()}) {
+  for_each_touching_contact(silo, [&](const b2Contact&, const b2Fixture& fa, const b2Fixture& fb) {
+    for (const b2Fixture* f : {&fa, &fb}) {
       const int id = SiloWorld::grain_id(f->GetBody());
       if (id >= 0 && id < grains) ++count[id];
     }
-  }
+  });
   return count;
 }
 
@@ -32,23 +33,23 @@ Arch arch_of(const SiloWorld& silo, const std::vector<b2Body*>& bodies,
   g.neighbours.assign(n, {});
   g.touches_base_left.assign(n, false);
   g.touches_base_right.assign(n, false);
-  for (const b2Contact* c = silo.world().GetContactList(); c; c = c->GetNext()) {
-    if (!c->IsTouching()) continue;
-    const b2Fixture* fa = c->GetFixtureA();
-    const b2Fixture* fb = c->GetFixtureB();
-    const int ga = SiloWorld::grain_id(fa->GetBody()), gb = SiloWorld::grain_id(fb->GetBody());
-    const int a = ga >= 0 ? node_of[ga] : -1, b = gb >= 0 ? node_of[gb] : -1;
-    if (a >= 0 && b >= 0) {
-      g.neighbours[a].push_back(b);
-      g.neighbours[b].push_back(a);
-      continue;
-    }
-    const int grain = a >= 0 ? a : b;
-    if (grain < 0) continue;
-    const WallPart part = SiloWorld::wall_part(a >= 0 ? fb : fa);
-    if (part == WallPart::kBaseLeft) g.touches_base_left[grain] = true;
-    if (part == WallPart::kBaseRight) g.touches_base_right[grain] = true;
-  }
+  for_each_touching_contact(
+      silo, [&](const b2Contact&, const b2Fixture& a_fixture, const b2Fixture& b_fixture) {
+        const b2Fixture* fa = &a_fixture;
+        const b2Fixture* fb = &b_fixture;
+        const int ga = SiloWorld::grain_id(fa->GetBody()), gb = SiloWorld::grain_id(fb->GetBody());
+        const int a = ga >= 0 ? node_of[ga] : -1, b = gb >= 0 ? node_of[gb] : -1;
+        if (a >= 0 && b >= 0) {
+          g.neighbours[a].push_back(b);
+          g.neighbours[b].push_back(a);
+          return;
+        }
+        const int grain = a >= 0 ? a : b;
+        if (grain < 0) return;
+        const WallPart part = SiloWorld::wall_part(a >= 0 ? fb : fa);
+        if (part == WallPart::kBaseLeft) g.touches_base_left[grain] = true;
+        if (part == WallPart::kBaseRight) g.touches_base_right[grain] = true;
+      });
   // The contact list's order is Box2D's; sort neighbours so ties resolve the same way always.
   for (auto& nb : g.neighbours) std::sort(nb.begin(), nb.end());
   Arch arch = find_arch(g, silo.config().width / 2, silo.box()->GetPosition().y);

@@ -4,6 +4,8 @@
 #include <complex>
 #include <set>
 
+#include "touching_contacts.h"
+
 namespace clogbox {
 
 double bond_order(const std::vector<Bond>& bonds, double width, double surface) {
@@ -25,35 +27,31 @@ std::vector<Bond> touching_bonds(const SiloWorld& silo, const std::vector<b2Body
   auto live = [&](int id) {
     return id >= 0 && size_t(id) < bodies.size() && bodies[id] && !passed[id];
   };
-  for (const b2Contact* c = silo.world().GetContactList(); c; c = c->GetNext()) {
-    if (!c->IsTouching()) continue;
-    const int a = SiloWorld::grain_id(c->GetFixtureA()->GetBody());
-    const int b = SiloWorld::grain_id(c->GetFixtureB()->GetBody());
-    if (!live(a) || !live(b)) continue;
+  for_each_touching_contact(silo, [&](const b2Contact&, const b2Fixture& fa, const b2Fixture& fb) {
+    const int a = SiloWorld::grain_id(fa.GetBody()), b = SiloWorld::grain_id(fb.GetBody());
+    if (!live(a) || !live(b)) return;
     const b2Vec2 pa = bodies[a]->GetPosition(), pb = bodies[b]->GetPosition();
     out.push_back({{pa.x, pa.y}, {pb.x, pb.y}});
-  }
+  });
   return out;
 }
 
 double arch_side_share(const SiloWorld& silo, const std::vector<int>& arch_grains) {
   const std::set<int> in_arch(arch_grains.begin(), arch_grains.end());
   int contacts = 0, sides = 0;
-  for (const b2Contact* c = silo.world().GetContactList(); c; c = c->GetNext()) {
-    if (!c->IsTouching()) continue;
-    const b2Fixture* fa = c->GetFixtureA();
-    const b2Fixture* fb = c->GetFixtureB();
-    const int a = SiloWorld::grain_id(fa->GetBody()), b = SiloWorld::grain_id(fb->GetBody());
-    const bool arch_a = in_arch.count(a) > 0, arch_b = in_arch.count(b) > 0;
-    bool counted = arch_a && arch_b;
-    if (!counted && (arch_a || arch_b)) {  // an arch grain against a wall piece: the base only
-      const WallPart part = SiloWorld::wall_part(arch_a ? fb : fa);
-      counted = part == WallPart::kBaseLeft || part == WallPart::kBaseRight;
-    }
-    if (!counted) continue;
-    ++contacts;
-    sides += const_cast<b2Contact*>(c)->GetManifold()->pointCount == 2;  // 2.4: no const getter
-  }
+  for_each_touching_contact(
+      silo, [&](const b2Contact& c, const b2Fixture& fa, const b2Fixture& fb) {
+        const int a = SiloWorld::grain_id(fa.GetBody()), b = SiloWorld::grain_id(fb.GetBody());
+        const bool arch_a = in_arch.count(a) > 0, arch_b = in_arch.count(b) > 0;
+        bool counted = arch_a && arch_b;
+        if (!counted && (arch_a || arch_b)) {  // an arch grain against a wall piece: the base only
+          const WallPart part = SiloWorld::wall_part(arch_a ? &fb : &fa);
+          counted = part == WallPart::kBaseLeft || part == WallPart::kBaseRight;
+        }
+        if (!counted) return;
+        ++contacts;
+        sides += const_cast<b2Contact&>(c).GetManifold()->pointCount == 2;  // 2.4: no const getter
+      });
   return contacts ? double(sides) / contacts : 0;
 }
 

@@ -43,8 +43,8 @@ class Grid {
 
 }  // namespace
 
-FillResult random_fill(const Config& config, const GrainGeometry& geometry, const b2Shape& shape,
-                       uint64_t seed) {
+FillResult random_fill(const Config& config, const GrainShape& shape, uint64_t seed) {
+  const GrainGeometry& geometry = shape.geometry();
   if (config.fill == FillMode::kLayers) {
     // Each layer is its own random fill of a short band, from its own stream of the run's seed.
     Config band = config;
@@ -55,8 +55,7 @@ FillResult random_fill(const Config& config, const GrainGeometry& geometry, cons
     FillResult all;
     for (int k = 0; int(all.grains.size()) < config.grains; ++k) {
       band.grains = std::min(per_layer, config.grains - int(all.grains.size()));
-      const FillResult layer =
-          random_fill(band, geometry, shape, seed ^ (0x9E3779B97F4A7C15ull * (k + 1)));
+      const FillResult layer = random_fill(band, shape, seed ^ (0x9E3779B97F4A7C15ull * (k + 1)));
       all.layer_start.push_back(int(all.grains.size()));
       all.grains.insert(all.grains.end(), layer.grains.begin(), layer.grains.end());
       all.attempts += layer.attempts;
@@ -72,36 +71,17 @@ FillResult random_fill(const Config& config, const GrainGeometry& geometry, cons
   FillResult result;
   result.grains.reserve(config.grains);
   const double R = geometry.circumradius;
-  const double r_in = geometry.inradius;
-  const bool disk = geometry.vertices == 0;
-  // The walls (edges) and polygons carry Box2D's skin (Config::polygon_skin): keep both clear of
-  // each other so that nothing starts in contact with a wall. The skin as the float Box2D holds, so
-  // the stock 0.01 gives exactly the margin it always did.
-  const double margin = (disk ? 1 : 2) * double(float(config.polygon_skin)) + 1e-3;
+  // The walls carry Box2D's skin (Config::polygon_skin) and so may the grain: keep both clear of
+  // each other so that nothing starts in contact with a wall. The skin as the float Box2D holds,
+  // so the stock 0.01 gives exactly the margin it always did.
+  const double margin = double(float(config.polygon_skin)) + shape.skin() + 1e-3;
   const double reach = 2 * R + 2 * margin;  // beyond this centre distance nothing can overlap
   const double W = config.width;
   Grid grid(W, reach);
-
-  // Inside the box: every vertex (or the disk) clear of the side walls and of the base.
-  auto inside = [&](double x, double y, double angle) {
-    if (disk) return x >= R + margin && x <= W - R - margin && y >= R + margin;
-    const double c = std::cos(angle), s = std::sin(angle);
-    for (const Vec2& v : geometry.local_vertices) {
-      const double vx = x + c * v.x - s * v.y, vy = y + s * v.x + c * v.y;
-      if (vx < margin || vx > W - margin || vy < margin) return false;
-    }
-    return true;
-  };
   auto overlaps = [&](const Placement& p, int other) {
     const Placement& q = result.grains[other];
-    const double dx = p.x - q.x, dy = p.y - q.y, d2 = dx * dx + dy * dy;
-    if (d2 >= reach * reach) return false;
-    if (disk) return d2 < 1.0 + 1e-6;
-    if (d2 < 4 * r_in * r_in) return true;  // inscribed circles overlap: certainly
-    b2Transform a, b;
-    a.Set(b2Vec2(p.x, p.y), p.angle);
-    b.Set(b2Vec2(q.x, q.y), q.angle);
-    return b2TestOverlap(&shape, 0, &shape, 0, a, b);
+    const double dx = p.x - q.x, dy = p.y - q.y;
+    return dx * dx + dy * dy < reach * reach && shape.overlaps(p, q);
   };
 
   constexpr double kTwoPi = 6.283185307179586;
@@ -117,7 +97,7 @@ FillResult random_fill(const Config& config, const GrainGeometry& geometry, cons
       // Draw in the float precision Box2D will use, so the placement tested is the one simulated.
       Placement p{float(rng.uniform(0, W)), float(rng.uniform(band_low, band_high)),
                   float(rng.uniform(0, kTwoPi))};
-      if (!inside(p.x, p.y, p.angle)) continue;
+      if (!shape.inside_box(p, W, margin)) continue;
       if (grid.any_near(p.x, p.y, [&](int other) { return overlaps(p, other); })) continue;
       grid.insert(int(result.grains.size()), p.x, p.y);
       result.grains.push_back(p);

@@ -1,19 +1,14 @@
 // Random placement of the grains without overlaps (docs/physics.md, "One avalanche", step 1).
 #pragma once
 
-#include <box2d/box2d.h>
-
 #include <cstdint>
 #include <vector>
 
 #include "clogbox/config.h"
 #include "clogbox/geometry.h"
+#include "shapes/grain_shape.h"
 
 namespace clogbox {
-
-struct Placement {
-  float x, y, angle;
-};
 
 struct FillResult {
   std::vector<Placement> grains;  // in fill order (= grain id)
@@ -32,11 +27,10 @@ constexpr double kLayerCoverage = 0.35;
 constexpr double kLayerInterval = 4.0;
 
 // Places config.grains grains at uniformly random positions and orientations inside the box,
-// testing overlaps with the exact shapes (b2TestOverlap). When the box is full it goes on in
-// bands above config.height (the walls are then extended). Always terminates: every band that
+// testing overlaps with the shape part's own test (the exact shapes). When the box is full it goes
+// on in bands above config.height (the walls are then extended). Always terminates: every band that
 // refuses a grain `kMaxTriesPerGrain` times is closed and a new one opened above it.
 // config.fill picks the variant: the box (above), a column twice config.height, or layers.
-FillResult random_fill(const Config& config, const GrainGeometry& geometry, const b2Shape& shape,
-                       uint64_t seed);
+FillResult random_fill(const Config& config, const GrainShape& shape, uint64_t seed);
 
 }  // namespace clogbox

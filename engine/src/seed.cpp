@@ -10,7 +10,8 @@ namespace clogbox {
 uint64_t derive_run_seed(uint64_t base_seed, Shape shape, int64_t run_index) {
   uint64_t state = base_seed;
   uint64_t h = splitmix64(state);
-  state = h ^ (static_cast<uint64_t>(vertex_count(shape)) * 0xD6E8FEB86659FD93ull);
+  // The shape's stable id (config.h): seeds of a shape never change when others are added.
+  state = h ^ (static_cast<uint64_t>(static_cast<int>(shape)) * 0xD6E8FEB86659FD93ull);
   h = splitmix64(state);
   state = h ^ static_cast<uint64_t>(run_index);
   return splitmix64(state);

@@ -9,7 +9,9 @@ namespace clogbox {
 
 SiloWorld::SiloWorld(const Config& config, double wall_top)
     : config_(config),
-      geometry_(make_grain_geometry(config.shape, config.criterion)),
+      // Box2D's own skin is 0.01 (stock); Config::polygon_skin makes it a knob.
+      shape_(make_grain_shape(config.shape, config.criterion,
+                              static_cast<float>(config.polygon_skin))),
       wall_top_(wall_top),
       dt_(static_cast<float>(config.dt())) {
   apply_default_memory_policy();  // Box2D's per-step arrays stay with the process (memory.h)
@@ -29,22 +31,6 @@ SiloWorld::SiloWorld(const Config& config, double wall_top)
   add_segment({0.0f, 0.0f}, {0.0f, top}, WallPart::kLeftWall);
   add_segment({w, 0.0f}, {w, top}, WallPart::kRightWall);
   base_ = add_segment({0.0f, 0.0f}, {w, 0.0f}, WallPart::kBase);
-
-  if (geometry_.vertices == 0) {
-    circle_.m_radius = static_cast<float>(geometry_.circumradius);
-  } else {
-    b2Vec2 v[b2_maxPolygonVertices];
-    for (int i = 0; i < geometry_.vertices; ++i)
-      v[i].Set(static_cast<float>(geometry_.local_vertices[i].x),
-               static_cast<float>(geometry_.local_vertices[i].y));
-    polygon_.Set(v, geometry_.vertices);
-    polygon_.m_radius = static_cast<float>(config.polygon_skin);  // Box2D's own: 0.01 (stock)
-  }
-}
-
-const b2Shape& SiloWorld::grain_shape() const {
-  if (geometry_.vertices == 0) return circle_;
-  return polygon_;
 }
 
 b2Fixture* SiloWorld::add_segment(b2Vec2 a, b2Vec2 b, WallPart part) {
@@ -104,13 +90,15 @@ b2Body* SiloWorld::add_grain(int id, float x, float y, float angle) {
   def.userData.pointer = static_cast<uintptr_t>(id) + 1;  // 0 means "not a grain"
   b2Body* body = world_->CreateBody(&def);
   b2FixtureDef fd;
-  fd.shape = &grain_shape();
   // Density per d^2 so that masses come out in kg; the dynamics do not depend on it.
   fd.density = static_cast<float>(config_.density * config_.grain_size * config_.grain_size);
   fd.friction = static_cast<float>(config_.friction);
   fd.restitution = static_cast<float>(config_.restitution);
   fd.restitutionThreshold = static_cast<float>(config_.restitution_threshold_units());
-  body->CreateFixture(&fd);
+  for (const b2Shape* part : shape_->box2d_shapes()) {
+    fd.shape = part;
+    body->CreateFixture(&fd);
+  }
   return body;
 }
 

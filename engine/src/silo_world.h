@@ -9,6 +9,7 @@
 
 #include "clogbox/config.h"
 #include "clogbox/geometry.h"
+#include "shapes/grain_shape.h"
 
 namespace clogbox {
 
@@ -24,8 +25,8 @@ class SiloWorld {
   b2World& world() { return *world_; }
   const b2World& world() const { return *world_; }
   const Config& config() const { return config_; }
-  const GrainGeometry& geometry() const { return geometry_; }
-  const b2Shape& grain_shape() const;
+  const GrainGeometry& geometry() const { return shape_->geometry(); }
+  const GrainShape& grain_shape() const { return *shape_; }
 
   // Creates grain `id` at rest. Ids are assigned by the caller in fill order.
   b2Body* add_grain(int id, float x, float y, float angle);
@@ -55,14 +56,12 @@ class SiloWorld {
   std::vector<Segment> segments_;
 
   Config config_;
-  GrainGeometry geometry_;
+  std::unique_ptr<GrainShape> shape_;
   double wall_top_;
   std::unique_ptr<b2World> world_;
   b2Body* box_ = nullptr;
   b2Fixture* base_ = nullptr;
   bool open_ = false;
-  b2PolygonShape polygon_;
-  b2CircleShape circle_;
   float dt_;
 };
 

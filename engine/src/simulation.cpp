@@ -17,7 +17,7 @@ Simulation::~Simulation() = default;
 
 void Simulation::fill() {
   Impl& s = *impl_;
-  const FillResult f = random_fill(s.config, s.silo->geometry(), s.silo->grain_shape(), s.seed);
+  const FillResult f = random_fill(s.config, s.silo->grain_shape(), s.seed);
   s.build(f.wall_top);
   s.layered.clear();
   s.layer_start.clear();

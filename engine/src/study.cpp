@@ -69,6 +69,72 @@ void check_keys(const nlohmann::ordered_json& j, const std::set<std::string>& al
 
 }  // namespace
 
+namespace {
+
+StudySweep parse_sweep(const nlohmann::ordered_json& s, const std::string& where,
+                       std::set<std::string>& names) {
+  if (!s.is_object()) throw StudyError(where + " must be an object");
+  check_keys(s, {"name", "shapes", "apertures"}, where);
+  StudySweep sweep{get_string(s, "name", where), get_string(s, "shapes", where),
+                   get_string(s, "apertures", where)};
+  if (!good_name(sweep.name))
+    throw StudyError(where + ".name '" + sweep.name + "': allowed: a-z, 0-9, '-', '.', '_'");
+  if (!names.insert("sweep:" + sweep.name).second)
+    throw StudyError(where + ".name '" + sweep.name + "' appears twice");
+  try {
+    parse_shape_list(sweep.shapes);
+    parse_aperture_list(sweep.apertures);
+  } catch (const std::invalid_argument& e) {
+    throw StudyError(where + ": " + e.what());
+  }
+  return sweep;
+}
+
+// `names` holds the sweeps' names (as "sweep:NAME") and the arms' read so far ("arm:NAME").
+StudyArm parse_arm(const nlohmann::ordered_json& a, const std::string& where,
+                   std::set<std::string>& names) {
+  if (!a.is_object()) throw StudyError(where + " must be an object");
+  check_keys(a, {"name", "note", "set", "sweeps"}, where);
+  StudyArm arm;
+  arm.name = get_string(a, "name", where);
+  arm.note = get_string(a, "note", where, false);
+  if (!good_name(arm.name))
+    throw StudyError(where + ".name '" + arm.name + "': allowed: a-z, 0-9, '-', '.', '_'");
+  if (!names.insert("arm:" + arm.name).second)
+    throw StudyError(where + ".name '" + arm.name + "' appears twice");
+  if (a.contains("set")) arm.set = read_settings(a.at("set"), where + ".set");
+  if (a.contains("sweeps")) {
+    const auto& list = a.at("sweeps");
+    if (!list.is_array() || list.empty())
+      throw StudyError(where + ".sweeps must be a non-empty array of sweep names");
+    for (const auto& name : list) {
+      if (!name.is_string() || !names.count("sweep:" + name.get<std::string>()))
+        throw StudyError(where + ".sweeps: " + name.dump() + " is not a sweep of this study");
+      arm.sweeps.push_back(name.get<std::string>());
+    }
+  }
+  return arm;
+}
+
+// Every arm at every point of every sweep must be a valid configuration.
+void check_every_point(const StudyPlan& plan, const std::string& source) {
+  for (const StudyArm& arm : plan.arms) {
+    Config base;
+    for (const auto& [k, v] : arm_settings(plan, arm)) set_config_field(base, k, v);
+    for (const StudySweep& sweep : plan.sweeps)
+      if (arm.runs_sweep(sweep.name))
+        for (Shape shape : parse_shape_list(sweep.shapes))
+          for (double d : parse_aperture_list(sweep.apertures)) {
+            const auto errors = validate(run_config(base, shape, d));
+            if (!errors.empty())
+              throw StudyError(source + ": arm '" + arm.name + "', " + shape_name(shape) +
+                               " at D = " + format_double(d) + ": " + format_errors(errors));
+          }
+  }
+}
+
+}  // namespace
+
 StudyPlan parse_study(std::string_view text, const std::string& source) {
   nlohmann::ordered_json j;
   try {
@@ -100,64 +166,13 @@ StudyPlan parse_study(std::string_view text, const std::string& source) {
   if (!j.contains("arms") || !j.at("arms").is_array() || j.at("arms").empty())
     throw StudyError(source + ": arms must be a non-empty array");
   std::set<std::string> names;
-  for (size_t i = 0; i < j.at("sweeps").size(); ++i) {
-    const auto& s = j.at("sweeps")[i];
-    const std::string where = source + ": sweeps[" + std::to_string(i) + "]";
-    if (!s.is_object()) throw StudyError(where + " must be an object");
-    check_keys(s, {"name", "shapes", "apertures"}, where);
-    StudySweep sweep{get_string(s, "name", where), get_string(s, "shapes", where),
-                     get_string(s, "apertures", where)};
-    if (!good_name(sweep.name))
-      throw StudyError(where + ".name '" + sweep.name + "': allowed: a-z, 0-9, '-', '.', '_'");
-    if (!names.insert("sweep:" + sweep.name).second)
-      throw StudyError(where + ".name '" + sweep.name + "' appears twice");
-    try {
-      parse_shape_list(sweep.shapes);
-      parse_aperture_list(sweep.apertures);
-    } catch (const std::invalid_argument& e) {
-      throw StudyError(where + ": " + e.what());
-    }
-    plan.sweeps.push_back(sweep);
-  }
-  for (size_t i = 0; i < j.at("arms").size(); ++i) {
-    const auto& a = j.at("arms")[i];
-    const std::string where = source + ": arms[" + std::to_string(i) + "]";
-    if (!a.is_object()) throw StudyError(where + " must be an object");
-    check_keys(a, {"name", "note", "set", "sweeps"}, where);
-    StudyArm arm;
-    arm.name = get_string(a, "name", where);
-    arm.note = get_string(a, "note", where, false);
-    if (!good_name(arm.name))
-      throw StudyError(where + ".name '" + arm.name + "': allowed: a-z, 0-9, '-', '.', '_'");
-    if (!names.insert("arm:" + arm.name).second)
-      throw StudyError(where + ".name '" + arm.name + "' appears twice");
-    if (a.contains("set")) arm.set = read_settings(a.at("set"), where + ".set");
-    if (a.contains("sweeps")) {
-      const auto& list = a.at("sweeps");
-      if (!list.is_array() || list.empty())
-        throw StudyError(where + ".sweeps must be a non-empty array of sweep names");
-      for (const auto& name : list) {
-        if (!name.is_string() || !names.count("sweep:" + name.get<std::string>()))
-          throw StudyError(where + ".sweeps: " + name.dump() + " is not a sweep of this study");
-        arm.sweeps.push_back(name.get<std::string>());
-      }
-    }
-    plan.arms.push_back(arm);
-  }
-  // Every arm at every point of every sweep must be a valid configuration.
-  for (const StudyArm& arm : plan.arms) {
-    Config base;
-    for (const auto& [k, v] : arm_settings(plan, arm)) set_config_field(base, k, v);
-    for (const StudySweep& sweep : plan.sweeps)
-      if (arm.runs_sweep(sweep.name))
-        for (Shape shape : parse_shape_list(sweep.shapes))
-          for (double d : parse_aperture_list(sweep.apertures)) {
-            const auto errors = validate(run_config(base, shape, d));
-            if (!errors.empty())
-              throw StudyError(source + ": arm '" + arm.name + "', " + shape_name(shape) +
-                               " at D = " + format_double(d) + ": " + format_errors(errors));
-          }
-  }
+  for (size_t i = 0; i < j.at("sweeps").size(); ++i)
+    plan.sweeps.push_back(
+        parse_sweep(j.at("sweeps")[i], source + ": sweeps[" + std::to_string(i) + "]", names));
+  for (size_t i = 0; i < j.at("arms").size(); ++i)
+    plan.arms.push_back(
+        parse_arm(j.at("arms")[i], source + ": arms[" + std::to_string(i) + "]", names));
+  check_every_point(plan, source);
   return plan;
 }
 

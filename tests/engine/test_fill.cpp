@@ -11,7 +11,7 @@ using namespace clogbox;
 namespace {
 FillResult fill_for(const Config& c, uint64_t seed) {
   SiloWorld silo(c, c.height);
-  return random_fill(c, silo.geometry(), silo.grain_shape(), seed);
+  return random_fill(c, silo.grain_shape(), seed);
 }
 }  // namespace
 
@@ -19,9 +19,11 @@ TEST(Fill, PlacesEveryGrainWithoutOverlapInsideTheBox) {
   for (Shape s : {Shape::kDisk, Shape::kTriangle, Shape::kSquare, Shape::kHeptagon}) {
     Config c = small_silo(s, 3);
     SiloWorld silo(c, c.height);
-    const FillResult f = random_fill(c, silo.geometry(), silo.grain_shape(), 11);
+    const FillResult f = random_fill(c, silo.grain_shape(), 11);
     ASSERT_EQ(int(f.grains.size()), c.grains) << shape_name(s);
     const double R = silo.geometry().circumradius;
+    ASSERT_EQ(silo.grain_shape().box2d_shapes().size(), 1u);  // the built-in shapes are one fixture
+    const b2Shape* grain = silo.grain_shape().box2d_shapes().front();
     for (size_t i = 0; i < f.grains.size(); ++i) {
       b2Transform a;
       a.Set(b2Vec2(f.grains[i].x, f.grains[i].y), f.grains[i].angle);
@@ -33,7 +35,7 @@ TEST(Fill, PlacesEveryGrainWithoutOverlapInsideTheBox) {
         if (dx * dx + dy * dy > 4 * R * R + 1) continue;
         b2Transform b;
         b.Set(b2Vec2(f.grains[j].x, f.grains[j].y), f.grains[j].angle);
-        ASSERT_FALSE(b2TestOverlap(&silo.grain_shape(), 0, &silo.grain_shape(), 0, a, b))
+        ASSERT_FALSE(b2TestOverlap(grain, 0, grain, 0, a, b))
             << shape_name(s) << " grains " << i << " and " << j << " overlap";
       }
     }
@@ -48,7 +50,7 @@ TEST(Fill, PlacesEveryGrainWithoutOverlapInsideTheBox) {
       b2Transform a;
       a.Set(b2Vec2(p.x, p.y), p.angle);
       for (const b2EdgeShape* e : {&left, &right, &base})
-        EXPECT_FALSE(b2TestOverlap(&silo.grain_shape(), 0, e, 0, a, id)) << shape_name(s);
+        EXPECT_FALSE(b2TestOverlap(grain, 0, e, 0, a, id)) << shape_name(s);
     }
   }
 }

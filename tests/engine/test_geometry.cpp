@@ -39,7 +39,9 @@ double max_vertex_distance(const GrainGeometry& g) {
 
 TEST(Geometry, DiskIsTheUnit) {
   const GrainGeometry d = make_grain_geometry(Shape::kDisk, SizeCriterion::kArea);
-  EXPECT_EQ(d.vertices, 0);
+  EXPECT_TRUE(d.round);
+  EXPECT_TRUE(d.local_vertices.empty());
+  EXPECT_DOUBLE_EQ(d.min_width, 1.0);
   EXPECT_DOUBLE_EQ(d.circumradius, 0.5);
   EXPECT_NEAR(d.area, kPi / 4, 1e-12);
 }
@@ -48,7 +50,8 @@ TEST(Geometry, EveryPolygonHasTheDisksAreaByDefault) {
   for (Shape s : all_shapes()) {
     if (s == Shape::kDisk) continue;
     const GrainGeometry g = make_grain_geometry(s, SizeCriterion::kArea);
-    ASSERT_EQ(int(g.local_vertices.size()), vertex_count(s)) << shape_name(s);
+    EXPECT_FALSE(g.round);
+    ASSERT_EQ(int(g.local_vertices.size()), static_cast<int>(s)) << shape_name(s);  // id = n
     EXPECT_NEAR(polygon_area(g), kPi / 4, 1e-6) << shape_name(s);
     EXPECT_NEAR(g.area, kPi / 4, 1e-6) << shape_name(s);
     EXPECT_GT(polygon_area(g), 0) << "vertices must be counter-clockwise for Box2D";

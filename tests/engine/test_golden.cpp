@@ -40,7 +40,7 @@ TEST(Golden, AvalanchesOfTheDefaultPhysicsAreUnchanged) {
   for (const Golden& g : kGolden) {
     const RunResult r = run_avalanche(small_silo(g.shape, g.aperture), g.seed);
     if (print) {
-      std::printf("    {Shape(%d), %g, %llu, 0x%016llxull, %d},\n", vertex_count(g.shape),
+      std::printf("    {Shape(%d), %g, %llu, 0x%016llxull, %d},\n", static_cast<int>(g.shape),
                   g.aperture, static_cast<unsigned long long>(g.seed),
                   static_cast<unsigned long long>(r.state_hash), r.s);
       continue;

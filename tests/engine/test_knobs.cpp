@@ -198,10 +198,11 @@ TEST(Knobs, DefaultsAreWhatClogboxAlwaysDid) {
 TEST(Knobs, PolygonSkinRoundsGrainsAndWallsAlike) {
   Config c = small_silo(Shape::kHeptagon, 3);
   SiloWorld stock(c, c.height);
-  EXPECT_EQ(stock.grain_shape().m_radius, b2_polygonRadius);  // Box2D's own, bit for bit
+  EXPECT_EQ(stock.grain_shape().box2d_shapes().front()->m_radius,
+            b2_polygonRadius);  // Box2D's own, bit for bit
   c.polygon_skin = 0.1;
   SiloWorld thick(c, c.height);
-  EXPECT_FLOAT_EQ(thick.grain_shape().m_radius, 0.1f);
+  EXPECT_FLOAT_EQ(thick.grain_shape().box2d_shapes().front()->m_radius, 0.1f);
   for (const b2Fixture* f = thick.box()->GetFixtureList(); f; f = f->GetNext())
     EXPECT_FLOAT_EQ(f->GetShape()->m_radius, 0.1f);
   // Two heptagons touch 2 skins apart: a grain resting on the base sits a skin higher.

@@ -34,7 +34,7 @@ TEST(PlotFigures, ShapePaletteIsDistinctAndMarkersAreTheShapes) {
     const Color c = shape_color(s);
     colours.insert({c.r, c.g, c.b});
     EXPECT_FLOAT_EQ(c.a, 1.0f);
-    EXPECT_EQ(shape_marker(s).vertices, vertex_count(s));
+    EXPECT_EQ(shape_marker(s).vertices, static_cast<int>(s));  // a built-in id is its n (0: disk)
     // Okabe-Ito's yellow (240, 228, 66) is left out: too pale on white.
     EXPECT_FALSE(std::abs(c.r - 240 / 255.0f) < 1e-3 && std::abs(c.g - 228 / 255.0f) < 1e-3);
   }

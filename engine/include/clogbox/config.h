@@ -11,8 +11,9 @@
 
 namespace clogbox {
 
-// Grain shapes: a disk or a regular polygon. The enum value is the number of vertices (0 = disk);
-// 8 is Box2D 2.4's b2_maxPolygonVertices.
+// Grain shapes: a disk or a regular polygon. The value is the shape's stable id, stored in
+// journals and mixed into run seeds: never change or reuse one (for the built-in polygons it is
+// their vertex count). Each shape is a part of its own (engine/src/shapes/), registered once.
 enum class Shape : int {
   kDisk = 0,
   kTriangle = 3,
@@ -41,11 +42,12 @@ enum class SettleRule { kSpeed, kEnergy, kAsleep };
 // about a hundred grains, each dropped onto the pile a few tau after the previous one.
 enum class FillMode { kBox, kColumn, kLayers };
 
-int vertex_count(Shape shape);  // 0 for the disk
-std::string shape_name(Shape shape);
+// These read the shape registry (engine/src/shapes/shape_registry.cpp).
+std::string shape_name(Shape shape);  // "unknown" for an id nobody registered
 std::optional<Shape> parse_shape(std::string_view name);
-const std::vector<Shape>& all_shapes();  // disk, triangle ... octagon
-std::string shape_names_joined();        // "disk triangle square ..." for error messages
+bool is_known_shape(Shape shape);
+std::vector<Shape> all_shapes();   // in registration order: disk, triangle ... octagon
+std::string shape_names_joined();  // "disk, triangle, square, ..." for error messages
 
 std::string criterion_name(SizeCriterion c);
 std::optional<SizeCriterion> parse_criterion(std::string_view name);

@@ -86,15 +86,8 @@ float widest(const std::vector<Tick>& ticks, float size_px) {
   return w;
 }
 
-}  // namespace
-
-PlotLayout layout_plot_into(const Plot& plot, PixelRect area, const PlotStyle& st, DrawList& out) {
-  PlotLayout info;
-  info.area = area;
-  out.set_tag("background");
-  out.fill_rect({area.x0, area.y0}, {area.x1, area.y1}, st.background);
-
-  // One warning per series and kind is enough for a reader; the count is in skipped_points.
+// One warning per series and kind is enough for a reader; the count is in skipped_points.
+void warn_unplottable(const Plot& plot, PlotLayout& info) {
   const auto warn_once = [&](const std::string& msg) {
     if (std::find(info.warnings.begin(), info.warnings.end(), msg) == info.warnings.end())
       info.warnings.push_back(msg);
@@ -110,17 +103,10 @@ PlotLayout layout_plot_into(const Plot& plot, PixelRect area, const PlotStyle& s
         warn_once("series '" + s.label + "': non-finite value, not drawn");
     }
   }
+}
 
-  const Range xr =
-      resolve_range(plot.x, range_values(plot, true, plot.x.scale), info.warnings, "x");
-  const Range yr =
-      resolve_range(plot.y, range_values(plot, false, plot.y.scale), info.warnings, "y");
-  info.x_ticks = ticks_for(plot.x, xr);
-  info.y_ticks = ticks_for(plot.y, yr);
-
-  // Vertical stack from the top: title, annotation lines, then the axes.
-  const float pad = st.padding_px;
-  float top = area.y0 + pad;
+// The title and annotation lines, centred, from `top` down; returns the new top.
+float draw_titles(const Plot& plot, PixelRect area, const PlotStyle& st, float top, DrawList& out) {
   out.set_tag("title");
   if (!plot.title.empty()) {
     out.text(TextItem{{0.5f * (area.x0 + area.x1), top + ascent(st.title_px)},
@@ -140,54 +126,35 @@ PlotLayout layout_plot_into(const Plot& plot, PixelRect area, const PlotStyle& s
                       false});
     top += 1.3f * st.annotation_px;
   }
-  top += 0.6f * st.tick_px;  // the top y label is centred on the frame's top edge
+  return top;
+}
 
-  const float label_gap = 0.45f * st.tick_px;
-  float left = area.x0 + pad + widest(info.y_ticks, st.tick_px) + label_gap;
-  if (!plot.y.title.empty()) left += 1.35f * st.axis_title_px;
-  const float right = area.x1 - pad - 0.5f * widest(info.x_ticks, st.tick_px);
-  // Long x labels (a category axis of many arms) that would run into each other alternate
-  // between two rows, the second one line lower.
-  const AxisMap x_map{plot.x.scale, xr.lo, xr.hi, left, right};
-  bool stagger = false;
-  {
-    float prev_end = -1e30f;
-    for (const auto& t : info.x_ticks) {
-      if (t.label.empty() || !x_map.valid(t.value)) continue;
-      const float half = 0.5f * text_width(t.label, st.tick_px), x = x_map.map(t.value);
-      if (x - half < prev_end + 0.5f * st.tick_px) stagger = true;
-      prev_end = x + half;
-    }
+// Long x labels (a category axis of many arms) that would run into each other.
+bool labels_collide(const std::vector<Tick>& ticks, const AxisMap& x_map, const PlotStyle& st) {
+  float prev_end = -1e30f;
+  for (const auto& t : ticks) {
+    if (t.label.empty() || !x_map.valid(t.value)) continue;
+    const float half = 0.5f * text_width(t.label, st.tick_px), x = x_map.map(t.value);
+    if (x - half < prev_end + 0.5f * st.tick_px) return true;
+    prev_end = x + half;
   }
-  const float row_step = stagger ? 1.2f * st.tick_px : 0;
-  float bottom = area.y1 - pad - label_gap - st.tick_px - row_step;
-  if (!plot.x.title.empty()) bottom -= 1.35f * st.axis_title_px;
-  info.axes = PixelRect{left, top, right, bottom};
-  info.x = AxisMap{plot.x.scale, xr.lo, xr.hi, left, right};
-  info.y = AxisMap{plot.y.scale, yr.lo, yr.hi, bottom, top};
-  if (!(right - left > 10 && bottom - top > 10)) {
-    info.warnings.push_back("plot area too small for its labels; nothing drawn");
-    info.points.resize(plot.series.size());
-    return info;
-  }
+  return false;
+}
 
-  out.set_tag("grid");
-  if (st.grid_lines) {
-    for (const auto& t : info.x_ticks)
-      if (t.major)
-        out.line({info.x.map(t.value), top}, {info.x.map(t.value), bottom}, st.grid_px, st.grid);
-    for (const auto& t : info.y_ticks)
-      if (t.major)
-        out.line({left, info.y.map(t.value)}, {right, info.y.map(t.value)}, st.grid_px, st.grid);
-  }
+void draw_grid(const PlotLayout& info, const PlotStyle& st, DrawList& out) {
+  const PixelRect& a = info.axes;
+  for (const auto& t : info.x_ticks)
+    if (t.major)
+      out.line({info.x.map(t.value), a.y0}, {info.x.map(t.value), a.y1}, st.grid_px, st.grid);
+  for (const auto& t : info.y_ticks)
+    if (t.major)
+      out.line({a.x0, info.y.map(t.value)}, {a.x1, info.y.map(t.value)}, st.grid_px, st.grid);
+}
 
-  out.push_clip({left, top}, {right, bottom});
-  info.points.resize(plot.series.size());
-  for (size_t i = 0; i < plot.series.size(); ++i)
-    draw_series(out, plot.series[i], info.x, info.y, st, info, info.points[i]);
-  out.pop_clip();
-
-  // Frame and inward ticks.
+// The frame, inward ticks and their labels (x labels alternate rows when row_step > 0).
+void draw_frame_and_ticks(const PlotLayout& info, const PlotStyle& st, float label_gap,
+                          float row_step, DrawList& out) {
+  const float left = info.axes.x0, top = info.axes.y0, right = info.axes.x1, bottom = info.axes.y1;
   out.set_tag("frame");
   out.stroke_closed({{left, top}, {right, top}, {right, bottom}, {left, bottom}}, st.frame_px,
                     st.frame);
@@ -216,8 +183,13 @@ PlotLayout layout_plot_into(const Plot& plot, PixelRect area, const PlotStyle& s
                         TextAnchor::kRight,
                         false});
   }
+}
 
-  // Axis titles: x under its labels, y rotated left of its labels (its ascent faces left).
+// Axis titles: x under its labels, y rotated left of its labels (its ascent faces left).
+void draw_axis_titles(const Plot& plot, PixelRect area, PixelRect axes, const PlotStyle& st,
+                      DrawList& out) {
+  const float left = axes.x0, top = axes.y0, right = axes.x1, bottom = axes.y1;
+  const float pad = st.padding_px;
   out.set_tag("axis-title");
   if (!plot.x.title.empty())
     out.text(TextItem{{0.5f * (left + right), area.y1 - pad - descent(st.axis_title_px)},
@@ -233,6 +205,62 @@ PlotLayout layout_plot_into(const Plot& plot, PixelRect area, const PlotStyle& s
                       st.text,
                       TextAnchor::kCenter,
                       true});
+}
+
+}  // namespace
+
+PlotLayout layout_plot_into(const Plot& plot, PixelRect area, const PlotStyle& st, DrawList& out) {
+  PlotLayout info;
+  info.area = area;
+  out.set_tag("background");
+  out.fill_rect({area.x0, area.y0}, {area.x1, area.y1}, st.background);
+
+  warn_unplottable(plot, info);
+
+  const Range xr =
+      resolve_range(plot.x, range_values(plot, true, plot.x.scale), info.warnings, "x");
+  const Range yr =
+      resolve_range(plot.y, range_values(plot, false, plot.y.scale), info.warnings, "y");
+  info.x_ticks = ticks_for(plot.x, xr);
+  info.y_ticks = ticks_for(plot.y, yr);
+
+  // Vertical stack from the top: title, annotation lines, then the axes.
+  const float pad = st.padding_px;
+  float top = area.y0 + pad;
+  top = draw_titles(plot, area, st, top, out);
+  top += 0.6f * st.tick_px;  // the top y label is centred on the frame's top edge
+
+  const float label_gap = 0.45f * st.tick_px;
+  float left = area.x0 + pad + widest(info.y_ticks, st.tick_px) + label_gap;
+  if (!plot.y.title.empty()) left += 1.35f * st.axis_title_px;
+  const float right = area.x1 - pad - 0.5f * widest(info.x_ticks, st.tick_px);
+  // Long x labels (a category axis of many arms) that would run into each other alternate
+  // between two rows, the second one line lower.
+  const AxisMap x_map{plot.x.scale, xr.lo, xr.hi, left, right};
+  const bool stagger = labels_collide(info.x_ticks, x_map, st);
+  const float row_step = stagger ? 1.2f * st.tick_px : 0;
+  float bottom = area.y1 - pad - label_gap - st.tick_px - row_step;
+  if (!plot.x.title.empty()) bottom -= 1.35f * st.axis_title_px;
+  info.axes = PixelRect{left, top, right, bottom};
+  info.x = AxisMap{plot.x.scale, xr.lo, xr.hi, left, right};
+  info.y = AxisMap{plot.y.scale, yr.lo, yr.hi, bottom, top};
+  if (!(right - left > 10 && bottom - top > 10)) {
+    info.warnings.push_back("plot area too small for its labels; nothing drawn");
+    info.points.resize(plot.series.size());
+    return info;
+  }
+
+  out.set_tag("grid");
+  if (st.grid_lines) draw_grid(info, st, out);
+
+  out.push_clip({left, top}, {right, bottom});
+  info.points.resize(plot.series.size());
+  for (size_t i = 0; i < plot.series.size(); ++i)
+    draw_series(out, plot.series[i], info.x, info.y, st, info, info.points[i]);
+  out.pop_clip();
+
+  draw_frame_and_ticks(info, st, label_gap, row_step, out);
+  draw_axis_titles(plot, area, info.axes, st, out);
 
   out.set_tag("legend");
   info.legend = draw_legend(out, plot, info, st);

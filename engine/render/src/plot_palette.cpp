@@ -1,4 +1,5 @@
 // One colour and one marker per grain shape, for every plot and snapshot of the project.
+#include "clogbox/geometry.h"
 #include "clogbox/render/figures.h"
 
 namespace clogbox::render {
@@ -28,12 +29,14 @@ Color shape_color(Shape shape) {
     case Shape::kOctagon:
       return rgb(204, 121, 167);
   }
-  return rgb(128, 128, 128);  // not a shape of the enum: neutral grey
+  return rgb(128, 128, 128);  // a shape registered later (no colour of its own): neutral grey
 }
 
 Marker shape_marker(Shape shape) {
   Marker m;
-  m.vertices = vertex_count(shape);  // 0 (disk) is the circle
+  // The shape's own outline: a circle for a round grain, else a polygon of as many vertices.
+  const GrainGeometry g = make_grain_geometry(shape, SizeCriterion::kArea);
+  m.vertices = g.round ? 0 : static_cast<int>(g.local_vertices.size());
   return m;
 }
 

@@ -94,7 +94,7 @@ void draw_grains(const Frame& frame, const Camera& cam, const Style& style, Draw
                            : "grain");
     // The outline is the band between the shape and its inset copy, so no pixel is drawn twice
     // (big grains in the aperture view are mostly fill).
-    if (geo.vertices == 0) {
+    if (geo.round) {
       list.fill_outlined_circle(c, r_px, ring, fill, band, segments);
       continue;
     }
