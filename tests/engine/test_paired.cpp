@@ -1,0 +1,95 @@
+// Two arms read pair by pair: McNemar's exact test and the paired shift of J_N on made-up runs
+// whose numbers are worked out by hand.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "clogbox/paired.h"
+
+using namespace clogbox;
+
+namespace {
+
+JournalRecord run(int64_t k, Outcome outcome, int s, int avalanche = 0, bool first = true) {
+  JournalRecord r;
+  r.shape = Shape::kHeptagon;
+  r.aperture = 4.5;
+  r.run = k;
+  r.avalanche = avalanche;
+  r.first_of_fill = first;
+  r.outcome = outcome;
+  r.s = s;
+  return r;
+}
+
+}  // namespace
+
+TEST(Paired, McNemarExactPValues) {
+  EXPECT_DOUBLE_EQ(mcnemar_exact_p(0, 0), 1.0);
+  EXPECT_NEAR(mcnemar_exact_p(9, 0), 2.0 / 512, 1e-12);         // 2 x 2^-9
+  EXPECT_NEAR(mcnemar_exact_p(0, 9), 2.0 / 512, 1e-12);         // symmetric
+  EXPECT_NEAR(mcnemar_exact_p(2, 0), 0.5, 1e-12);               // 2 x 2^-2
+  EXPECT_NEAR(mcnemar_exact_p(11, 2), 2.0 * 92 / 8192, 1e-12);  // (1 + 13 + 78) / 2^13
+  EXPECT_DOUBLE_EQ(mcnemar_exact_p(5, 5), 1.0);                 // capped at 1
+  EXPECT_NEAR(mcnemar_exact_p(300, 250), 0.0366, 0.002);        // large n: no overflow
+}
+
+TEST(Paired, ShiftOfJNOverTheSharedRuns) {
+  const Outcome C = Outcome::kClogged;
+  // N = 50: a clogs below it in runs 0, 1, 3; b in run 1 only. Run 4 is in a only (no pair),
+  // run 5 never settled in b (not an avalanche: no pair), run 6 discharged in a (not a clog).
+  const std::vector<JournalRecord> a = {run(0, C, 10),
+                                        run(1, C, 10),
+                                        run(2, C, 60),
+                                        run(3, C, 10),
+                                        run(4, C, 5),
+                                        run(5, C, 3),
+                                        run(6, Outcome::kDischarged, 150)};
+  const std::vector<JournalRecord> b = {
+      run(0, C, 60), run(1, C, 10), run(2, C, 60), run(3, C, 60), run(5, Outcome::kUnsettled, 0),
+      run(6, C, 20)};
+  const auto shifts = paired_shifts(a, b, {50});
+  ASSERT_EQ(shifts.size(), 1u);
+  const PairedShift& p = shifts[0];
+  EXPECT_EQ(p.shape, Shape::kHeptagon);
+  EXPECT_EQ(p.n, 50);
+  EXPECT_EQ(p.pairs, 5);   // runs 0, 1, 2, 3, 6
+  EXPECT_EQ(p.only_a, 2);  // runs 0 and 3
+  EXPECT_EQ(p.only_b, 1);  // run 6
+  EXPECT_NEAR(p.shift, 0.2, 1e-12);
+  // d = (1, 0, 0, 1, -1): sample variance (3 - 5 x 0.04) / 4 = 0.7, standard error sqrt(0.7 / 5).
+  const double half = 1.959963984540054 * std::sqrt(0.7 / 5);
+  EXPECT_NEAR(p.low, 0.2 - half, 1e-12);
+  EXPECT_NEAR(p.high, 0.2 + half, 1e-12);
+  EXPECT_NEAR(p.p_value, 1.0, 1e-12);  // 2 against 1: 2 x (1 + 3) / 8 capped
+}
+
+TEST(Paired, UnclogPairsTheCountedAvalanchesOfEachFill) {
+  const Outcome C = Outcome::kClogged;
+  // Each fill's first avalanche is left out under unclog, as in summary.csv; the rest pair by
+  // (run, avalanche).
+  const std::vector<JournalRecord> a = {run(0, C, 2, 0, true), run(0, C, 5, 1, false),
+                                        run(0, C, 5, 2, false)};
+  const std::vector<JournalRecord> b = {run(0, C, 90, 0, true), run(0, C, 90, 1, false),
+                                        run(0, C, 5, 2, false)};
+  const auto shifts = paired_shifts(a, b, {15}, Protocol::kUnclog);
+  ASSERT_EQ(shifts.size(), 1u);
+  EXPECT_EQ(shifts[0].pairs, 2);
+  EXPECT_EQ(shifts[0].only_a, 1);
+  EXPECT_EQ(shifts[0].only_b, 0);
+  // Without the protocol the group is recognised as unclog by its later avalanches.
+  EXPECT_EQ(paired_shifts(a, b, {15})[0].pairs, 2);
+}
+
+TEST(Paired, PointsOfOneArmOnlyAreLeftOutAndTheTableNamesTheArms) {
+  JournalRecord other = run(0, Outcome::kClogged, 3);
+  other.shape = Shape::kDisk;
+  const auto shifts = paired_shifts({run(0, Outcome::kClogged, 3)}, {other}, {15});
+  EXPECT_TRUE(shifts.empty());
+  const std::string table = paired_table(
+      "restitution-0", "default",
+      paired_shifts({run(0, Outcome::kClogged, 3)}, {run(0, Outcome::kClogged, 30)}, {15}));
+  EXPECT_NE(table.find("J_N(restitution-0) - J_N(default)"), std::string::npos);
+  EXPECT_NE(table.find("heptagon"), std::string::npos);
+  EXPECT_NE(table.find("+1.000"), std::string::npos);
+}
