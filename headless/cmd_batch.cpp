@@ -33,6 +33,15 @@ void install_signal_handlers() {
   sigaction(SIGTERM, &sa, nullptr);
 }
 
+PrecisionFlags precision_flags(const BatchOptions& o) {
+  PrecisionFlags f;
+  if (o.precision_given) f.precision = o.precision;
+  if (o.min_runs_given) f.min_runs = o.min_runs;
+  if (o.max_runs_given) f.max_runs = o.max_runs;
+  f.targets = !o.targets.empty();
+  return f;
+}
+
 Sweep make_sweep(const BatchOptions& o, const Config& base) {
   Sweep sweep;
   // Without --shapes / --apertures the sweep is the single --shape / --aperture.
@@ -49,13 +58,6 @@ Sweep make_sweep(const BatchOptions& o, const Config& base) {
   }
   sweep.runs = o.precision_given && o.max_runs_given ? o.max_runs : o.runs;
   return sweep;
-}
-
-void check_sweep(const Config& base, const Sweep& sweep, const ConfigOptions& origin) {
-  for (Shape shape : sweep.shapes)
-    for (double d : sweep.apertures)
-      check_config(run_config(base, shape, d), shape_name(shape) + " at D = " + format_double(d),
-                   &origin);
 }
 
 // The batch's progress bar (progress.h), from the library's counts.
@@ -76,32 +78,39 @@ class ProgressBar : public BatchProgress {
 
 }  // namespace
 
-PrecisionRule batch_precision_rule(const BatchOptions& o) {
+PrecisionRule precision_rule(const PrecisionFlags& flags, int64_t runs,
+                             const std::vector<int>& ns) {
   PrecisionRule rule;
-  if (!o.precision_given) {
-    if (o.min_runs_given || o.max_runs_given || !o.targets.empty())
-      throw UsageError(std::string(o.min_runs_given   ? "--min-runs"
-                                   : o.max_runs_given ? "--max-runs"
-                                                      : "--targets") +
+  if (!flags.precision) {
+    if (flags.min_runs || flags.max_runs || flags.targets)
+      throw UsageError(std::string(flags.min_runs   ? "--min-runs"
+                                   : flags.max_runs ? "--max-runs"
+                                                    : "--targets") +
                        ": only with --precision H");
     return rule;
   }
-  rule.halfwidth = o.precision;
-  rule.max_runs = o.max_runs_given ? o.max_runs : o.runs;  // make_sweep's runs
+  rule.halfwidth = *flags.precision;
+  rule.max_runs = flags.max_runs.value_or(runs);
   if (rule.max_runs < 1)
     throw UsageError("--max-runs: " + std::to_string(rule.max_runs) + "; allowed: integers >= 1");
-  rule.ns = o.ns;
+  rule.ns = ns;
   try {
     // The default pilot depends on H, so H is checked first (with a stand-in pilot of 1).
     rule.min_runs = 1;
     check_precision_rule(rule);
-    rule.min_runs =
-        o.min_runs_given ? o.min_runs : default_pilot_runs(rule.halfwidth, rule.max_runs);
+    rule.min_runs = flags.min_runs.value_or(default_pilot_runs(rule.halfwidth, rule.max_runs));
     check_precision_rule(rule);
   } catch (const std::invalid_argument& e) {
     throw UsageError(e.what());
   }
   return rule;
+}
+
+void check_sweep(const Config& base, const Sweep& sweep, const ConfigOptions& origin) {
+  for (Shape shape : sweep.shapes)
+    for (double d : sweep.apertures)
+      check_config(run_config(base, shape, d), shape_name(shape) + " at D = " + format_double(d),
+                   &origin);
 }
 
 BatchRequest batch_request(const BatchOptions& o, const Config& base, const ConfigOptions& origin) {
@@ -115,7 +124,7 @@ BatchRequest batch_request(const BatchOptions& o, const Config& base, const Conf
     throw UsageError(std::string("--shard: ") + e.what());
   }
   check_ns(o.ns);
-  r.precision = batch_precision_rule(o);
+  r.precision = precision_rule(precision_flags(o), o.runs, o.ns);
   r.out = o.out;
   r.base = base;
   r.targets = o.targets;
@@ -148,11 +157,12 @@ std::shared_ptr<DirectoryLock> run_batch_request(BatchRequest request) {
   return batch.lock;
 }
 
+namespace {
+
+// Runs (or, with resume, finishes or extends to more runs) the batch in o.out.
 void batch_command(const BatchOptions& o) {
   run_batch_request(batch_request(o, resolve_config(o.config, /*check=*/false), o.config));
 }
-
-namespace {
 
 // --shapes, --apertures, --runs: the sweep of a batch.
 void add_sweep_flags(CLI::App& sub, BatchOptions& o) {

@@ -12,16 +12,21 @@
 #include "clogbox/journal.h"
 #include "clogbox/study.h"
 #include "commands.h"
+#include "gl_flag.h"
 
 namespace clogbox::cli {
 
 namespace {
 
 struct ValidateOptions {
-  BatchOptions batch;
-  bool quick = false;
-  std::string apertures;  // empty: 3.5,4.5 (the paper's small D)
-  int64_t runs = 0;       // 0: 100 (quick: 8)
+  ConfigOptions config;
+  bool quick = false, resume = false, quiet = false;
+  std::string apertures, out;  // apertures empty: 3.5,4.5 (the paper's small D); out empty: temp
+  int64_t runs = 0;            // 0: 100 (quick: 8)
+  int threads = 0;
+  PrecisionFlags precision;
+  double precision_value = 0;  // what --precision, --min-runs, --max-runs parse into
+  int64_t min_runs_value = 0, max_runs_value = 0;
 };
 
 // The small silo of --quick: a few minutes on two cores, enough to see the pipeline give verdicts
@@ -29,33 +34,56 @@ struct ValidateOptions {
 const Settings kQuickSilo = {
     {"grains", "150"}, {"width", "10"}, {"height", "25"}, {"clog-timeout", "1"}};
 
-void validate_command(ValidateOptions& o) {
-  BatchOptions b = o.batch;
-  b.shapes = "disk,triangle,square,pentagon,hexagon,heptagon";
-  b.apertures = !o.apertures.empty() ? o.apertures : "3.5,4.5";
-  b.runs = o.runs > 0 ? o.runs : o.quick ? 8 : 100;
-  b.ns = {15, 50};
+// The six shapes of the paper at the apertures, every flag checked (UsageError naming it) before
+// anything is written; out and resume are the caller's.
+BatchRequest validate_request(const ValidateOptions& o) {
+  const std::vector<int> ns = {15, 50};
+  const int64_t runs = o.runs > 0 ? o.runs : o.quick ? 8 : 100;
+  BatchRequest r;
+  r.precision = precision_rule(o.precision, runs, ns);
+  if (o.out.empty() && o.resume)
+    throw UsageError("--resume: needs --out DIR (the batch to finish)");
+  ConfigOptions config = o.config;
   if (o.quick) {  // the small silo first: the user's own flags still win
     Settings s = kQuickSilo;
-    s.insert(s.end(), b.config.overrides.begin(), b.config.overrides.end());
-    b.config.overrides = s;
+    s.insert(s.end(), config.overrides.begin(), config.overrides.end());
+    config.overrides = s;
   }
-  batch_precision_rule(b);  // bad --precision flags refused before a directory is made
+  r.base = resolve_config(config, /*check=*/false);
+  r.sweep.shapes = parse_shape_list("disk,triangle,square,pentagon,hexagon,heptagon");
+  try {
+    r.sweep.apertures = parse_aperture_list(!o.apertures.empty() ? o.apertures : "3.5,4.5");
+  } catch (const std::invalid_argument& e) {
+    throw UsageError(std::string("--apertures: ") + e.what());
+  }
+  r.sweep.runs = r.precision.enabled() ? r.precision.max_runs : runs;
+  check_sweep(r.base, r.sweep, config);
+  r.threads = o.threads;
+  r.ns = ns;
+  r.quiet = o.quiet;
+  r.drawing_backend = drawing_backend;
+  return r;
+}
+
+void validate_command(const ValidateOptions& o) {
+  BatchRequest request = validate_request(o);
+  request.resume = o.resume;
+  request.out = o.out;
   namespace fs = std::filesystem;
   std::string temp;
-  if (b.out.empty()) {
-    if (b.resume) throw UsageError("--resume: needs --out DIR (the batch to finish)");
+  if (request.out.empty()) {
     std::string pattern = (fs::temp_directory_path() / "clogbox-validate-XXXXXX").string();
     if (!::mkdtemp(pattern.data())) throw std::runtime_error("cannot create a temporary directory");
-    temp = b.out = pattern;
+    temp = request.out = pattern;
   }
+  const std::string journal = request.out + "/runs.csv";
   try {
-    batch_command(b);
+    run_batch_request(std::move(request));
   } catch (...) {
     if (!temp.empty()) fs::remove_all(temp);
     throw;
   }
-  const JournalContents contents = read_journal(b.out + "/runs.csv");
+  const JournalContents contents = read_journal(journal);
   if (!temp.empty()) fs::remove_all(temp);
   const auto claims = evaluate_paper_claims(journal_statistics(contents.records, {15, 50}));
   std::printf("\nclaims of the paper (95%% Wilson intervals; a claim holds when they separate):\n");
@@ -85,30 +113,30 @@ void add_validate_command(CLI::App& app) {
       ->check(non_empty_list("apertures in d, comma-separated, each a number or start:stop:step"));
   sub->add_option("--runs", o->runs, "runs per shape and aperture [default: 100; --quick: 8]")
       ->check(CLI::Range(int64_t{1}, int64_t{100000000}));
-  sub->add_option("--out", o->batch.out,
+  sub->add_option("--out", o->out,
                   "keep the batch in this directory [default: a temporary one, removed]")
       ->type_name("DIR");
-  sub->add_flag("--resume", o->batch.resume, "finish or extend the batch in --out");
-  sub->add_option("--threads", o->batch.threads, "worker threads [default: all cores]")
+  sub->add_flag("--resume", o->resume, "finish or extend the batch in --out");
+  sub->add_option("--threads", o->threads, "worker threads [default: all cores]")
       ->check(CLI::Range(0, 4096));
   CLI::Option* precision =
-      sub->add_option("--precision", o->batch.precision,
+      sub->add_option("--precision", o->precision_value,
                       "run each (shape, D) point until its J_N intervals are about +-H, as batch "
                       "--precision (--runs is then the most per point)")
           ->type_name("H");
-  CLI::Option* min_runs = sub->add_option("--min-runs", o->batch.min_runs,
+  CLI::Option* min_runs = sub->add_option("--min-runs", o->min_runs_value,
                                           "with --precision: the pilot's runs per point")
                               ->type_name("M");
   CLI::Option* max_runs =
-      sub->add_option("--max-runs", o->batch.max_runs,
+      sub->add_option("--max-runs", o->max_runs_value,
                       "with --precision: the most runs per point [default: --runs]")
           ->type_name("M");
-  sub->add_flag("--quiet", o->batch.quiet, "no progress on stderr");
-  add_config_flags(*sub, o->batch.config);
+  sub->add_flag("--quiet", o->quiet, "no progress on stderr");
+  add_config_flags(*sub, o->config);
   sub->callback([o, precision, min_runs, max_runs] {
-    o->batch.precision_given = precision->count() > 0;
-    o->batch.min_runs_given = min_runs->count() > 0;
-    o->batch.max_runs_given = max_runs->count() > 0;
+    if (precision->count() > 0) o->precision.precision = o->precision_value;
+    if (min_runs->count() > 0) o->precision.min_runs = o->min_runs_value;
+    if (max_runs->count() > 0) o->precision.max_runs = o->max_runs_value;
     validate_command(*o);
   });
 }

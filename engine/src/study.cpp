@@ -119,8 +119,7 @@ StudyArm parse_arm(const nlohmann::ordered_json& a, const std::string& where,
 // Every arm at every point of every sweep must be a valid configuration.
 void check_every_point(const StudyPlan& plan, const std::string& source) {
   for (const StudyArm& arm : plan.arms) {
-    Config base;
-    for (const auto& [k, v] : arm_settings(plan, arm)) set_config_field(base, k, v);
+    const Config base = arm_config(plan, arm);
     for (const StudySweep& sweep : plan.sweeps)
       if (arm.runs_sweep(sweep.name))
         for (Shape shape : parse_shape_list(sweep.shapes))
@@ -194,6 +193,22 @@ bool StudyArm::runs_sweep(const std::string& sweep) const {
 Settings arm_settings(const StudyPlan& plan, const StudyArm& arm) {
   Settings out = plan.set;
   out.insert(out.end(), arm.set.begin(), arm.set.end());
+  return out;
+}
+
+Config arm_config(const StudyPlan& plan, const StudyArm& arm) {
+  Config config;
+  for (const auto& [key, text] : arm_settings(plan, arm))
+    if (auto error = set_config_field(config, key, text))
+      throw StudyError("arm '" + arm.name + "': " + key + ": " + *error);
+  return config;
+}
+
+Sweep study_sweep(const StudySweep& sweep, int64_t runs) {
+  Sweep out;
+  out.shapes = parse_shape_list(sweep.shapes);
+  out.apertures = parse_aperture_list(sweep.apertures);
+  out.runs = runs;
   return out;
 }
 

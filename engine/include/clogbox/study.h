@@ -16,6 +16,7 @@
 #include <utility>
 #include <vector>
 
+#include "clogbox/batch.h"
 #include "clogbox/journal.h"
 
 namespace clogbox {
@@ -57,6 +58,11 @@ StudyPlan load_study_file(const std::string& path);
 
 // The arm's settings: the study's, then the arm's own.
 Settings arm_settings(const StudyPlan& plan, const StudyArm& arm);
+// The arm's configuration: its settings over the defaults (shape and aperture come from the
+// sweep). A plan from parse_study() always applies; a setting that does not throws StudyError.
+Config arm_config(const StudyPlan& plan, const StudyArm& arm);
+// The sweep's shapes and apertures with `runs` per point (parse_study() checked the lists).
+Sweep study_sweep(const StudySweep& sweep, int64_t runs);
 // OUT/<arm>/<sweep>
 std::string study_batch_dir(const std::string& out, const StudyArm& arm, const StudySweep& sweep);
 

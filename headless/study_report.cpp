@@ -1,0 +1,130 @@
+// `clogbox study`'s summary of a study directory (study_report.h).
+#include "study_report.h"
+
+#include <cstdio>
+#include <filesystem>
+#include <set>
+
+#include "clogbox/config_io.h"
+#include "clogbox/journal.h"
+#include "clogbox/render/figures.h"
+#include "clogbox/render/plot.h"
+#include "cmd_snapshot.h"
+#include "commands.h"
+#include "gl_flag.h"
+#include "offscreen/offscreen_render.h"
+
+namespace clogbox::cli {
+
+namespace {
+
+// One arm's batch over one sweep, as its directory holds it.
+struct ArmSweepJournal {
+  const StudyArm* arm = nullptr;
+  const StudySweep* sweep = nullptr;
+  std::vector<JournalRecord> records;
+};
+
+// Every arm x sweep batch with a journal, in arm order, then sweep order.
+std::vector<ArmSweepJournal> read_journals(const StudyPlan& plan, const std::string& out) {
+  namespace fs = std::filesystem;
+  std::vector<ArmSweepJournal> journals;
+  for (const StudyArm& arm : plan.arms)
+    for (const StudySweep& sweep : plan.sweeps) {
+      if (!arm.runs_sweep(sweep.name)) continue;
+      const std::string dir = study_batch_dir(out, arm, sweep);
+      std::error_code ec;
+      if (!fs::exists(dir + "/runs.csv", ec)) continue;
+      ArmSweepJournal j{&arm, &sweep, {}};
+      try {
+        j.records = read_journal(dir + "/runs.csv").records;
+      } catch (const JournalError& e) {
+        throw UsageError(e.what());
+      }
+      journals.push_back(std::move(j));
+    }
+  return journals;
+}
+
+// Rows for every arm x point of the journals, in their order.
+std::vector<StudyRow> study_rows(const std::vector<ArmSweepJournal>& journals,
+                                 const std::vector<int>& ns) {
+  std::vector<StudyRow> rows;
+  for (const ArmSweepJournal& j : journals)
+    for (auto& g : journal_statistics(j.records, ns)) rows.push_back({j.arm->name, g});
+  return rows;
+}
+
+// J_N by arm (named on the x axis), one series per (shape, D), one panel per N.
+render::Figure study_figure(const StudyPlan& plan, const std::vector<StudyRow>& rows,
+                            const std::vector<int>& ns) {
+  std::vector<std::string> arm_names;
+  for (const auto& a : plan.arms) arm_names.push_back(a.name);
+  auto arm_index = [&](const std::string& name) {
+    for (size_t i = 0; i < arm_names.size(); ++i)
+      if (arm_names[i] == name) return double(i + 1);
+    return 0.0;
+  };
+  std::set<std::pair<Shape, double>> points;
+  for (const auto& r : rows) points.insert({r.stats.shape, r.stats.aperture});
+  render::Figure fig;
+  for (int n : ns) {
+    render::Plot p;
+    p.title = "J_" + std::to_string(n) + " by arm (95% Wilson bars)";
+    p.x.title = "arm";
+    p.x.min = 0.5;
+    p.x.max = double(arm_names.size()) + 0.5;
+    for (size_t i = 0; i < arm_names.size(); ++i)
+      p.x.categories.push_back({double(i + 1), arm_names[i]});
+    p.y.title = "J_" + std::to_string(n);
+    p.y.min = 0;
+    p.y.max = 1.05;
+    p.legend = render::LegendPosition::kBest;
+    size_t k = 0;
+    for (const auto& [shape, d] : points) {
+      render::Series s;
+      s.label = shape_name(shape) + ", D = " + format_double(d);
+      s.color = render::shape_color(shape);
+      s.marker = render::shape_marker(shape);
+      // A little sideways per point so bars at one arm do not hide each other.
+      const double offset = points.size() > 1 ? 0.25 * (double(k) / (points.size() - 1) - 0.5) : 0;
+      for (const auto& r : rows) {
+        if (r.stats.shape != shape || r.stats.aperture != d) continue;
+        const Proportion& j = r.stats.summary.jamming.at(n);
+        if (j.trials == 0) continue;
+        s.x.push_back(arm_index(r.arm) + offset);
+        s.y.push_back(j.value);
+        s.y_low.push_back(j.low);
+        s.y_high.push_back(j.high);
+      }
+      p.series.push_back(s);
+      ++k;
+    }
+    fig.panels.push_back(p);
+  }
+  fig.columns = 1;
+  return fig;
+}
+
+}  // namespace
+
+void report_study(const StudyPlan& plan, const std::string& out, const std::vector<int>& ns,
+                  bool figure) {
+  const std::vector<ArmSweepJournal> journals = read_journals(plan, out);
+  const std::vector<StudyRow> rows = study_rows(journals, ns);
+  if (rows.empty()) throw UsageError(out + ": no journal of this study's arms and sweeps yet");
+  write_file_atomically(out + "/study.csv", study_csv(rows, ns));
+  std::fputs(study_table(rows, ns).c_str(), stdout);
+  std::printf("study: wrote %s/study.csv\n", out.c_str());
+  if (figure) {
+    start_gl();
+    const int w = 1600, h = 900 * int(ns.size());
+    const render::FigureLayout layout =
+        render::layout_figure_detailed(study_figure(plan, rows, ns), w, h);
+    const render::Image image = offscreen::render_offscreen(layout.draw, w, h, 2);
+    write_image(image, out + "/study.png", "--out");
+    std::printf("study: wrote %s/study.png\n", out.c_str());
+  }
+}
+
+}  // namespace clogbox::cli

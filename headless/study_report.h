@@ -1,0 +1,18 @@
+// What `clogbox study` makes of the journals in a study directory (after its batches, or alone
+// with --report): OUT/study.csv and its table, OUT/study.png.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "clogbox/study.h"
+
+namespace clogbox::cli {
+
+// Reads every arm x sweep journal in `out` (OUT/<arm>/<sweep>/runs.csv, those present), writes
+// and prints the study's table; with `figure`, study.png. UsageError when no journal is there yet
+// (nothing written) or one cannot be read.
+void report_study(const StudyPlan& plan, const std::string& out, const std::vector<int>& ns,
+                  bool figure);
+
+}  // namespace clogbox::cli
