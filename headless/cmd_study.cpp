@@ -1,6 +1,7 @@
 // `clogbox study FILE --out DIR`: every arm of a study file over its sweeps, one batch directory
 // each (OUT/<arm>/<sweep>), then OUT/study.csv, OUT/study.png and a table of every arm at every
-// point. The arms share the seeds, so each is compared with the default run for run.
+// point. The arms share the seeds, so each is also compared with the first (the default) run for
+// run: OUT/study_paired.csv and a paired table per sweep (study_report.h).
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -137,7 +138,8 @@ void add_study_command(CLI::App& app) {
       "study",
       "Run every arm of a study file (a configuration each, e.g. one modelling knob changed) over "
       "its sweeps with shared seeds: one batch directory per arm and sweep (OUT/ARM/SWEEP), then "
-      "OUT/study.csv, OUT/study.png and a table. --resume finishes or extends (more --runs) it.");
+      "OUT/study.csv, OUT/study.png and a table, and each arm read run by run against the first "
+      "(OUT/study_paired.csv, McNemar's test). --resume finishes or extends (more --runs) it.");
   sub->add_option("file", o->file, "study file (JSON), e.g. assets/studies/fidelity-screen.json")
       ->required()
       ->type_name("FILE");
@@ -150,7 +152,8 @@ void add_study_command(CLI::App& app) {
       ->check(CLI::Range(0, 4096));
   sub->add_flag("--resume", o->resume, "finish or extend a study already in --out");
   sub->add_flag("--report", o->report,
-                "run nothing: summarise the journals already in --out (study.csv, study.png)");
+                "run nothing: summarise the journals already in --out (study.csv, "
+                "study_paired.csv, study.png)");
   sub->add_flag("!--no-figure", o->figure, "do not render study.png");
   sub->add_option("--N", o->ns, "the N of the J_N columns")
       ->delimiter(',')

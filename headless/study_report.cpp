@@ -3,10 +3,13 @@
 
 #include <cstdio>
 #include <filesystem>
+#include <optional>
 #include <set>
 
+#include "clogbox/batch_files.h"
 #include "clogbox/config_io.h"
 #include "clogbox/journal.h"
+#include "clogbox/paired.h"
 #include "clogbox/render/figures.h"
 #include "clogbox/render/plot.h"
 #include "cmd_snapshot.h"
@@ -23,6 +26,7 @@ struct ArmSweepJournal {
   const StudyArm* arm = nullptr;
   const StudySweep* sweep = nullptr;
   std::vector<JournalRecord> records;
+  std::optional<Protocol> protocol;  // batch.json's, when it is there
 };
 
 // Every arm x sweep batch with a journal, in arm order, then sweep order.
@@ -35,12 +39,14 @@ std::vector<ArmSweepJournal> read_journals(const StudyPlan& plan, const std::str
       const std::string dir = study_batch_dir(out, arm, sweep);
       std::error_code ec;
       if (!fs::exists(dir + "/runs.csv", ec)) continue;
-      ArmSweepJournal j{&arm, &sweep, {}};
+      ArmSweepJournal j{&arm, &sweep, {}, std::nullopt};
       try {
         j.records = read_journal(dir + "/runs.csv").records;
       } catch (const JournalError& e) {
         throw UsageError(e.what());
       }
+      if (const auto manifest = read_manifest(dir + "/batch.json"))
+        j.protocol = manifest->config.protocol;
       journals.push_back(std::move(j));
     }
   return journals;
@@ -53,6 +59,34 @@ std::vector<StudyRow> study_rows(const std::vector<ArmSweepJournal>& journals,
   for (const ArmSweepJournal& j : journals)
     for (auto& g : journal_statistics(j.records, ns)) rows.push_back({j.arm->name, g});
   return rows;
+}
+
+const ArmSweepJournal* find_journal(const std::vector<ArmSweepJournal>& journals,
+                                    const StudyArm& arm, const StudySweep& sweep) {
+  for (const ArmSweepJournal& j : journals)
+    if (j.arm == &arm && j.sweep == &sweep) return &j;
+  return nullptr;
+}
+
+// Every arm after the first against the first (the reference), over each sweep both have a
+// journal of. The protocol decides which avalanches count: batch.json's when both batches name
+// the same one, else each journal's own lines decide (paired_shifts without a protocol).
+std::vector<StudyPairing> study_pairings(const StudyPlan& plan,
+                                         const std::vector<ArmSweepJournal>& journals,
+                                         const std::vector<int>& ns) {
+  std::vector<StudyPairing> pairings;
+  const StudyArm& reference = plan.arms.front();
+  for (size_t i = 1; i < plan.arms.size(); ++i)
+    for (const StudySweep& sweep : plan.sweeps) {
+      const ArmSweepJournal* a = find_journal(journals, plan.arms[i], sweep);
+      const ArmSweepJournal* b = find_journal(journals, reference, sweep);
+      if (!a || !b) continue;
+      const std::optional<Protocol> protocol =
+          a->protocol && a->protocol == b->protocol ? a->protocol : std::nullopt;
+      pairings.push_back({plan.arms[i].name, reference.name, sweep.name,
+                          paired_shifts(a->records, b->records, ns, protocol)});
+    }
+  return pairings;
 }
 
 // J_N by arm (named on the x axis), one series per (shape, D), one panel per N.
@@ -116,6 +150,17 @@ void report_study(const StudyPlan& plan, const std::string& out, const std::vect
   write_file_atomically(out + "/study.csv", study_csv(rows, ns));
   std::fputs(study_table(rows, ns).c_str(), stdout);
   std::printf("study: wrote %s/study.csv\n", out.c_str());
+  // A study of one arm has nothing to pair: no table, and no study_paired.csv written (nor one
+  // removed: like study.png under --no-figure, a file left by an earlier report stays).
+  if (plan.arms.size() > 1) {
+    const std::vector<StudyPairing> pairings = study_pairings(plan, journals, ns);
+    for (const StudyPairing& p : pairings) {
+      std::printf("\nsweep %s:\n", p.sweep.c_str());
+      std::fputs(paired_table(p.arm, p.reference, p.shifts).c_str(), stdout);
+    }
+    write_file_atomically(out + "/study_paired.csv", study_paired_csv(pairings));
+    std::printf("study: wrote %s/study_paired.csv\n", out.c_str());
+  }
   if (figure) {
     start_gl();
     const int w = 1600, h = 900 * int(ns.size());

@@ -268,4 +268,18 @@ std::string study_table(const std::vector<StudyRow>& rows, const std::vector<int
   return out;
 }
 
+std::string study_paired_csv(const std::vector<StudyPairing>& pairings) {
+  std::ostringstream os;
+  os << "arm,reference,sweep,shape,aperture,N,pairs,only_arm,only_reference,shift,shift_low,"
+        "shift_high,mcnemar_p\n";
+  const auto d = format_double;
+  for (const StudyPairing& pairing : pairings)
+    for (const PairedShift& p : pairing.shifts)
+      os << pairing.arm << ',' << pairing.reference << ',' << pairing.sweep << ','
+         << shape_name(p.shape) << ',' << d(p.aperture) << ',' << p.n << ',' << p.pairs << ','
+         << p.only_a << ',' << p.only_b << ',' << d(p.shift) << ',' << d(p.low) << ',' << d(p.high)
+         << ',' << d(p.p_value) << '\n';
+  return os.str();
+}
+
 }  // namespace clogbox

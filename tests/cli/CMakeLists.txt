@@ -8,7 +8,8 @@ target_link_libraries(clogbox_cli_tests PRIVATE clogbox_engine nlohmann_json::nl
                                                 GTest::gtest_main)
 target_compile_definitions(clogbox_cli_tests PRIVATE CLOGBOX_BIN="$<TARGET_FILE:clogbox>")
 add_dependencies(clogbox_cli_tests clogbox)
-clogbox_add_gtests(clogbox_cli_tests 300 SHARED_FIXTURE CliPrecision CliBatch Reproduce Compare)
+clogbox_add_gtests(clogbox_cli_tests 300 SHARED_FIXTURE CliPrecision CliBatch Reproduce Compare
+                                                CliStudy)
 
 # State dumps read back with VTK itself (tests/cli/test_vtk_dump.py). python3-vtk9 is a package of
 # Debian's own Python, so /usr/bin/python3 comes first: another python3 earlier on PATH (pyenv's,

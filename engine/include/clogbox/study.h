@@ -18,6 +18,7 @@
 
 #include "clogbox/batch.h"
 #include "clogbox/journal.h"
+#include "clogbox/paired.h"
 
 namespace clogbox {
 
@@ -76,5 +77,14 @@ struct StudyRow {
 std::string study_csv(const std::vector<StudyRow>& rows, const std::vector<int>& ns);
 // The same as an aligned table for a terminal.
 std::string study_table(const std::vector<StudyRow>& rows, const std::vector<int>& ns);
+
+// An arm read run by run against the reference arm (the study's first) over one sweep both ran.
+struct StudyPairing {
+  std::string arm, reference, sweep;
+  std::vector<PairedShift> shifts;  // paired_shifts(arm's journal, reference's journal, ...)
+};
+// OUT/study_paired.csv: arm,reference,sweep,shape,aperture,N,pairs,only_arm,only_reference,shift,
+// shift_low,shift_high,mcnemar_p; one line per pairing, point and N, in the order given.
+std::string study_paired_csv(const std::vector<StudyPairing>& pairings);
 
 }  // namespace clogbox

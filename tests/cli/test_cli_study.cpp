@@ -1,0 +1,184 @@
+// `clogbox study`'s paired comparison: every arm after the first read run by run against the first
+// over the sweeps both ran (OUT/study_paired.csv and a table per sweep), recomputed here from the
+// two arms' journals; a study of one arm has none.
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <map>
+#include <set>
+#include <sstream>
+#include <string>
+#include <tuple>
+#include <vector>
+
+#include "cli_helpers.h"
+#include "clogbox/config_io.h"
+#include "clogbox/paired.h"
+
+using namespace clitest;
+
+namespace {
+
+using Row = std::map<std::string, std::string>;
+
+std::vector<std::string> split(const std::string& line) {
+  std::vector<std::string> fields;
+  std::stringstream ss(line);
+  std::string field;
+  while (std::getline(ss, field, ',')) fields.push_back(field);
+  return fields;
+}
+
+// The CSV's header and its lines as column -> text.
+std::pair<std::string, std::vector<Row>> read_csv(const std::string& path) {
+  std::istringstream in(slurp(path));
+  std::string header, line;
+  std::getline(in, header);
+  const auto names = split(header);
+  std::vector<Row> rows;
+  while (std::getline(in, line)) {
+    const auto fields = split(line);
+    Row row;
+    for (size_t i = 0; i < names.size() && i < fields.size(); ++i) row[names[i]] = fields[i];
+    rows.push_back(row);
+  }
+  return {header, rows};
+}
+
+// Two arms that differ in one knob over the sweep "mix"; the first arm alone also runs "sq", so
+// it has no partner there.
+const char* kStudy = R"({"runs": 4,
+  "set": {"grains": 60, "width": 8, "height": 12, "clog-timeout": 0.5},
+  "sweeps": [{"name": "mix", "shapes": "disk,square", "apertures": "2.5,3"},
+             {"name": "sq", "shapes": "square", "apertures": "3.5"}],
+  "arms": [{"name": "default"},
+           {"name": "bouncy", "set": {"restitution-threshold": 0}, "sweeps": ["mix"]}]})";
+
+// Runs the study once for the suite (tests read it only).
+class CliStudy : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    dir_ = new TempDir("study-paired");
+    std::ofstream(*dir_ / "study.json") << kStudy;
+    const Output o = run({"study", *dir_ / "study.json", "--out", *dir_ / "s", "--N", "5,15",
+                          "--no-figure", "--threads", "2", "--quiet"});
+    ASSERT_EQ(o.code, 0) << o.err;
+    stdout_ = new std::string(o.out);
+  }
+  static void TearDownTestSuite() {
+    delete dir_;
+    delete stdout_;
+  }
+  static std::string at(const std::string& leaf) { return *dir_ / ("s/" + leaf); }
+  static TempDir* dir_;
+  static std::string* stdout_;
+};
+TempDir* CliStudy::dir_ = nullptr;
+std::string* CliStudy::stdout_ = nullptr;
+
+// One avalanche of a journal: its point and (run, avalanche), with what the test needs of it.
+using AvalancheKey = std::tuple<std::string, std::string, std::string, std::string>;
+struct Avalanche {
+  std::string outcome;
+  int s = 0;
+};
+
+// The avalanches the statistics count (refill: every settled one), by key.
+std::map<AvalancheKey, Avalanche> counted_avalanches(const std::string& journal) {
+  std::map<AvalancheKey, Avalanche> out;
+  for (const Row& r : read_csv(journal).second) {
+    if (r.at("outcome") == "unsettled") continue;
+    out[{r.at("shape"), r.at("aperture"), r.at("run"), r.at("avalanche")}] = {r.at("outcome"),
+                                                                              std::stoi(r.at("s"))};
+  }
+  return out;
+}
+
+}  // namespace
+
+TEST_F(CliStudy, PairedCsvHasOneLinePerArmPointAndN) {
+  const auto [header, rows] = read_csv(at("study_paired.csv"));
+  EXPECT_EQ(header,
+            "arm,reference,sweep,shape,aperture,N,pairs,only_arm,only_reference,shift,shift_low,"
+            "shift_high,mcnemar_p");
+  // bouncy against default over "mix" (4 points) at N = 5 and 15; nothing for "sq", which only
+  // the first arm runs.
+  ASSERT_EQ(rows.size(), 4u * 2u) << slurp(at("study_paired.csv"));
+  std::set<std::tuple<std::string, std::string, std::string>> seen;
+  for (const Row& r : rows) {
+    EXPECT_EQ(r.at("arm"), "bouncy");
+    EXPECT_EQ(r.at("reference"), "default");
+    EXPECT_EQ(r.at("sweep"), "mix");
+    EXPECT_TRUE(seen.insert({r.at("shape"), r.at("aperture"), r.at("N")}).second)
+        << r.at("shape") << " " << r.at("aperture") << " " << r.at("N") << " twice";
+  }
+  for (const std::string shape : {"disk", "square"})
+    for (const std::string d : {"2.5", "3"})
+      for (const std::string n : {"5", "15"})
+        EXPECT_TRUE(seen.count({shape, d, n})) << shape << " " << d << " N = " << n;
+}
+
+TEST_F(CliStudy, PairedCountsAgreeWithTheTwoJournals) {
+  const auto arm = counted_avalanches(at("bouncy/mix/runs.csv"));
+  const auto reference = counted_avalanches(at("default/mix/runs.csv"));
+  int64_t discordant = 0;
+  for (const Row& r : read_csv(at("study_paired.csv")).second) {
+    const int n = std::stoi(r.at("N"));
+    int64_t pairs = 0, only_arm = 0, only_reference = 0;
+    for (const auto& [key, a] : arm) {
+      if (std::get<0>(key) != r.at("shape") || std::get<1>(key) != r.at("aperture")) continue;
+      const auto b = reference.find(key);
+      if (b == reference.end()) continue;
+      ++pairs;
+      const bool jam_a = a.outcome == "clogged" && a.s < n;
+      const bool jam_b = b->second.outcome == "clogged" && b->second.s < n;
+      only_arm += jam_a && !jam_b;
+      only_reference += jam_b && !jam_a;
+    }
+    const std::string where = r.at("shape") + " D = " + r.at("aperture") + " N = " + r.at("N");
+    EXPECT_EQ(std::stoll(r.at("pairs")), pairs) << where;
+    EXPECT_GT(pairs, 0) << where;
+    EXPECT_EQ(std::stoll(r.at("only_arm")), only_arm) << where;
+    EXPECT_EQ(std::stoll(r.at("only_reference")), only_reference) << where;
+    EXPECT_EQ(r.at("shift"), clogbox::format_double(double(only_arm - only_reference) / pairs))
+        << where;
+    EXPECT_EQ(r.at("mcnemar_p"),
+              clogbox::format_double(clogbox::mcnemar_exact_p(only_arm, only_reference)))
+        << where;
+    discordant += only_arm + only_reference;
+  }
+  // The knob changes some avalanches of these fills, so the counts above were not all zeros.
+  EXPECT_GT(discordant, 0);
+}
+
+TEST_F(CliStudy, PrintsOnePairedTablePerSharedSweepAndReportRepeatsIt) {
+  const std::string& out = *stdout_;
+  EXPECT_NE(out.find("\nsweep mix:\npaired: J_N(bouncy) - J_N(default) over the runs both arms "
+                     "share (the same fills)\n"),
+            std::string::npos)
+      << out;
+  EXPECT_EQ(out.find("sweep sq:"), std::string::npos) << out;
+  EXPECT_NE(out.find("study: wrote " + at("study_paired.csv") + "\n"), std::string::npos) << out;
+  // --report reads the same journals: the same table, paired section and files.
+  const std::string before = slurp(at("study_paired.csv"));
+  const Output o = run({"study", *dir_ / "study.json", "--out", *dir_ / "s", "--N", "5,15",
+                        "--report", "--no-figure"});
+  ASSERT_EQ(o.code, 0) << o.err;
+  ASSERT_LE(o.out.size(), out.size());
+  EXPECT_EQ(out.substr(out.size() - o.out.size()), o.out);
+  EXPECT_EQ(slurp(at("study_paired.csv")), before);
+}
+
+TEST(CliStudyOneArm, WritesNoPairedFileAndPrintsNoPairedTable) {
+  TempDir dir("study-one-arm");
+  std::ofstream(dir / "study.json") << R"({"runs": 2,
+    "set": {"grains": 60, "width": 8, "height": 12, "clog-timeout": 0.5},
+    "sweeps": [{"name": "sq", "shapes": "square", "apertures": "3"}],
+    "arms": [{"name": "default"}]})";
+  const Output o = run({"study", dir / "study.json", "--out", dir / "s", "--no-figure", "--threads",
+                        "1", "--quiet"});
+  ASSERT_EQ(o.code, 0) << o.err;
+  EXPECT_TRUE(exists(dir / "s/study.csv"));
+  EXPECT_FALSE(exists(dir / "s/study_paired.csv"));
+  EXPECT_EQ(o.out.find("paired"), std::string::npos) << o.out;
+}
