@@ -115,3 +115,40 @@ TEST(ReproducePresets, ThePaperPresetIsTheSeedsStudy) {
   EXPECT_FALSE(quick.at("figures").at("note").get<std::string>().empty())
       << "the quick figures must say what was reduced";
 }
+
+// Under a precision rule each shard runs only its share of the pilots; a merge of the shards fixes
+// every point's final size, each shard finishes from it (--resume --targets), and the shards
+// merged by plot are the unsharded reproduce, run for run and figure number for figure number.
+TEST(ReproducePresets, PrecisionShardsFinishedFromTheMergedTargetsEqualOneRun) {
+  TempDir dir("precision-shards");
+  std::string text = kPreset;
+  const std::string runs = "\"runs\": 3";
+  text.replace(text.find(runs), runs.size(), "\"runs\": 4, \"precision\": 0.3, \"min_runs\": 2");
+  std::ofstream(dir / "p.json") << text;
+  const Output one = run(reproduce(dir / "p.json", dir / "one", {"--threads", "2"}));
+  ASSERT_EQ(one.code, 0) << one.err;
+  std::vector<std::string> shards;
+  for (int i = 0; i < 2; ++i) {
+    const std::string out = dir / std::string("s").append(std::to_string(i));
+    const Output o = run(
+        reproduce(dir / "p.json", out, {"--threads", "1", "--shard", std::to_string(i) + "/2"}));
+    ASSERT_EQ(o.code, 0) << o.err;
+    shards.push_back(out);
+  }
+  const Output merged = run(concat(concat({"stats"}, shards), {"--out", dir / "targets"}));
+  ASSERT_EQ(merged.code, 0) << merged.err;
+  for (int i = 0; i < 2; ++i) {
+    const Output o = run(reproduce(dir / "p.json", shards[i],
+                                   {"--threads", "1", "--shard", std::to_string(i) + "/2",
+                                    "--resume", "--targets", dir / "targets"}));
+    ASSERT_EQ(o.code, 0) << o.err;
+  }
+  const Output plot =
+      run(concat(concat({"plot"}, shards), concat({"--out", dir / "m"}, small_figures())));
+  ASSERT_EQ(plot.code, 0) << plot.err;
+  const auto lines = comparable_runs(dir / "m/runs.csv");
+  EXPECT_EQ(lines, comparable_runs(dir / "one/runs.csv"));
+  EXPECT_GT(lines.size(), 16u);  // more than the 2 x 8 pilot runs: some point went on
+  for (const char* f : {"summary.csv", "figure2.csv", "figure3.csv"})
+    EXPECT_EQ(slurp(dir / ("m/" + std::string(f))), slurp(dir / ("one/" + std::string(f)))) << f;
+}
