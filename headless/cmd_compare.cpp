@@ -13,8 +13,9 @@
 #include <vector>
 
 #include "clogbox/batch_files.h"
-#include "clogbox/config_io.h"
+#include "clogbox/file_io.h"
 #include "clogbox/journal.h"
+#include "clogbox/number_format.h"
 #include "clogbox/render/figures.h"
 #include "clogbox/render/plot.h"
 #include "cmd_snapshot.h"

@@ -10,7 +10,7 @@
 #include <unordered_set>
 
 #include "clogbox/batch.h"
-#include "clogbox/config_io.h"
+#include "clogbox/number_format.h"
 #include "clogbox/render/scene.h"
 #include "cmd_snapshot.h"
 #include "commands.h"

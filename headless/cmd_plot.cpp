@@ -3,12 +3,12 @@
 // merges them (stats_command.h) into --out (runs.csv, batch.json, summaries), then figures there.
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
 #include <memory>
-#include <sstream>
+#include <optional>
 
 #include "clogbox/batch_files.h"
 #include "clogbox/dir_lock.h"
+#include "clogbox/file_io.h"
 #include "commands.h"
 #include "gl_flag.h"
 #include "reproduce_flags.h"
@@ -26,13 +26,6 @@ struct PlotOptions {
   FigureFlags figures;
 };
 
-std::string slurp(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
 void plot_command(const PlotOptions& o) {
   namespace fs = std::filesystem;
   // Said here rather than by CLI11, whose words for a missing positional are "inputs is required".
@@ -49,7 +42,10 @@ void plot_command(const PlotOptions& o) {
   std::string info_text;
   for (const auto& dir : o.inputs)
     if (fs::exists(dir + "/reproduce.json")) {
-      info_text = slurp(dir + "/reproduce.json");
+      const std::optional<std::string> text = read_file(dir + "/reproduce.json");
+      // Figures drawn with defaults in place of the settings reproduce used would be wrong.
+      if (!text) throw UsageError(dir + "/reproduce.json: cannot read the settings of reproduce");
+      info_text = *text;
       break;
     }
   FigureSettings settings =

@@ -10,7 +10,7 @@
 #include "batch_command.h"
 #include "clogbox/config_io.h"
 #include "clogbox/dir_lock.h"
-#include "clogbox/journal.h"
+#include "clogbox/file_io.h"
 #include "commands.h"
 #include "gl_flag.h"
 #include "reproduce_flags.h"

@@ -4,14 +4,14 @@
 // run: OUT/study_paired.csv and a paired table per sweep (study_report.h).
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
 #include <memory>
+#include <optional>
 #include <sstream>
 
 #include "batch_command.h"
 #include "clogbox/batch.h"
-#include "clogbox/config_io.h"
-#include "clogbox/journal.h"
+#include "clogbox/file_io.h"
+#include "clogbox/number_format.h"
 #include "clogbox/study.h"
 #include "commands.h"
 #include "gl_flag.h"
@@ -90,12 +90,9 @@ void run_arms(const StudyPlan& plan, const std::vector<const StudyArm*>& arms,
                      "another directory");
   fs::create_directories(o.out, ec);
   if (ec) throw UsageError("--out: cannot create " + o.out + ": " + ec.message());
-  {
-    std::ifstream in(o.file, std::ios::binary);
-    std::ostringstream ss;
-    ss << in.rdbuf();
-    write_file_atomically(o.out + "/study.json", ss.str());
-  }
+  const std::optional<std::string> study_text = read_file(o.file);
+  if (!study_text) throw UsageError(o.file + ": cannot read the study file");
+  write_file_atomically(o.out + "/study.json", *study_text);
   const std::string runs_text = rule.enabled() ? "precision +-" + format_double(rule.halfwidth) +
                                                      ", at most " + std::to_string(rule.max_runs)
                                                : std::to_string(runs);

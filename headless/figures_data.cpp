@@ -3,7 +3,7 @@
 #include <cmath>
 #include <set>
 
-#include "clogbox/config_io.h"
+#include "clogbox/number_format.h"
 
 namespace clogbox::cli {
 

@@ -4,7 +4,8 @@
 #include <cstdio>
 #include <nlohmann/json.hpp>
 
-#include "clogbox/config_io.h"
+#include "clogbox/file_io.h"
+#include "clogbox/number_format.h"
 #include "clogbox/render/panels.h"
 #include "clogbox/render/plot.h"
 #include "clogbox/render/svg.h"

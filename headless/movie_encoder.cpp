@@ -222,6 +222,8 @@ void MovieWriter::finish() {
   } else if (fs::is_directory(path_)) {
     fs::remove(path_);  // an empty directory (check_movie_output refuses others)
   }
+  // Not write_file_atomically: the movie never passes through this process's memory (ffmpeg
+  // streams it into tmp_, or tmp_ is a directory of frames), so only the rename is shared.
   fs::rename(tmp_, path_);
   finished_ = true;
 }

@@ -3,6 +3,7 @@
 #include <cstdio>
 
 #include "clogbox/batch_files.h"
+#include "clogbox/file_io.h"
 #include "clogbox/journal.h"
 #include "commands.h"
 #include "reproduce_window.h"

@@ -2,11 +2,11 @@
 
 #include <algorithm>
 #include <filesystem>
-#include <fstream>
 #include <nlohmann/json.hpp>
-#include <sstream>
+#include <optional>
 
 #include "clogbox/config_io.h"
+#include "clogbox/file_io.h"
 #include "commands.h"
 
 namespace clogbox::cli {
@@ -23,11 +23,9 @@ std::string executable_dir() {
 }
 
 std::string read_text(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw UsageError("--preset: cannot read " + path);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
+  std::optional<std::string> text = read_file(path);
+  if (!text) throw UsageError("--preset: cannot read " + path);
+  return std::move(*text);
 }
 
 std::vector<std::string> presets_in(const std::string& dir) {

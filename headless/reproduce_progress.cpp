@@ -6,8 +6,8 @@
 #include <filesystem>
 
 #include "clogbox/batch_files.h"
-#include "clogbox/config_io.h"
 #include "clogbox/journal.h"
+#include "clogbox/number_format.h"
 
 namespace clogbox::cli {
 

@@ -3,7 +3,7 @@
 #include <cstdio>
 #include <map>
 
-#include "clogbox/config_io.h"
+#include "clogbox/number_format.h"
 
 namespace clogbox::cli {
 

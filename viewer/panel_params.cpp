@@ -6,6 +6,7 @@
 
 #include "clogbox/config.h"
 #include "clogbox/config_io.h"
+#include "clogbox/number_format.h"
 #include "clogbox/protocol.h"
 #include "panels.h"
 

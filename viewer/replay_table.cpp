@@ -5,7 +5,7 @@
 #include <cmath>
 #include <sstream>
 
-#include "clogbox/config_io.h"
+#include "clogbox/number_format.h"
 
 namespace clogbox::viewer {
 

@@ -2,7 +2,7 @@
 
 #include <sstream>
 
-#include "clogbox/config_io.h"
+#include "clogbox/number_format.h"
 #include "session.h"
 
 namespace clogbox::viewer {

@@ -2,12 +2,11 @@
 
 #include <ctime>
 #include <filesystem>
-#include <fstream>
 #include <nlohmann/json.hpp>
-#include <sstream>
 
 #include "clogbox/batch_targets.h"
 #include "clogbox/config_io.h"
+#include "clogbox/file_io.h"
 
 namespace clogbox {
 
@@ -22,12 +21,10 @@ BatchPaths::BatchPaths(const std::string& d)
 std::optional<BatchManifest> read_manifest(const std::string& path) {
   std::error_code ec;
   if (!std::filesystem::exists(path, ec)) return std::nullopt;
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw BatchError(path + ": cannot read the batch manifest");
-  std::ostringstream ss;
-  ss << in.rdbuf();
+  const std::optional<std::string> text = read_file(path);
+  if (!text) throw BatchError(path + ": cannot read the batch manifest");
   try {
-    return manifest_from_json(ss.str(), path);
+    return manifest_from_json(*text, path);
   } catch (const std::invalid_argument& e) {
     throw BatchError(e.what());
   }

@@ -6,6 +6,7 @@
 
 #include "clogbox/batch.h"
 #include "clogbox/config_io.h"
+#include "clogbox/number_format.h"
 #include "clogbox/precision.h"
 
 namespace clogbox {

@@ -6,7 +6,7 @@
 
 #include "clogbox/batch_directory.h"
 #include "clogbox/batch_targets.h"
-#include "clogbox/config_io.h"
+#include "clogbox/number_format.h"
 #include "clogbox/precision.h"
 
 namespace clogbox {

@@ -9,6 +9,7 @@
 
 #include "clogbox/batch_directory.h"
 #include "clogbox/batch_targets.h"
+#include "clogbox/file_io.h"
 #include "clogbox/precision.h"
 
 namespace clogbox {

@@ -4,7 +4,7 @@
 #include <set>
 
 #include "clogbox/batch_files.h"
-#include "clogbox/config_io.h"
+#include "clogbox/number_format.h"
 
 namespace clogbox {
 

@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cstdio>
 
-#include "clogbox/config_io.h"
+#include "clogbox/number_format.h"
 
 namespace clogbox {
 

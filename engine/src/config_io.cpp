@@ -5,11 +5,11 @@
 #include <charconv>
 #include <cstdint>
 #include <filesystem>
-#include <fstream>
 #include <nlohmann/json.hpp>
-#include <sstream>
 #include <variant>
 
+#include "clogbox/file_io.h"
+#include "clogbox/number_format.h"
 #include "clogbox/protocol.h"
 
 namespace clogbox {
@@ -129,12 +129,6 @@ std::string quoted(std::string_view text) {
 }
 
 }  // namespace
-
-std::string format_double(double v) {
-  char buf[64];
-  auto res = std::to_chars(buf, buf + sizeof buf, v);
-  return std::string(buf, res.ptr);
-}
 
 std::optional<double> parse_double(std::string_view text) {
   double v = 0;
@@ -358,11 +352,9 @@ Config load_config_file(const std::string& path, const Config& base) {
   // A directory opens as a stream that reads nothing: said so, not "not valid JSON".
   if (std::error_code ec; std::filesystem::is_directory(path, ec))
     throw ConfigFileError(path + ": is a directory; a config file is a JSON object of settings");
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw ConfigFileError(path + ": cannot read the config file");
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  return config_from_json(ss.str(), path, base);
+  const std::optional<std::string> text = read_file(path);
+  if (!text) throw ConfigFileError(path + ": cannot read the config file");
+  return config_from_json(*text, path, base);
 }
 
 void name_config_file(std::vector<ConfigError>& errors, const std::string& path,

@@ -5,13 +5,11 @@
 #include <unistd.h>
 
 #include <cerrno>
-#include <cstdio>
 #include <cstring>
-#include <fstream>
 #include <set>
-#include <sstream>
 
-#include "clogbox/config_io.h"
+#include "clogbox/file_io.h"
+#include "clogbox/number_format.h"
 #include "journal_columns.h"
 
 namespace clogbox {
@@ -116,11 +114,9 @@ size_t header_columns(std::string_view line) {
 }  // namespace
 
 JournalContents read_journal(const std::string& path, const Config* config) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw JournalError(path + ": cannot read the journal");
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  const std::string text = ss.str();
+  const std::optional<std::string> file = read_file(path);
+  if (!file) throw JournalError(path + ": cannot read the journal");
+  const std::string& text = *file;
   JournalContents out;
   const std::string header = journal_header();
   const size_t header_end = text.find('\n');
@@ -209,23 +205,6 @@ void JournalWriter::append(const JournalRecord& record) {
   const std::string line = format_journal_record(record);
   std::lock_guard<std::mutex> lock(mutex_);
   write_all(line);
-}
-
-void write_file_atomically(const std::string& path, const std::string& content) {
-  const std::string tmp = path + ".tmp-" + std::to_string(::getpid());
-  {
-    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    out << content;
-    out.flush();
-    if (!out) {
-      std::remove(tmp.c_str());
-      throw std::runtime_error(tmp + ": cannot write");
-    }
-  }
-  if (std::rename(tmp.c_str(), path.c_str()) != 0) {
-    std::remove(tmp.c_str());
-    throw std::runtime_error(path + ": cannot rename " + tmp + " over it: " + std::strerror(errno));
-  }
 }
 
 }  // namespace clogbox

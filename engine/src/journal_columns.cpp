@@ -12,6 +12,7 @@
 #include <type_traits>
 
 #include "clogbox/config_io.h"
+#include "clogbox/number_format.h"
 
 namespace clogbox {
 

@@ -5,8 +5,8 @@
 #include <map>
 #include <sstream>
 
-#include "clogbox/config_io.h"
 #include "clogbox/journal.h"
+#include "clogbox/number_format.h"
 #include "clogbox/protocol.h"
 
 namespace clogbox {

@@ -4,7 +4,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "clogbox/config_io.h"
+#include "clogbox/number_format.h"
 
 namespace clogbox {
 

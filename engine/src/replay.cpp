@@ -4,10 +4,10 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
-#include <sstream>
+#include <optional>
 
-#include "clogbox/config_io.h"
+#include "clogbox/file_io.h"
+#include "clogbox/number_format.h"
 
 namespace clogbox {
 
@@ -26,12 +26,10 @@ ReplayDirectory open_replay_directory(const std::string& dir) {
   if (!fs::exists(d.manifest_path, ec))
     throw ReplayError(dir + ": no " + d.manifest_path +
                       ", so no configuration to rebuild the runs from");
-  std::ifstream in(d.manifest_path, std::ios::binary);
-  if (!in) throw ReplayError(d.manifest_path + ": cannot read the batch manifest");
-  std::ostringstream text;
-  text << in.rdbuf();
+  const std::optional<std::string> text = read_file(d.manifest_path);
+  if (!text) throw ReplayError(d.manifest_path + ": cannot read the batch manifest");
   try {
-    d.manifest = manifest_from_json(text.str(), d.manifest_path);
+    d.manifest = manifest_from_json(*text, d.manifest_path);
     d.records = read_journal(d.journal_path, &d.manifest.config).records;
   } catch (const std::exception& e) {  // invalid_argument (manifest) or JournalError
     throw ReplayError(e.what());

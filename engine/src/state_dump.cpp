@@ -6,8 +6,8 @@
 #include <stdexcept>
 #include <system_error>
 
-#include "clogbox/config_io.h"
-#include "clogbox/journal.h"
+#include "clogbox/file_io.h"
+#include "clogbox/number_format.h"
 
 namespace clogbox {
 

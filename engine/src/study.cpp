@@ -1,13 +1,14 @@
 #include "clogbox/study.h"
 
 #include <cstdio>
-#include <fstream>
 #include <nlohmann/json.hpp>
 #include <set>
 #include <sstream>
 
 #include "clogbox/batch.h"
 #include "clogbox/config_io.h"
+#include "clogbox/file_io.h"
+#include "clogbox/number_format.h"
 
 namespace clogbox {
 
@@ -176,11 +177,9 @@ StudyPlan parse_study(std::string_view text, const std::string& source) {
 }
 
 StudyPlan load_study_file(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw StudyError(path + ": cannot read the study file");
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  return parse_study(ss.str(), path);
+  const std::optional<std::string> text = read_file(path);
+  if (!text) throw StudyError(path + ": cannot read the study file");
+  return parse_study(*text, path);
 }
 
 bool StudyArm::runs_sweep(const std::string& sweep) const {

@@ -8,6 +8,7 @@
 #include <string>
 
 #include "clogbox/config_io.h"
+#include "clogbox/number_format.h"
 
 namespace clogbox {
 

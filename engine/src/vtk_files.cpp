@@ -1,23 +1,17 @@
 // The VTK XML text of grains, walls and a .pvd collection (clogbox/vtk_files.h). Numbers are
-// written with std::to_chars: the shortest text that reads back to the same value, whatever the
-// locale. Box2D's state is float, so points and velocities are Float32 and lose nothing.
+// written with append_number (clogbox/number_format.h): the shortest text that reads back to the
+// same value, whatever the locale. Box2D's state is float, so points and velocities are Float32
+// and lose nothing.
 #include "clogbox/vtk_files.h"
 
-#include <charconv>
 #include <cmath>
 
 #include "clogbox/geometry.h"
+#include "clogbox/number_format.h"
 
 namespace clogbox {
 
 namespace {
-
-template <typename T>
-void put(std::string& out, T value) {
-  char buf[40];
-  const auto r = std::to_chars(buf, buf + sizeof buf, value);
-  out.append(buf, r.ptr);
-}
 
 // One array; `values` already written, space-separated.
 void data_array(std::string& out, const char* type, const char* name, int components,
@@ -30,7 +24,7 @@ void data_array(std::string& out, const char* type, const char* name, int compon
   out += "\"";
   if (components > 1) {
     out += " NumberOfComponents=\"";
-    put(out, components);
+    append_number(out, components);
     out += "\"";
   }
   out += " format=\"ascii\">\n";
@@ -48,7 +42,7 @@ void field(std::string& out, const char* type, const char* name, T value) {
   out += "\" Name=\"";
   out += name;
   out += "\" NumberOfTuples=\"1\" format=\"ascii\">";
-  put(out, value);
+  append_number(out, value);
   out += "</DataArray>\n";
 }
 
@@ -57,7 +51,7 @@ template <typename T>
 std::string int_list(const std::vector<T>& v, size_t per_line = 20) {
   std::string s;
   for (size_t i = 0; i < v.size(); ++i) {
-    put(s, v[i]);
+    append_number(s, v[i]);
     s += (i + 1) % per_line == 0 || i + 1 == v.size() ? '\n' : ' ';
   }
   return s;
@@ -75,13 +69,13 @@ const char* kFooter =
 
 void piece_open(std::string& out, size_t points, size_t verts, size_t lines, size_t polys) {
   out += "    <Piece NumberOfPoints=\"";
-  put(out, points);
+  append_number(out, points);
   out += "\" NumberOfVerts=\"";
-  put(out, verts);
+  append_number(out, verts);
   out += "\" NumberOfLines=\"";
-  put(out, lines);
+  append_number(out, lines);
   out += "\" NumberOfStrips=\"0\" NumberOfPolys=\"";
-  put(out, polys);
+  append_number(out, polys);
   out += "\">\n";
 }
 
@@ -114,21 +108,21 @@ std::string grains_vtp(const Frame& frame, const VtkFrameFacts& facts) {
   for (const GrainState& g : frame.grains) {
     // One grain's outline to a line of points, one grain's velocity to a line.
     for (const Vec2& p : grain_outline(frame.geometry, g.x, g.y, g.angle, kDiskOutlinePoints)) {
-      put(points, static_cast<float>(p.x));
+      append_number(points, static_cast<float>(p.x));
       points += ' ';
-      put(points, static_cast<float>(p.y));
+      append_number(points, static_cast<float>(p.y));
       points += " 0 ";
       connectivity.push_back(n_points++);
     }
     points.back() = '\n';
     offsets.push_back(n_points);
-    put(velocity, static_cast<float>(g.vx));
+    append_number(velocity, static_cast<float>(g.vx));
     velocity += ' ';
-    put(velocity, static_cast<float>(g.vy));
+    append_number(velocity, static_cast<float>(g.vy));
     velocity += " 0\n";
-    put(omega, static_cast<float>(g.omega));
+    append_number(omega, static_cast<float>(g.omega));
     omega += '\n';
-    put(angle, static_cast<float>(g.angle));
+    append_number(angle, static_cast<float>(g.angle));
     angle += '\n';
     id.push_back(g.id);
     contacts.push_back(g.contacts);
@@ -169,9 +163,9 @@ std::string walls_vtp(const Frame& frame) {
   std::vector<int32_t> parts;  // verts first, then lines: VTK's order of cell data
   int64_t n = 0;
   auto point = [&](double x, double y) {
-    put(points, static_cast<float>(x));
+    append_number(points, static_cast<float>(x));
     points += ' ';
-    put(points, static_cast<float>(y));
+    append_number(points, static_cast<float>(y));
     points += " 0\n";
     return n++;
   };
@@ -210,7 +204,7 @@ std::string pvd_collection(const std::vector<PvdEntry>& entries) {
       "  <Collection>\n";
   for (const PvdEntry& e : entries) {
     out += "    <DataSet timestep=\"";
-    put(out, e.time);
+    append_number(out, e.time);
     out += "\" group=\"\" part=\"0\" file=\"";
     out += e.file;  // our own names (step_00001250.vtp): nothing to escape
     out += "\"/>\n";

@@ -8,10 +8,10 @@
 #include <algorithm>
 #include <atomic>
 #include <filesystem>
-#include <fstream>
 #include <sstream>
 #include <stdexcept>
 
+#include "clogbox/file_io.h"
 #include "clogbox/journal.h"
 
 extern char** environ;
@@ -77,12 +77,7 @@ TempDir::~TempDir() {
   std::filesystem::remove_all(path, ec);
 }
 
-std::string slurp(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
+std::string slurp(const std::string& path) { return clogbox::read_file(path).value_or(""); }
 
 int count_lines(const std::string& path) {
   const std::string s = slurp(path);

@@ -12,7 +12,7 @@
 #include <vector>
 
 #include "cli_helpers.h"
-#include "clogbox/config_io.h"
+#include "clogbox/number_format.h"
 #include "clogbox/paired.h"
 
 using namespace clitest;

@@ -6,6 +6,7 @@
 #include <string>
 
 #include "clogbox/batch.h"
+#include "clogbox/file_io.h"
 #include "clogbox/journal.h"
 #include "test_helpers.h"
 

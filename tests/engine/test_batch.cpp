@@ -6,8 +6,8 @@
 #include <mutex>
 
 #include "clogbox/batch.h"
-#include "clogbox/config_io.h"
 #include "clogbox/journal.h"
+#include "clogbox/number_format.h"
 #include "test_helpers.h"
 
 using namespace clogbox;

@@ -8,7 +8,6 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
-#include <sstream>
 
 #include "clogbox/batch_directory.h"
 #include "clogbox/config_io.h"
@@ -18,23 +17,6 @@ using namespace clogbox;
 namespace fs = std::filesystem;
 
 namespace {
-
-// A scratch directory, removed at the end of the test.
-struct Scratch {
-  explicit Scratch(const std::string& name) : path(temp_path("batchdir", name)) {
-    fs::remove_all(path);
-  }
-  ~Scratch() { fs::remove_all(path); }
-  std::string operator/(const std::string& leaf) const { return path + "/" + leaf; }
-  std::string path;
-};
-
-std::string slurp(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
 
 // Two shapes x two apertures x 3 runs of a 60-grain silo: 12 runs, a few seconds.
 BatchRequest tiny_request(const std::string& out) {
@@ -82,7 +64,7 @@ struct RunCounter : BatchHooks {
 }  // namespace
 
 TEST(BatchDirectory, ARequestMakesTheManifestJournalAndSummaries) {
-  Scratch dir("make");
+  ScratchDir dir("batchdir", "make");
   const BatchRequest request = tiny_request(dir / "b");
   const BatchOutcome done = run(request);
   EXPECT_FALSE(done.stopped);
@@ -104,7 +86,7 @@ TEST(BatchDirectory, ARequestMakesTheManifestJournalAndSummaries) {
 }
 
 TEST(BatchDirectory, AStoppedBatchResumedEndsAsAnUninterruptedOne) {
-  Scratch dir("resume");
+  ScratchDir dir("batchdir", "resume");
   run(tiny_request(dir / "whole"));
   BatchRequest first = tiny_request(dir / "cut");
   first.threads = 1;
@@ -127,7 +109,7 @@ TEST(BatchDirectory, AStoppedBatchResumedEndsAsAnUninterruptedOne) {
 // Under a precision rule the batch runs in two stages (the pilots fix each point's size, then
 // the rest): stopped in the pilots and resumed, it runs the same runs.
 TEST(BatchDirectory, APrecisionBatchStoppedInItsPilotsResumesToTheSameRuns) {
-  Scratch dir("precision");
+  ScratchDir dir("batchdir", "precision");
   auto precise = [&](const std::string& leaf) {
     BatchRequest r = tiny_request(dir / leaf);
     r.sweep.runs = 6;
@@ -165,7 +147,7 @@ TEST(BatchDirectory, AHookThatRefusesLeavesNoDirectory) {
       throw BatchError("--snapshots: refused");
     }
   };
-  Scratch dir("hook");
+  ScratchDir dir("batchdir", "hook");
   BatchRequest request = tiny_request(dir / "b");
   request.hooks = {std::make_shared<Refuse>()};
   EXPECT_THROW(open_batch(request), BatchError);
@@ -173,7 +155,7 @@ TEST(BatchDirectory, AHookThatRefusesLeavesNoDirectory) {
 }
 
 TEST(BatchDirectory, BadRequestsAreRefusedWithNothingWritten) {
-  Scratch dir("bad");
+  ScratchDir dir("batchdir", "bad");
   BatchRequest request = tiny_request(dir / "b");
   request.base.grains = -4;
   EXPECT_THROW(open_batch(request), BatchError);
@@ -192,7 +174,7 @@ TEST(BatchDirectory, BadRequestsAreRefusedWithNothingWritten) {
 }
 
 TEST(BatchDirectory, AnotherConfigurationIsRefusedAndNothingIsWritten) {
-  Scratch dir("other");
+  ScratchDir dir("batchdir", "other");
   run(tiny_request(dir / "b"));
   const auto before = contents_of(dir / "b");
   BatchRequest other = tiny_request(dir / "b");
@@ -213,7 +195,7 @@ TEST(BatchDirectory, AnotherConfigurationIsRefusedAndNothingIsWritten) {
 }
 
 TEST(BatchDirectory, AForeignJournalLineIsRefused) {
-  Scratch dir("foreign");
+  ScratchDir dir("batchdir", "foreign");
   BatchRequest mine = tiny_request(dir / "mine");
   mine.shard = {0, 2};
   run(mine);
@@ -238,7 +220,7 @@ TEST(BatchDirectory, AForeignJournalLineIsRefused) {
 }
 
 TEST(BatchDirectory, AMergeOfTheShardsSummarisesAsTheUnshardedBatch) {
-  Scratch dir("merge");
+  ScratchDir dir("batchdir", "merge");
   run(tiny_request(dir / "whole"));
   MergeRequest merge;
   merge.notes = nullptr;

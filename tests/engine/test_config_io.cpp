@@ -7,6 +7,7 @@
 #include <set>
 
 #include "clogbox/config_io.h"
+#include "clogbox/number_format.h"
 
 using namespace clogbox;
 

@@ -40,13 +40,6 @@ std::string temp_dir(const std::string& name) {
   return dir;
 }
 
-std::string slurp(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
-
 }  // namespace
 
 TEST(Journal, RecordRoundTripsBitForBit) {
@@ -164,19 +157,6 @@ TEST(Journal, ConcurrentAppendsKeepWholeLines) {
   const JournalContents c = read_journal(path);
   EXPECT_EQ(c.records.size(), 800u);
   EXPECT_FALSE(c.torn_tail);
-  std::filesystem::remove_all(dir);
-}
-
-TEST(Journal, AtomicWriteReplacesWholeFile) {
-  const std::string dir = temp_dir("atomic");
-  const std::string path = dir + "/summary.csv";
-  write_file_atomically(path, "old\n");
-  write_file_atomically(path, "new content\n");
-  EXPECT_EQ(slurp(path), "new content\n");
-  int files = 0;
-  for ([[maybe_unused]] const auto& e : std::filesystem::directory_iterator(dir)) ++files;
-  EXPECT_EQ(files, 1);  // no temporary left behind
-  EXPECT_THROW(write_file_atomically(dir + "/no/such/dir/x", "y"), std::runtime_error);
   std::filesystem::remove_all(dir);
 }
 

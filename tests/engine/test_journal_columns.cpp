@@ -2,9 +2,10 @@
 // declares is checked on reading, and docs/cli.md holds the table's reference verbatim.
 #include <gtest/gtest.h>
 
-#include <fstream>
+#include <optional>
 #include <sstream>
 
+#include "clogbox/file_io.h"
 #include "clogbox/journal.h"
 #include "journal_columns.h"
 
@@ -122,12 +123,10 @@ TEST(JournalColumns, EveryDeclaredRangeIsCheckedOnReading) {
 }
 
 TEST(JournalColumns, DocsHoldTheTablesReference) {
-  std::ifstream in(CLOGBOX_SOURCE_DIR "/docs/cli.md");
-  ASSERT_TRUE(in);
-  std::stringstream text;
-  text << in.rdbuf();
+  const std::optional<std::string> text = read_file(CLOGBOX_SOURCE_DIR "/docs/cli.md");
+  ASSERT_TRUE(text);
   const std::string reference = journal_columns_markdown();
-  EXPECT_NE(text.str().find(reference), std::string::npos)
+  EXPECT_NE(text->find(reference), std::string::npos)
       << "docs/cli.md's runs.csv column table differs from the journal's column table; put this "
          "in its place:\n"
       << reference;

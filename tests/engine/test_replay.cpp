@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <fstream>
 
+#include "clogbox/file_io.h"
 #include "clogbox/replay.h"
 #include "replay_batch.h"
 

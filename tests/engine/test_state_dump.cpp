@@ -7,7 +7,6 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
-#include <fstream>
 #include <sstream>
 
 #include "clogbox/state_dump.h"
@@ -155,9 +154,8 @@ TEST(StateDump, FramesFollowTheScheduleAndThePhysicsIsUnchanged) {
   EXPECT_NEAR(frames.back().time, static_cast<double>(last) * c.dt(), 1e-12);
   for (const PvdEntry& e : frames) EXPECT_TRUE(std::filesystem::exists(dir + "/" + e.file));
   EXPECT_TRUE(std::filesystem::exists(dir + "/walls.vtp"));
-  std::ifstream in(dir + "/step_" + std::string(8 - std::to_string(last).size(), '0') +
-                   std::to_string(last) + ".vtp");
-  const std::string xml((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const std::string xml = slurp(dir + "/step_" + std::string(8 - std::to_string(last).size(), '0') +
+                                std::to_string(last) + ".vtp");
   std::vector<double> arch = array_values(xml, "in_arch");
   EXPECT_EQ(std::count(arch.begin(), arch.end(), 1.0), static_cast<long>(plain.arch.grains.size()));
   std::filesystem::remove_all(dir);

@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <string>
 
+#include "clogbox/file_io.h"
 #include "options.h"
 #include "replay_batch.h"
 #include "replay_table.h"

@@ -10,6 +10,9 @@
 #include <vector>
 
 #include "clogbox/config.h"
+// format_double was declared here before it had a header of its own; code that still reaches it
+// through this one (tests/fuzz) keeps compiling.
+#include "clogbox/number_format.h"
 
 namespace clogbox {
 
@@ -58,8 +61,6 @@ void name_config_file(std::vector<ConfigError>& errors, const std::string& path,
 // The fields whose values differ between a and b (by their text), in field order.
 std::vector<std::string> config_differences(const Config& a, const Config& b);
 
-// Shortest text that reads back to exactly the same double ("0.1", "3.5", "1e-05").
-std::string format_double(double v);
 // Strict parse of a whole string as a double / integer (no trailing characters).
 std::optional<double> parse_double(std::string_view text);
 std::optional<int64_t> parse_int(std::string_view text);

@@ -109,8 +109,8 @@ struct JournalContents {
 JournalContents read_journal(const std::string& path, const Config* config = nullptr);
 
 // Rewrites a journal of an earlier version with the current header, its records with their
-// unknown values empty, atomically (write_file_atomically); returns its size in bytes. A torn
-// last line is dropped.
+// unknown values empty, atomically (write_file_atomically, clogbox/file_io.h); returns its size in
+// bytes. A torn last line is dropped.
 uint64_t upgrade_journal(const std::string& path, const std::vector<JournalRecord>& records);
 
 // Appends records to a journal, one write(2) per line under a mutex: safe to call from every
@@ -132,10 +132,6 @@ class JournalWriter {
   int fd_ = -1;
   std::string path_;
 };
-
-// Writes `content` to path.tmp-<pid> and renames it over `path`: readers see the old file or the
-// whole new one, never a partial one. Throws std::runtime_error on failure.
-void write_file_atomically(const std::string& path, const std::string& content);
 
 // Per-(shape, D) statistics of a set of journal records.
 struct GroupStatistics {

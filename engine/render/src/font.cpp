@@ -4,10 +4,10 @@
 
 #include <cmath>
 #include <cstdlib>
-#include <fstream>
-#include <iterator>
+#include <optional>
 #include <stdexcept>
 
+#include "clogbox/file_io.h"
 #include "clogbox/render/draw_list.h"
 #include "stb_truetype.h"
 
@@ -71,13 +71,13 @@ Font& Font::shared() {
 }
 
 Font::Font(const std::string& path) : impl_(std::make_unique<Impl>()) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) {
+  const std::optional<std::string> file = read_file(path);
+  if (!file) {
     throw std::runtime_error("font not found: " + path +
                              " (install the Debian package fonts-dejavu-core, or set "
                              "CLOGBOX_FONT to a TrueType file)");
   }
-  impl_->data.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+  impl_->data.assign(file->begin(), file->end());
   const int offset = stbtt_GetFontOffsetForIndex(impl_->data.data(), 0);
   if (offset < 0 || !stbtt_InitFont(&impl_->info, impl_->data.data(), offset)) {
     throw std::runtime_error("not a TrueType font: " + path);

@@ -2,14 +2,11 @@
 // libstb (linked), so only the headers are included here.
 #include "clogbox/render/image.h"
 
-#include <unistd.h>
-
-#include <atomic>
 #include <cerrno>
-#include <cstdio>
 #include <cstring>
 #include <stdexcept>
 
+#include "clogbox/file_io.h"
 #include "stb_image.h"
 #include "stb_image_write.h"
 
@@ -41,28 +38,30 @@ Image downsample(const Image& src, int factor) {
 void write_png(const Image& image, const std::string& path) {
   if (image.width <= 0 || image.height <= 0)
     throw std::runtime_error("cannot write an empty image to " + path);
-  // A name unique to this process and call, in the destination's directory, so the rename is
-  // atomic and concurrent writers never share a temporary.
-  static std::atomic<unsigned> counter{0};
-  const std::string tmp =
-      path + ".tmp." + std::to_string(getpid()) + "." + std::to_string(counter++);
   std::vector<uint8_t> rgb(static_cast<size_t>(image.width) * image.height * 3);
   for (size_t i = 0, j = 0; j < rgb.size(); i += 4, j += 3) {
     rgb[j] = image.rgba[i];
     rgb[j + 1] = image.rgba[i + 1];
     rgb[j + 2] = image.rgba[i + 2];
   }
+  // Encoded in memory (as stbi_write_png does before it writes), then written as every other file.
+  std::string png;
+  const auto append = [](void* context, void* data, int size) {
+    static_cast<std::string*>(context)->append(static_cast<const char*>(data),
+                                               static_cast<size_t>(size));
+  };
+  const auto failure = [&path](int err) {
+    return std::runtime_error("cannot write PNG " + path +
+                              (err ? ": " + std::string(std::strerror(err)) : ""));
+  };
   errno = 0;
-  if (!stbi_write_png(tmp.c_str(), image.width, image.height, 3, rgb.data(), image.width * 3)) {
-    const int err = errno;
-    std::remove(tmp.c_str());
-    throw std::runtime_error("cannot write PNG " + path +
-                             (err ? ": " + std::string(std::strerror(err)) : ""));
-  }
-  if (std::rename(tmp.c_str(), path.c_str()) != 0) {
-    const int err = errno;
-    std::remove(tmp.c_str());
-    throw std::runtime_error("cannot write PNG " + path + ": " + std::strerror(err));
+  if (!stbi_write_png_to_func(append, &png, image.width, image.height, 3, rgb.data(),
+                              image.width * 3))
+    throw failure(errno);
+  try {
+    write_file_atomically(path, png);
+  } catch (const FileWriteError& e) {
+    throw failure(e.error);
   }
 }
 

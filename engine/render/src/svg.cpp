@@ -9,7 +9,7 @@
 #include <cstdio>
 #include <stdexcept>
 
-#include "clogbox/journal.h"
+#include "clogbox/file_io.h"
 #include "font.h"
 
 namespace clogbox::render {
