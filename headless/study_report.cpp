@@ -1,6 +1,7 @@
 // `clogbox study`'s summary of a study directory (study_report.h).
 #include "study_report.h"
 
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <optional>
@@ -90,6 +91,24 @@ std::vector<StudyPairing> study_pairings(const StudyPlan& plan,
   return pairings;
 }
 
+// Per arm, whether its knob moves one point more than another: the differences of its paired
+// shifts between the points of all its sweeps (none when the arm shares a single point).
+void print_shift_differences(const StudyPlan& plan, const std::vector<StudyPairing>& pairings) {
+  for (size_t i = 1; i < plan.arms.size(); ++i) {
+    std::vector<PairedShift> shifts;
+    for (const StudyPairing& p : pairings)
+      if (p.arm == plan.arms[i].name) shifts.insert(shifts.end(), p.shifts.begin(), p.shifts.end());
+    std::stable_sort(shifts.begin(), shifts.end(),
+                     [](const PairedShift& a, const PairedShift& b) { return a.n < b.n; });
+    const std::vector<ShiftDifference> differences = shift_differences(shifts);
+    if (differences.empty()) continue;
+    std::printf("\n");
+    std::fputs(
+        shift_difference_table(plan.arms[i].name, plan.arms.front().name, differences).c_str(),
+        stdout);
+  }
+}
+
 // J_N by arm (named on the x axis), one series per (shape, D), one panel per N.
 render::Figure study_figure(const StudyPlan& plan, const std::vector<StudyRow>& rows,
                             const std::vector<int>& ns) {
@@ -159,6 +178,7 @@ void report_study(const StudyPlan& plan, const std::string& out, const std::vect
       std::printf("\nsweep %s:\n", p.sweep.c_str());
       std::fputs(paired_table(p.arm, p.reference, p.shifts).c_str(), stdout);
     }
+    print_shift_differences(plan, pairings);
     write_file_atomically(out + "/study_paired.csv", study_paired_csv(pairings));
     std::printf("study: wrote %s/study_paired.csv\n", out.c_str());
   }

@@ -12,6 +12,8 @@ namespace clogbox {
 
 namespace {
 
+constexpr double kZ95 = 1.959963984540054;  // the normal quantile of a 95% interval
+
 using PointKey = std::pair<Shape, double>;
 using AvalancheKey = std::pair<int64_t, int>;  // (run, avalanche)
 
@@ -81,12 +83,56 @@ std::vector<PairedShift> paired_shifts(const std::vector<JournalRecord>& a,
       // The differences d_k are +1, -1 or 0: their sample variance, over m for the mean's.
       const double mean_sq = (p.only_a + p.only_b) / m;
       const double var = p.pairs > 1 ? (mean_sq - p.shift * p.shift) * m / (m - 1) : 0;
-      const double half = 1.959963984540054 * std::sqrt(std::max(0.0, var) / m);
+      p.standard_error = std::sqrt(std::max(0.0, var) / m);
+      const double half = kZ95 * p.standard_error;
       p.low = p.shift - half;
       p.high = p.shift + half;
       p.p_value = mcnemar_exact_p(p.only_a, p.only_b);
       out.push_back(p);
     }
+  }
+  return out;
+}
+
+ShiftDifference shift_difference(const PairedShift& first, const PairedShift& second) {
+  ShiftDifference d{first, second, first.shift - second.shift, 0, 0};
+  const double se = std::hypot(first.standard_error, second.standard_error);
+  d.low = d.difference - kZ95 * se;
+  d.high = d.difference + kZ95 * se;
+  return d;
+}
+
+std::vector<ShiftDifference> shift_differences(const std::vector<PairedShift>& shifts) {
+  std::vector<ShiftDifference> out;
+  for (size_t i = 0; i < shifts.size(); ++i)
+    for (size_t j = i + 1; j < shifts.size(); ++j) {
+      const PairedShift &a = shifts[i], &b = shifts[j];
+      if (a.n != b.n || (a.shape == b.shape && a.aperture == b.aperture)) continue;
+      out.push_back(shift_difference(a, b));
+    }
+  return out;
+}
+
+std::string shift_difference_table(const std::string& arm_a, const std::string& arm_b,
+                                   const std::vector<ShiftDifference>& differences) {
+  // One shift is J_N(arm_a) - J_N(arm_b) at a point; the difference compares two points.
+  std::string out = "difference of the shifts of J_N(" + arm_a + ") - J_N(" + arm_b +
+                    ") between two points (independent fills: variances add)\n";
+  char line[256];
+  std::snprintf(line, sizeof line, "%4s  %-16s %-16s %10s  %s\n", "N", "first", "second",
+                "difference", "95%");
+  out += line;
+  for (const ShiftDifference& d : differences) {
+    auto point = [](const PairedShift& p) {
+      char s[64];
+      std::snprintf(s, sizeof s, "%s D=%g", shape_name(p.shape).c_str(), p.aperture);
+      return std::string(s);
+    };
+    char interval[40];
+    std::snprintf(interval, sizeof interval, "[%+.2f,%+.2f]", d.low, d.high);
+    std::snprintf(line, sizeof line, "%4d  %-16s %-16s %+10.3f  %s\n", d.first.n,
+                  point(d.first).c_str(), point(d.second).c_str(), d.difference, interval);
+    out += line;
   }
   return out;
 }

@@ -93,3 +93,31 @@ TEST(Paired, PointsOfOneArmOnlyAreLeftOutAndTheTableNamesTheArms) {
   EXPECT_NE(table.find("heptagon"), std::string::npos);
   EXPECT_NE(table.find("+1.000"), std::string::npos);
 }
+
+TEST(Paired, DifferenceOfTwoShiftsAddsTheirVariances) {
+  const Outcome C = Outcome::kClogged;
+  // Heptagons: 2 of 4 pairs move (shift 0.5); squares: none of 4 (shift 0, standard error 0).
+  std::vector<JournalRecord> a, b;
+  for (int k = 0; k < 4; ++k) {
+    a.push_back(run(k, C, k < 2 ? 10 : 60));
+    b.push_back(run(k, C, 60));
+    JournalRecord sa = run(k, C, 60), sb = run(k, C, 60);
+    sa.shape = sb.shape = Shape::kSquare;
+    a.push_back(sa);
+    b.push_back(sb);
+  }
+  const auto shifts = paired_shifts(a, b, {50});
+  ASSERT_EQ(shifts.size(), 2u);
+  const auto differences = shift_differences(shifts);
+  ASSERT_EQ(differences.size(), 1u);
+  const ShiftDifference& d = differences[0];
+  EXPECT_EQ(d.first.shape, Shape::kSquare);  // the points in key order: square (4) first
+  EXPECT_NEAR(d.difference, -0.5, 1e-12);
+  // d = (1, 1, 0, 0): variance (2 - 4 x 0.25) / 3 = 1/3, standard error sqrt(1/12).
+  EXPECT_NEAR(shifts[1].standard_error, std::sqrt(1.0 / 12), 1e-12);
+  EXPECT_NEAR(d.high - d.low, 2 * 1.959963984540054 * std::sqrt(1.0 / 12), 1e-12);
+  // Two shifts at different N, or of one point, are not compared.
+  EXPECT_TRUE(shift_differences({shifts[0], paired_shifts(a, b, {15})[1]}).empty());
+  EXPECT_TRUE(shift_differences({shifts[1], shifts[1]}).empty());
+  EXPECT_NE(shift_difference_table("x", "y", differences).find("square D=4.5"), std::string::npos);
+}

@@ -22,7 +22,9 @@ struct PairedShift {
   int64_t only_b = 0;        // ... in arm b only
   double shift = 0;          // J_N(a) - J_N(b) over the pairs: (only_a - only_b) / pairs
   double low = 0, high = 0;  // its 95% interval (normal approximation of the paired differences)
-  double p_value = 1;        // McNemar's exact two-sided test of only_a against only_b
+  double standard_error =
+      0;               // of the shift: the paired differences' sample deviation / sqrt(pairs)
+  double p_value = 1;  // McNemar's exact two-sided test of only_a against only_b
 };
 
 // Exact two-sided McNemar p-value for b and c discordant pairs: twice the binomial(b + c, 1/2)
@@ -38,8 +40,24 @@ std::vector<PairedShift> paired_shifts(const std::vector<JournalRecord>& a,
                                        const std::vector<int>& ns,
                                        std::optional<Protocol> protocol = std::nullopt);
 
+// Does a knob move one point more than another? The difference of two shifts at the same N
+// measured on different points (other shapes or apertures: independent fills), first minus
+// second, with the standard errors added in quadrature for its 95% interval.
+struct ShiftDifference {
+  PairedShift first, second;
+  double difference = 0, low = 0, high = 0;
+};
+ShiftDifference shift_difference(const PairedShift& first, const PairedShift& second);
+
+// Every pair of distinct points at each N among `shifts`, in their order.
+std::vector<ShiftDifference> shift_differences(const std::vector<PairedShift>& shifts);
+
 // The table of a study's report: one line per point and N.
 std::string paired_table(const std::string& arm_a, const std::string& arm_b,
                          const std::vector<PairedShift>& shifts);
+
+// One line per difference, under a title naming the arms.
+std::string shift_difference_table(const std::string& arm_a, const std::string& arm_b,
+                                   const std::vector<ShiftDifference>& differences);
 
 }  // namespace clogbox
