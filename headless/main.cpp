@@ -14,11 +14,12 @@
 #include "commands.h"
 #include "gl_flag.h"
 
-int main(int argc, char** argv) {
-  using namespace clogbox::cli;
-  CLI::App app{"clogbox " CLOGBOX_VERSION
-               ": clogging of grains in a 2D silo (Box2D). Lengths in grain diameters d, times "
-               "in seconds."};
+namespace {
+
+using namespace clogbox::cli;
+
+// The program's commands and its one-line error form.
+void add_commands(CLI::App& app, const std::vector<std::shared_ptr<BatchPlugin>>& batch_plugins) {
   app.name("clogbox");
   // The version, the off-screen GL backends built and the one `--gl auto` takes on this machine.
   app.set_version_flag("--version", [] { return version_text(); });
@@ -31,9 +32,6 @@ int main(int argc, char** argv) {
            " --help)\n";
   });
 
-  std::vector<std::shared_ptr<BatchPlugin>> batch_plugins{make_dump_batch_plugin(),
-                                                          make_snapshot_batch_plugin()};
-
   add_run_command(app);
   add_batch_command(app, batch_plugins);
   add_stats_command(app);
@@ -45,8 +43,10 @@ int main(int argc, char** argv) {
   add_snapshot_command(app);
   add_movie_command(app);
   add_figure1_command(app);
+}
 
-  // CLI11 reports a mistyped subcommand as a missing one: name it, with the list.
+// CLI11 reports a mistyped subcommand as a missing one: name it, with the list.
+bool unknown_subcommand(CLI::App& app, int argc, char** argv) {
   if (argc > 1 && argv[1][0] != '-') {
     std::string names;
     bool known = false;
@@ -57,10 +57,15 @@ int main(int argc, char** argv) {
     if (!known) {
       std::fprintf(stderr, "clogbox: error: unknown subcommand '%s'; allowed: %s\n",
                    clogbox::escape_control(argv[1]).c_str(), names.c_str());
-      return kUsageExitCode;
+      return true;
     }
   }
 
+  return false;
+}
+
+// Parses and runs the command: its exit code, input errors as 2 with a one-line message.
+int run_command(CLI::App& app, int argc, char** argv) {
   int code = 0;
   try {
     app.parse(argc, argv);
@@ -86,7 +91,11 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "clogbox: failed: an unexpected error\n");
     return 1;
   }
-  // Output that could not be written (a full disk, `> /dev/full`) is an error, not a success.
+  return code;
+}
+
+// Output that could not be written (a full disk, `> /dev/full`) is an error, not a success.
+int check_stdout(int code) {
   if (std::fflush(stdout) != 0 || std::ferror(stdout)) {
     // errno still says why, unless something else set it since the failed write.
     const int err = errno == ENOSPC || errno == EIO || errno == EPIPE || errno == EFBIG ||
@@ -98,4 +107,18 @@ int main(int argc, char** argv) {
     return 1;
   }
   return code;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"clogbox " CLOGBOX_VERSION
+               ": clogging of grains in a 2D silo (Box2D). Lengths in grain diameters d, times "
+               "in seconds."};
+  // The plugins outlive the parse: the batch command holds them.
+  const std::vector<std::shared_ptr<BatchPlugin>> batch_plugins{make_dump_batch_plugin(),
+                                                                make_snapshot_batch_plugin()};
+  add_commands(app, batch_plugins);
+  if (unknown_subcommand(app, argc, argv)) return kUsageExitCode;
+  return check_stdout(run_command(app, argc, argv));
 }
