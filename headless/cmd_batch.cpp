@@ -19,6 +19,25 @@ namespace clogbox::cli {
 
 namespace {
 
+// The flags of `clogbox batch`, as typed.
+struct BatchOptions {
+  ConfigOptions config;
+  std::string shapes, apertures, out, shard = "0/1";
+  int64_t runs = 1;
+  int threads = 0;
+  bool resume = false, quiet = false;
+  std::vector<int> ns = {15, 50};
+  // --precision H (not given: a fixed --runs per point), --min-runs (not given:
+  // default_pilot_runs(H, max-runs), precision.h), --max-runs (not given: --runs).
+  double precision = 0;
+  // --targets DIR: with --precision, the final sizes a merge of the shards' pilots fixed
+  // (DIR/batch.json); empty: none.
+  std::string targets;
+  int64_t min_runs = 0, max_runs = 0;
+  bool precision_given = false, min_runs_given = false, max_runs_given = false;
+  std::vector<std::shared_ptr<BatchPlugin>> plugins;
+};
+
 // SIGINT / SIGTERM stop the batch after the runs in flight (their lines are written); a second
 // signal kills at once (SA_RESETHAND restores the default).
 volatile std::sig_atomic_t g_signal = 0;
@@ -113,6 +132,31 @@ void check_sweep(const Config& base, const Sweep& sweep, const ConfigOptions& or
                    &origin);
 }
 
+std::shared_ptr<DirectoryLock> run_batch_request(BatchRequest request) {
+  request.progress = std::make_shared<ProgressBar>(request.quiet);
+  OpenedBatch batch = open_batch(std::move(request));
+  install_signal_handlers();
+  const BatchOutcome done = run_batch_directory(batch, [] { return g_signal != 0; });
+  std::fputs(
+      summary_table(done.groups, batch.request.ns, batch.request.precision.enabled()).c_str(),
+      stdout);
+  std::fflush(stdout);
+  if (done.stopped) {
+    std::fprintf(stderr,
+                 "clogbox batch: stopped by signal %d with %zu of %lld runs done; finish it with "
+                 "the same command and --resume\n",
+                 static_cast<int>(g_signal), done.journal_lines,
+                 static_cast<long long>(done.expected_runs));
+    throw ExitStatus{128 + static_cast<int>(g_signal)};
+  }
+  return batch.lock;
+}
+
+namespace {
+
+// The request of the options over `base`, the configuration the caller resolved (`origin`, its
+// flags and --config file, names the file in the errors of values it set): the checks of the
+// flags, in their order, each a UsageError naming the flag. o.config is not read.
 BatchRequest batch_request(const BatchOptions& o, const Config& base, const ConfigOptions& origin) {
   // Everything the user typed is checked before anything is written.
   BatchRequest r;
@@ -136,28 +180,6 @@ BatchRequest batch_request(const BatchOptions& o, const Config& base, const Conf
   r.drawing_backend = drawing_backend;
   return r;
 }
-
-std::shared_ptr<DirectoryLock> run_batch_request(BatchRequest request) {
-  request.progress = std::make_shared<ProgressBar>(request.quiet);
-  OpenedBatch batch = open_batch(std::move(request));
-  install_signal_handlers();
-  const BatchOutcome done = run_batch_directory(batch, [] { return g_signal != 0; });
-  std::fputs(
-      summary_table(done.groups, batch.request.ns, batch.request.precision.enabled()).c_str(),
-      stdout);
-  std::fflush(stdout);
-  if (done.stopped) {
-    std::fprintf(stderr,
-                 "clogbox batch: stopped by signal %d with %zu of %lld runs done; finish it with "
-                 "the same command and --resume\n",
-                 static_cast<int>(g_signal), done.journal_lines,
-                 static_cast<long long>(done.expected_runs));
-    throw ExitStatus{128 + static_cast<int>(g_signal)};
-  }
-  return batch.lock;
-}
-
-namespace {
 
 // Runs (or, with resume, finishes or extends to more runs) the batch in o.out.
 void batch_command(const BatchOptions& o) {

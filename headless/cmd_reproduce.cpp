@@ -6,8 +6,14 @@
 #include <cstdio>
 #include <filesystem>
 #include <memory>
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <vector>
 
 #include "batch_command.h"
+#include "clogbox/batch.h"
+#include "clogbox/batch_directory.h"
 #include "clogbox/config_io.h"
 #include "clogbox/dir_lock.h"
 #include "clogbox/file_io.h"
@@ -47,29 +53,57 @@ Config resolve_over_preset(const ReproduceOptions& o, const Preset& preset) {
   return c;
 }
 
-// The batch of the preset's sweep, with the flags given to reproduce over the preset's values.
-BatchOptions batch_options(const ReproduceOptions& o, const Preset& preset,
-                           const std::vector<int>& ns) {
-  BatchOptions b;
-  b.out = o.out;
-  b.shapes = o.shapes.empty() ? preset.shapes : o.shapes;
-  b.apertures = o.apertures.empty() ? preset.apertures : o.apertures;
-  b.runs = o.runs > 0 ? o.runs : preset.runs;
-  b.threads = o.threads;
-  b.shard = o.shard;
-  b.resume = o.resume;
-  b.quiet = true;  // the batch's bar is replaced by ReproduceProgress
-  b.ns = ns;
-  drop_duplicates(b.ns);
-  // The preset's sweep.precision / sweep.min_runs unless the flags say otherwise.
-  b.precision_given = o.precision_given || preset.precision.has_value();
-  b.precision = o.precision_given ? o.precision : preset.precision.value_or(0);
-  b.min_runs_given = o.min_runs_given || (!o.precision_given && preset.min_runs.has_value());
-  b.min_runs = o.min_runs_given ? o.min_runs : preset.min_runs.value_or(0);
-  b.max_runs_given = o.max_runs_given;
-  b.max_runs = o.max_runs;
-  b.targets = o.targets;
-  return b;
+// The precision rule's flags: the preset's sweep.precision / sweep.min_runs unless the flags say
+// otherwise (a --precision of its own drops the preset's pilot size too).
+PrecisionFlags precision_flags(const ReproduceOptions& o, const Preset& preset) {
+  PrecisionFlags f;
+  f.precision = o.precision_given ? std::optional<double>(o.precision) : preset.precision;
+  if (o.min_runs_given)
+    f.min_runs = o.min_runs;
+  else if (!o.precision_given)
+    f.min_runs = preset.min_runs;
+  if (o.max_runs_given) f.max_runs = o.max_runs;
+  f.targets = !o.targets.empty();
+  return f;
+}
+
+// The batch of the preset's sweep over `config`, with the flags given to reproduce over the
+// preset's values, checked in `batch`'s order (sweep, shard, N, precision), each a UsageError
+// naming the flag, before anything is written.
+BatchRequest batch_request(const ReproduceOptions& o, const Preset& preset, const Config& config,
+                           std::vector<int> ns) {
+  BatchRequest r;
+  try {
+    r.sweep.shapes = parse_shape_list(o.shapes.empty() ? preset.shapes : o.shapes);
+  } catch (const std::invalid_argument& e) {
+    throw UsageError(std::string("--shapes: ") + e.what());
+  }
+  try {
+    r.sweep.apertures = parse_aperture_list(o.apertures.empty() ? preset.apertures : o.apertures);
+  } catch (const std::invalid_argument& e) {
+    throw UsageError(std::string("--apertures: ") + e.what());
+  }
+  // The resolved configuration itself: no --config file names the values it set.
+  check_sweep(config, r.sweep, {});
+  try {
+    r.shard = parse_shard(o.shard);
+  } catch (const std::invalid_argument& e) {
+    throw UsageError(std::string("--shard: ") + e.what());
+  }
+  drop_duplicates(ns);
+  check_ns(ns);
+  const int64_t runs = o.runs > 0 ? o.runs : preset.runs;
+  r.precision = precision_rule(precision_flags(o, preset), runs, ns);
+  r.sweep.runs = r.precision.enabled() ? r.precision.max_runs : runs;
+  r.out = o.out;
+  r.base = config;
+  r.targets = o.targets;
+  r.resume = o.resume;
+  r.threads = o.threads;
+  r.ns = std::move(ns);
+  r.quiet = true;  // the batch's bar is replaced by ReproduceProgress (the hook below)
+  r.drawing_backend = drawing_backend;
+  return r;
 }
 
 // The sweep actually run, with the preset's value beside each override, so a log of a trimmed
@@ -126,8 +160,7 @@ void reproduce_command(const ReproduceOptions& o) {
   std::shared_ptr<DirectoryLock> lock;
   std::error_code ec;
   if (std::filesystem::is_directory(o.out, ec)) lock = lock_directory(o.out, "reproduce");
-  // The resolved configuration itself: no --config file names the values it set.
-  BatchRequest request = batch_request(batch_options(o, preset, settings.ns), config, {});
+  BatchRequest request = batch_request(o, preset, config, settings.ns);
   request.hooks = {std::make_shared<ReproduceProgress>(o.quiet, header)};
   const auto batch_lock = run_batch_request(std::move(request));
   if (!lock) lock = batch_lock;
