@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "clogbox/batch.h"
+#include "clogbox/number_format.h"
 #include "clogbox/render/panels.h"
 #include "clogbox/simulation.h"
 #include "cmd_snapshot.h"
@@ -76,7 +77,7 @@ void figure1_command(const Figure1Options& o) {
     FoundClog found = jobs[i].get();
     if (found.run < 0) {
       throw std::runtime_error(
-          "no clog of " + plural(shapes[i]) + " at D = " + std::to_string(base.aperture) + " in " +
+          "no clog of " + plural(shapes[i]) + " at D = " + format_double(base.aperture) + " in " +
           std::to_string(o.tries) + " runs; try a smaller --aperture or more --tries");
     }
     std::printf("(%c) %s: run %lld, s = %d, arch of %zu grains\n", static_cast<char>('a' + i),

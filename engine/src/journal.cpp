@@ -168,8 +168,9 @@ uint64_t upgrade_journal(const std::string& path, const std::vector<JournalRecor
   return text.size();
 }
 
-JournalWriter::JournalWriter(const std::string& path, bool create, uint64_t keep_bytes)
-    : path_(path) {
+JournalWriter::JournalWriter(const std::string& path, bool create, uint64_t keep_bytes,
+                             WriteCall write_call)
+    : path_(path), write_call_(write_call) {
   const int flags = O_WRONLY | O_APPEND | O_CLOEXEC | (create ? O_CREAT | O_EXCL : 0);
   fd_ = ::open(path.c_str(), flags, 0644);
   if (fd_ < 0)
@@ -189,10 +190,10 @@ JournalWriter::~JournalWriter() {
 
 void JournalWriter::write_all(const std::string& text) {
   // One write(2) for the whole line; loop only if the kernel takes it in parts (it does not for
-  // regular files, short of a full disk).
+  // regular files, short of a full disk or a network file system). The caller holds the lock.
   size_t done = 0;
   while (done < text.size()) {
-    ssize_t n = ::write(fd_, text.data() + done, text.size() - done);
+    ssize_t n = write_call_(fd_, text.data() + done, text.size() - done);
     if (n < 0) {
       if (errno == EINTR) continue;
       throw std::runtime_error(path_ + ": cannot write the journal: " + std::strerror(errno));

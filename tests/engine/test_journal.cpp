@@ -160,6 +160,34 @@ TEST(Journal, ConcurrentAppendsKeepWholeLines) {
   std::filesystem::remove_all(dir);
 }
 
+namespace {
+// The kernel taking a line a few bytes at a time (as on a full disk or a network file system),
+// with a chance for another thread to run in between: only the writer's lock keeps lines whole.
+ssize_t trickle_write(int fd, const void* data, size_t size) {
+  std::this_thread::yield();
+  return ::write(fd, data, std::min<size_t>(size, 7));
+}
+}  // namespace
+
+TEST(Journal, ConcurrentAppendsKeepWholeLinesWhenTheKernelTakesThemInParts) {
+  const std::string dir = temp_dir("trickle");
+  const std::string path = dir + "/runs.csv";
+  {
+    JournalWriter w(path, true, 0, &trickle_write);
+    std::vector<std::thread> threads;
+    for (int t = 0; t < 4; ++t)
+      threads.emplace_back([&w, t] {
+        for (int i = 0; i < 100; ++i)
+          w.append(record(Shape::kSquare, 2.5, t * 1000 + i, Outcome::kClogged, i, 3));
+      });
+    for (auto& t : threads) t.join();
+  }
+  const JournalContents c = read_journal(path);  // throws on a line made of two
+  EXPECT_EQ(c.records.size(), 400u);
+  EXPECT_FALSE(c.torn_tail);
+  std::filesystem::remove_all(dir);
+}
+
 TEST(JournalStatistics, GroupsCountsAndJamming) {
   std::vector<JournalRecord> rs = {
       record(Shape::kSquare, 3, 0, Outcome::kClogged, 4, 5),

@@ -17,6 +17,7 @@
 #include "clogbox/batch.h"
 #include "clogbox/config_io.h"
 #include "clogbox/journal.h"
+#include "clogbox/number_format.h"
 #include "commands.h"
 
 namespace clogbox::fuzz {

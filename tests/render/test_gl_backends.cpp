@@ -14,6 +14,7 @@
 #include <string>
 
 #include "cli_run.h"
+#include "clogbox/file_io.h"
 #include "clogbox/render/image.h"
 
 namespace clogbox::render {
@@ -21,10 +22,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-std::string slurp(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
-}
+std::string slurp(const fs::path& path) { return clogbox::read_file(path.string()).value_or(""); }
 
 bool built(const std::string& backend) {
   static const std::string version = run_clogbox("--version").output;

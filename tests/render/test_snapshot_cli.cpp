@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "cli_run.h"
+#include "clogbox/file_io.h"
 #include "clogbox/render/camera.h"
 #include "clogbox/render/image.h"
 #include "clogbox/render/style.h"
@@ -26,10 +27,7 @@ namespace {
 namespace fs = std::filesystem;
 using test::near_color;
 
-std::string bytes(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
-}
+std::string bytes(const std::string& path) { return clogbox::read_file(path).value_or(""); }
 
 class SnapshotCli : public ::testing::Test {
  protected:

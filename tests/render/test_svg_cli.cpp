@@ -14,6 +14,7 @@
 #include <string>
 
 #include "cli_run.h"
+#include "clogbox/file_io.h"
 #include "svg_reader.h"
 
 namespace clogbox::render {
@@ -21,10 +22,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-std::string slurp(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
-}
+std::string slurp(const std::string& path) { return clogbox::read_file(path).value_or(""); }
 
 class SvgCli : public ::testing::Test {
  protected:

@@ -10,9 +10,6 @@
 #include <vector>
 
 #include "clogbox/config.h"
-// format_double was declared here before it had a header of its own; code that still reaches it
-// through this one (tests/fuzz) keeps compiling.
-#include "clogbox/number_format.h"
 
 namespace clogbox {
 

@@ -3,6 +3,8 @@
 // the records a resumed batch skips and the statistics are computed from.
 #pragma once
 
+#include <unistd.h>  // write(2), ssize_t
+
 #include <cstdint>
 #include <map>
 #include <mutex>
@@ -117,9 +119,15 @@ uint64_t upgrade_journal(const std::string& path, const std::vector<JournalRecor
 // worker thread, and a record is in the file (the kernel's page cache) as soon as append returns.
 class JournalWriter {
  public:
+  // The system call that writes: write(2). The kernel may take a line in parts (a full disk, a
+  // network file system); the writer then writes the rest, under its lock, so that lines from
+  // other threads never land in between. A test passes one that takes a few bytes at a time.
+  using WriteCall = ssize_t (*)(int fd, const void* data, size_t size);
+
   // Opens `path` for appending. With create, the file must not exist and gets the header; without
   // it, the file is first cut back to `keep_bytes` (dropping a torn last line).
-  JournalWriter(const std::string& path, bool create, uint64_t keep_bytes = 0);
+  JournalWriter(const std::string& path, bool create, uint64_t keep_bytes = 0,
+                WriteCall write_call = &::write);
   ~JournalWriter();
   JournalWriter(const JournalWriter&) = delete;
   JournalWriter& operator=(const JournalWriter&) = delete;
@@ -131,6 +139,7 @@ class JournalWriter {
   std::mutex mutex_;
   int fd_ = -1;
   std::string path_;
+  WriteCall write_call_;
 };
 
 // Per-(shape, D) statistics of a set of journal records.
