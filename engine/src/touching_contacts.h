@@ -25,8 +25,10 @@ void for_each_touching_contact(const SiloWorld& silo, F&& visit) {
         return SiloWorld::grain_id(f->GetBody()) >= 0 ? static_cast<const void*>(f->GetBody())
                                                       : static_cast<const void*>(f);
       };
-      auto pair = std::minmax(key(fa), key(fb));
-      if (!seen.insert(pair).second) continue;
+      // By value: std::minmax of two temporaries would return references to them.
+      const void* ka = key(fa);
+      const void* kb = key(fb);
+      if (!seen.insert(ka < kb ? std::make_pair(ka, kb) : std::make_pair(kb, ka)).second) continue;
     }
     visit(*c, *fa, *fb);
   }
