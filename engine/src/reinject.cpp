@@ -42,7 +42,7 @@ b2Body* Reinjector::reinject(SiloWorld& silo, std::vector<b2Body*>& bodies,
   const double y_max = silo.wall_top() - R - margin;
   double low = std::min(top + R + margin, y_max), high = std::min(low + 2 * R, y_max);
   constexpr double kTwoPi = 6.283185307179586;
-  const std::vector<const b2Shape*> shapes = silo.grain_shape().box2d_shapes();
+  const std::vector<const b2Shape*>& shapes = silo.grain_shape().box2d_shapes();
   for (int attempt = 0;; ++attempt) {
     const float x = float(rng.uniform(R + margin, W - R - margin));
     const float y = float(rng.uniform(low, std::max(low, high)));

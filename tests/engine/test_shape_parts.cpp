@@ -42,8 +42,8 @@ class Domino final : public GrainShape {
     left_.SetAsBox(h, h, b2Vec2(-h, 0), 0);
     right_.SetAsBox(h, h, b2Vec2(h, 0), 0);
     left_.m_radius = right_.m_radius = skin;
+    set_box2d_shapes({&left_, &right_});
   }
-  std::vector<const b2Shape*> box2d_shapes() const override { return {&left_, &right_}; }
   double skin() const override { return left_.m_radius; }
 
  private:

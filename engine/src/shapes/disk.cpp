@@ -23,8 +23,8 @@ class Disk final : public GrainShape {
  public:
   Disk() : GrainShape(disk_geometry()) {
     circle_.m_radius = static_cast<float>(geometry().circumradius);
+    set_box2d_shapes({&circle_});
   }
-  std::vector<const b2Shape*> box2d_shapes() const override { return {&circle_}; }
   double skin() const override { return 0; }
 
   bool inside_box(const Placement& p, double width, double margin) const override {

@@ -19,7 +19,7 @@ bool GrainShape::overlaps(const Placement& p, const Placement& q) const {
   b2Transform a, b;
   a.Set(b2Vec2(p.x, p.y), p.angle);
   b.Set(b2Vec2(q.x, q.y), q.angle);
-  const auto shapes = box2d_shapes();
+  const auto& shapes = box2d_shapes();
   for (const b2Shape* sa : shapes)
     for (const b2Shape* sb : shapes)
       if (b2TestOverlap(sa, 0, sb, 0, a, b)) return true;

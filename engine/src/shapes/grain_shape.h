@@ -34,8 +34,9 @@ class GrainShape {
   const GrainGeometry& geometry() const { return geometry_; }
 
   // The Box2D shapes of one grain in its body frame, one fixture each (one for a disk or a convex
-  // polygon; a concave or rounded shape may be several). Owned by this object.
-  virtual std::vector<const b2Shape*> box2d_shapes() const = 0;
+  // polygon; a concave or rounded shape may be several). Owned by this object, listed once by
+  // the derived class's constructor (set_box2d_shapes): the contact loops read the list often.
+  const std::vector<const b2Shape*>& box2d_shapes() const { return shapes_; }
 
   // How far Box2D's collision surface reaches beyond the outline (polygons carry the skin, a
   // circle does not): the fill keeps this clear of the walls, so nothing starts in contact.
@@ -49,8 +50,12 @@ class GrainShape {
   // default any pair of their Box2D shapes overlapping (b2TestOverlap).
   virtual bool overlaps(const Placement& p, const Placement& q) const;
 
+ protected:
+  void set_box2d_shapes(std::vector<const b2Shape*> shapes) { shapes_ = std::move(shapes); }
+
  private:
   GrainGeometry geometry_;
+  std::vector<const b2Shape*> shapes_;
 };
 
 // One entry of the registry: the shape's id, its name in flags, JSON and journals, and how to

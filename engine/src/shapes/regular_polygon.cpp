@@ -52,8 +52,8 @@ class RegularPolygon final : public GrainShape {
                static_cast<float>(geometry().local_vertices[i].y));
     polygon_.Set(v, n);
     polygon_.m_radius = skin;  // Box2D's own: 0.01 (stock)
+    set_box2d_shapes({&polygon_});
   }
-  std::vector<const b2Shape*> box2d_shapes() const override { return {&polygon_}; }
   double skin() const override { return polygon_.m_radius; }
 
   bool overlaps(const Placement& p, const Placement& q) const override {
