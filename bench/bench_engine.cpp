@@ -2,7 +2,8 @@
 //   step/<shape>:       one engine step of a settled 2000-grain silo discharging, vs the same
 //                       scene built and stepped with bare Box2D calls
 //   avalanche/<shape>:  a whole discharge (open, flow, clog window) through the engine vs a bare
-//                       Box2D loop applying the same rules with the minimum of bookkeeping
+//                       Box2D loop applying the same rules with the minimum of bookkeeping;
+//                       five repetitions, compared by their medians
 //   batch/threads:      avalanches per second with 1 and 2 worker threads
 // Ratios are printed after the Google Benchmark table.
 #include <benchmark/benchmark.h>
@@ -189,9 +190,14 @@ struct Collector : benchmark::ConsoleReporter {
   void ReportRuns(const std::vector<Run>& runs) override {
     // Single-threaded cases compare CPU time (robust on a shared machine); the thread-scaling
     // case is registered with UseRealTime, where wall time is the point.
+    // A repeated case (the whole discharges) is recorded by its median, under the name of one
+    // repetition, so that its ratio is a ratio of medians.
     for (const Run& r : runs) {
       const bool real = r.benchmark_name().find("real_time") != std::string::npos;
-      record(r.benchmark_name(), real ? r.GetAdjustedRealTime() : r.GetAdjustedCPUTime());
+      const double t = real ? r.GetAdjustedRealTime() : r.GetAdjustedCPUTime();
+      if (r.run_type == Run::RT_Iteration && r.repetitions <= 1) record(r.benchmark_name(), t);
+      if (r.run_type == Run::RT_Aggregate && r.aggregate_name == "median")
+        record(r.run_name.str(), t);
     }
     ConsoleReporter::ReportRuns(runs);
   }
@@ -201,6 +207,12 @@ void print_ratio(const char* label, const std::string& num, const std::string& d
   if (!g_seconds.count(num) || !g_seconds.count(den)) return;
   std::printf("%-34s %.3f\n", label, g_seconds[num] / g_seconds[den]);
 }
+
+// A whole discharge is a few seconds, so a case has only a few iterations; one run of it scatters
+// by several percent with the machine's other work. Five repetitions and their median make the
+// ratio stable to about 1% (run with --benchmark_enable_random_interleaving=true to alternate the
+// engine and bare Box2D repetitions, so that a slow spell of the machine falls on both).
+constexpr int kDischargeRepetitions = 5;
 
 }  // namespace
 
@@ -219,10 +231,14 @@ int main(int argc, char** argv) {
     const std::string n = shape_name(s);
     benchmark::RegisterBenchmark(("avalanche/engine/" + n).c_str(), BM_AvalancheEngine, s)
         ->Unit(benchmark::kSecond)
-        ->Iterations(2);
+        ->Iterations(2)
+        ->Repetitions(kDischargeRepetitions)
+        ->ReportAggregatesOnly(true);
     benchmark::RegisterBenchmark(("avalanche/bare/" + n).c_str(), BM_AvalancheBare, s)
         ->Unit(benchmark::kSecond)
-        ->Iterations(2);
+        ->Iterations(2)
+        ->Repetitions(kDischargeRepetitions)
+        ->ReportAggregatesOnly(true);
   }
   benchmark::RegisterBenchmark("batch/threads", BM_BatchThroughput)
       ->Arg(1)
@@ -238,8 +254,9 @@ int main(int argc, char** argv) {
     const std::string n = shape_name(s);
     print_ratio(("step " + n).c_str(), "step/engine/" + n + "/min_time:2.000",
                 "step/bare/" + n + "/min_time:2.000");
-    print_ratio(("avalanche " + n).c_str(), "avalanche/engine/" + n + "/iterations:2",
-                "avalanche/bare/" + n + "/iterations:2");
+    const std::string repeated = "/iterations:2/repeats:" + std::to_string(kDischargeRepetitions);
+    print_ratio(("avalanche " + n + " (medians)").c_str(), "avalanche/engine/" + n + repeated,
+                "avalanche/bare/" + n + repeated);
   }
   if (g_seconds.count("batch/threads/1/iterations:1/real_time") &&
       g_seconds.count("batch/threads/2/iterations:1/real_time"))
