@@ -133,7 +133,9 @@ render::Figure study_figure(const StudyPlan& plan, const std::vector<StudyRow>& 
     p.y.title = "J_" + std::to_string(n);
     p.y.min = 0;
     p.y.max = 1.05;
-    p.legend = render::LegendPosition::kBest;
+    // Arms fill the x axis and their bars reach every corner: the legend goes beside the axes
+    // (in both panels, so that their arms stay one above the other).
+    p.legend = render::LegendPosition::kOutsideRight;
     size_t k = 0;
     for (const auto& [shape, d] : points) {
       render::Series s;

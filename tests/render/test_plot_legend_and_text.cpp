@@ -104,6 +104,44 @@ TEST(PlotLayout, BestLegendGoesWhereItHidesNoData) {
   EXPECT_EQ(right_and_top(lay_out(middle, out3)), std::make_pair(true, true)) << "top right";
 }
 
+TEST(PlotLayout, OutsideLegendSitsBesideTheAxesAndHidesNoData) {
+  // Markers and error bars in every corner, as a study's arms on a category axis: no corner is
+  // free, and beside the axes the legend covers none of them.
+  Plot p;
+  for (int k = 0; k < 2; ++k) {
+    Series s = series("point " + std::to_string(k), {1, 2, 3, 4}, {0.05, 0.95, 0.05, 0.95});
+    s.y_low = {0, 0.8, 0, 0.8};
+    s.y_high = {0.2, 1, 0.2, 1};
+    p.series.push_back(s);
+  }
+  p.x.min = 0.9, p.x.max = 4.1, p.y.min = 0, p.y.max = 1;
+  DrawList inside_out;
+  const PlotLayout inside = lay_out(p, inside_out);  // top right, over the data
+  p.legend = LegendPosition::kOutsideRight;
+  DrawList out;
+  const PlotLayout info = lay_out(p, out);
+  ASSERT_EQ(info.legend.size(), 2u);
+  const PixelRect first = info.legend.front().box, last = info.legend.back().box;
+  EXPECT_GT(first.x0, info.axes.x1) << "right of the frame";
+  EXPECT_LE(first.x1, info.area.x1) << "inside the canvas";
+  EXPECT_GE(first.y0, info.axes.y0) << "level with the axes' top (its first row, under padding)";
+  EXPECT_LT(first.y0, info.axes.y0 + 20);
+  EXPECT_LT(info.axes.x1, inside.axes.x1) << "the axes narrowed to make room";
+  EXPECT_NEAR(info.axes.x0, inside.axes.x0, 0.01f);
+  PixelRect box = first;
+  box.y1 = last.y1;
+  for (const auto& pts : info.points)
+    for (const Point& q : pts) EXPECT_FALSE(box.contains(q, 0)) << q.x << ", " << q.y;
+  // The same plot with the legend in the top right corner does cover a marker: the test's scene
+  // really has no free corner there.
+  PixelRect corner = inside.legend.front().box;
+  corner.y1 = inside.legend.back().box.y1;
+  bool covered = false;
+  for (const auto& pts : inside.points)
+    for (const Point& q : pts) covered = covered || corner.contains(q, 4);
+  EXPECT_TRUE(covered);
+}
+
 TEST(PlotLayout, TalkSizeTextIsReadableAndInsideTheCanvas) {
   Plot p;
   p.title = "Jamming probability";

@@ -28,8 +28,14 @@ std::vector<Tick> ticks_for(const Axis& axis, Range range);
 // A marker centred at `p`, as the legend and the series draw it.
 void draw_marker(DrawList& out, Point p, const Marker& marker, Color fill, const PlotStyle& style);
 
+// The width in pixels of plot's legend box (0 when it has no labelled series or kNone), and the
+// gap between a box and the axes' frame. The layout reserves width + 2 gaps right of the axes
+// for kOutsideRight.
+float legend_width(const Plot& plot, const PlotStyle& style);
+float legend_margin(const PlotStyle& style);
+
 // The legend box in the corner plot.legend of the axes (for kBest, the corner chosen from the
-// data as `layout` maps them); returns its entries.
+// data as `layout` maps them; for kOutsideRight, right of the axes); returns its entries.
 std::vector<LegendEntry> draw_legend(DrawList& out, const Plot& plot, const PlotLayout& layout,
                                      const PlotStyle& style);
 

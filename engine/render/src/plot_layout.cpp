@@ -233,7 +233,12 @@ PlotLayout layout_plot_into(const Plot& plot, PixelRect area, const PlotStyle& s
   const float label_gap = 0.45f * st.tick_px;
   float left = area.x0 + pad + widest(info.y_ticks, st.tick_px) + label_gap;
   if (!plot.y.title.empty()) left += 1.35f * st.axis_title_px;
-  const float right = area.x1 - pad - 0.5f * widest(info.x_ticks, st.tick_px);
+  // The last x label may reach half its width past the frame; a legend beside the axes needs
+  // its own width and a margin each side.
+  float right_room = 0.5f * widest(info.x_ticks, st.tick_px);
+  if (plot.legend == LegendPosition::kOutsideRight)
+    right_room = std::max(right_room, legend_width(plot, st) + 2 * legend_margin(st));
+  const float right = area.x1 - pad - right_room;
   // Long x labels (a category axis of many arms) that would run into each other alternate
   // between two rows, the second one line lower.
   const AxisMap x_map{plot.x.scale, xr.lo, xr.hi, left, right};

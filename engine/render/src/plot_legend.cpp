@@ -1,5 +1,5 @@
 // The legend: one row per labelled series (a line sample and / or its marker, then the label), in
-// a box with the plot's background inside a corner of the axes.
+// a box with the plot's background inside a corner of the axes, or beside them on the right.
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -89,25 +89,49 @@ float hidden(const Ink& ink, PixelRect box) {
   return sum;
 }
 
+std::vector<const Series*> labelled(const Plot& plot) {
+  std::vector<const Series*> rows;
+  for (const auto& s : plot.series)
+    if (!s.label.empty()) rows.push_back(&s);
+  return rows;
+}
+
+// The box's measures for a legend text size fs: padding, sample, gap and row height.
+struct LegendMetrics {
+  float row_h, pad, sample_w, gap;
+  explicit LegendMetrics(float fs)
+      : row_h(1.45f * fs), pad(0.5f * fs), sample_w(2.2f * fs), gap(0.5f * fs) {}
+};
+
 }  // namespace
+
+float legend_margin(const PlotStyle& style) { return 0.6f * style.legend_px; }
+
+float legend_width(const Plot& plot, const PlotStyle& style) {
+  const std::vector<const Series*> rows = labelled(plot);
+  if (plot.legend == LegendPosition::kNone || rows.empty()) return 0;
+  const LegendMetrics m(style.legend_px);
+  float label_w = 0;
+  for (const Series* s : rows) label_w = std::max(label_w, text_width(s->label, style.legend_px));
+  return m.pad + m.sample_w + m.gap + label_w + m.pad;
+}
 
 std::vector<LegendEntry> draw_legend(DrawList& out, const Plot& plot, const PlotLayout& layout,
                                      const PlotStyle& style) {
   const PixelRect axes = layout.axes;
-  std::vector<const Series*> rows;
-  for (const auto& s : plot.series)
-    if (!s.label.empty()) rows.push_back(&s);
+  const std::vector<const Series*> rows = labelled(plot);
   if (plot.legend == LegendPosition::kNone || rows.empty()) return {};
 
   const float fs = style.legend_px;
-  const float row_h = 1.45f * fs, pad = 0.5f * fs, sample_w = 2.2f * fs, gap = 0.5f * fs;
-  float label_w = 0;
-  for (const Series* s : rows) label_w = std::max(label_w, text_width(s->label, fs));
-  const float box_w = pad + sample_w + gap + label_w + pad;
+  const LegendMetrics m(fs);
+  const float row_h = m.row_h, pad = m.pad, sample_w = m.sample_w, gap = m.gap;
+  const float box_w = legend_width(plot, style);
   const float box_h = pad + row_h * static_cast<float>(rows.size()) + pad;
-  const float margin = 0.6f * fs;
+  const float margin = legend_margin(style);
 
   const auto box_at = [&](LegendPosition where) {
+    if (where == LegendPosition::kOutsideRight)
+      return PixelRect{axes.x1 + margin, axes.y0, axes.x1 + margin + box_w, axes.y0 + box_h};
     const bool right = where == LegendPosition::kTopRight || where == LegendPosition::kBottomRight;
     const bool top = where == LegendPosition::kTopRight || where == LegendPosition::kTopLeft;
     const float x0 = right ? axes.x1 - margin - box_w : axes.x0 + margin;

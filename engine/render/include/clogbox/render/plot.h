@@ -48,7 +48,18 @@ struct Series {
 // kBest: the corner of the axes where the legend hides the least of the data (markers, lines and
 // error bars), top right on a tie, as matplotlib's loc="best". For figures; a live plot keeps a
 // fixed corner so its legend does not jump as data arrive.
-enum class LegendPosition { kNone, kTopRight, kTopLeft, kBottomRight, kBottomLeft, kBest };
+// kOutsideRight: beside the axes, level with their top; the axes narrow to make room, so the
+// legend never hides data (for plots whose data fill every corner, such as a category axis of
+// many study arms). Panels stacked in one column that all use it stay aligned.
+enum class LegendPosition {
+  kNone,
+  kTopRight,
+  kTopLeft,
+  kBottomRight,
+  kBottomLeft,
+  kBest,
+  kOutsideRight
+};
 
 struct Plot {
   std::string title;
