@@ -146,6 +146,13 @@ void choice_fields(App& app, Config& c, const std::set<std::string>& changed) {
     if (ImGui::IsItemHovered())
       ImGui::SetTooltip("Box2D's rounding of polygons and walls; stock 0.01 of its length unit");
   });
+  field(app, "block-solver-limit", changed, [&] {
+    ImGui::InputDouble("block solver limit", &c.block_solver_limit, 10, 100, "%.4g");
+    if (ImGui::IsItemHovered())
+      ImGui::SetTooltip(
+          "a side-to-side contact worse conditioned than this is solved at one point; 1000: "
+          "Box2D 2.4's own, 100: Box2D 2.1's");
+  });
 }
 
 }  // namespace

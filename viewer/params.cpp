@@ -36,6 +36,7 @@ const std::vector<FieldInfo>& panel_fields() {
       {"continuous", Takes::kNewFill},
       {"restitution-threshold", Takes::kNewFill},
       {"polygon-skin", Takes::kNewFill},
+      {"block-solver-limit", Takes::kNewFill},
   };
   return fields;
 }

@@ -178,6 +178,10 @@ void check_protocol_and_knobs(Checks& k) {
              "; allowed: 0 to 100 (units of sqrt(g d)), or negative for Box2D's stock 1 d/s");
   if (!in_range(c.polygon_skin, 0.001, 0.25))
     fail("polygon-skin", num(c.polygon_skin) + " d; allowed: 0.001 to 0.25 d");
+  // Above Box2D's own limit cannot be emulated: Box2D would cut those contacts itself.
+  if (!in_range(c.block_solver_limit, 1, 1000))
+    fail("block-solver-limit",
+         num(c.block_solver_limit) + "; allowed: 1 to 1000 (Box2D 2.4's own; Box2D 2.1's: 100)");
   if (c.settle_rule == SettleRule::kAsleep && !c.sleep)
     fail("settle-rule", "'asleep' needs sleeping; allowed with --sleep off: speed, energy");
 }

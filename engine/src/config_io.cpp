@@ -107,6 +107,10 @@ const std::vector<Field>& fields() {
        &Config::restitution_threshold},
       {{"polygon-skin", F::kReal, "Box2D's rounding skin of polygons and walls, in d"},
        &Config::polygon_skin},
+      {{"block-solver-limit", F::kReal,
+        "a two-point contact worse conditioned than this is solved at one point; 1000: Box2D "
+        "2.4's own, 100: Box2D 2.1's"},
+       &Config::block_solver_limit},
       {{"seed", F::kUnsigned, "seed of a run, or base seed of a batch"}, &Config::seed},
   };
   return table;

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 
+#include "block_solver_limit.h"
 #include "clogbox/protocol.h"
 #include "memory_policy.h"
 
@@ -21,6 +22,12 @@ SiloWorld::SiloWorld(const Config& config, double wall_top)
   world_->SetContinuousPhysics(config.continuous);
   world_->SetAllowSleeping(config.sleep);
   world_->SetWarmStarting(config.warm_starting);
+  // Box2D's own limit needs no listener, so the default is bit for bit what Box2D alone does.
+  if (config.block_solver_limit < kBox2DBlockSolverLimit) {
+    block_solver_limit_ =
+        std::make_unique<BlockSolverLimit>(static_cast<float>(config.block_solver_limit));
+    world_->SetContactListener(block_solver_limit_.get());
+  }
 
   b2BodyDef box_def;
   // The tap protocol moves the box, so it is kinematic there; otherwise static.

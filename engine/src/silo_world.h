@@ -58,6 +58,8 @@ class SiloWorld {
   Config config_;
   std::unique_ptr<GrainShape> shape_;
   double wall_top_;
+  // Before world_, so that it outlives the world that calls it (Config::block_solver_limit).
+  std::unique_ptr<b2ContactListener> block_solver_limit_;
   std::unique_ptr<b2World> world_;
   b2Body* box_ = nullptr;
   b2Fixture* base_ = nullptr;

@@ -118,6 +118,10 @@ struct Config {
   // 0.01 of its length unit; a program whose world had d = 0.1 unit would have a skin of 0.1 d.
   // Disks have none. The fill keeps grains this far apart and from the walls.
   double polygon_skin = 0.01;
+  // Box2D solves a side-to-side (two-point) contact as one 2x2 system unless its condition
+  // number exceeds this; then at its first point only. 1000 is Box2D 2.4's own (and that of
+  // every release since 2011); Box2D 2.1 had 100. A lower value is emulated (block_solver_limit.h).
+  double block_solver_limit = 1000;
 
   uint64_t seed = 1;  // base seed of a batch, or the seed of a single run
 
