@@ -6,7 +6,8 @@ target_sources(clogbox_cli_tests PRIVATE ${PROJECT_SOURCE_DIR}/headless/progress
 target_include_directories(clogbox_cli_tests PRIVATE ${PROJECT_SOURCE_DIR}/headless)
 target_link_libraries(clogbox_cli_tests PRIVATE clogbox_engine nlohmann_json::nlohmann_json
                                                 GTest::gtest_main)
-target_compile_definitions(clogbox_cli_tests PRIVATE CLOGBOX_BIN="$<TARGET_FILE:clogbox>")
+target_compile_definitions(clogbox_cli_tests PRIVATE CLOGBOX_BIN="$<TARGET_FILE:clogbox>"
+                                                   CLOGBOX_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(clogbox_cli_tests clogbox)
 clogbox_add_gtests(clogbox_cli_tests 300 SHARED_FIXTURE CliPrecision CliBatch Reproduce Compare
                                                 CliStudy)
