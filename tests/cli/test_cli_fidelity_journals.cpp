@@ -5,7 +5,9 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <sstream>
 #include <string>
+#include <vector>
 
 #include "cli_helpers.h"
 
@@ -44,4 +46,46 @@ TEST(FidelityJournals, TheRestitutionFollowUpReportsItsCommittedTables) {
 
 TEST(FidelityJournals, TheBlockLimitFollowUpReportsItsCommittedTables) {
   expect_reports_again("fidelity-block-limit.json", "block-limit", true);
+}
+
+// The lines of the README's output block under the command that names `out_dir`.
+std::vector<std::string> readme_output_of(const std::string& out_dir) {
+  std::istringstream readme(slurp(std::string(CLOGBOX_SOURCE_DIR) + "/README.md"));
+  std::vector<std::string> lines;
+  bool in_block = false;
+  for (std::string line; std::getline(readme, line);) {
+    if (in_block && line.rfind("```", 0) == 0) break;
+    if (in_block) lines.push_back(line);
+    if (line.rfind("$ clogbox validate", 0) == 0 && line.find("--out " + out_dir) != line.npos)
+      in_block = true;
+  }
+  return lines;
+}
+
+TEST(FidelityJournals, TheCommittedValidateRunsPrintWhatTheReadmeShows) {
+  // The README's two validate runs, resumed from copies of their journals: nothing left to run,
+  // every line of the output the README shows, and exit 1 (two claims fail).
+  const std::string src = std::string(CLOGBOX_SOURCE_DIR) + "/";
+  struct Case {
+    std::string dir;
+    std::vector<std::string> flags;
+  };
+  const std::vector<Case> cases = {{"quick-200", {"--quick", "--runs", "200"}},
+                                   {"mid-100",
+                                    {"--grains", "600", "--width", "20", "--height", "60",
+                                     "--clog-timeout", "1", "--runs", "100"}}};
+  for (const Case& c : cases) {
+    const std::vector<std::string> shown = readme_output_of("docs/validate/" + c.dir);
+    ASSERT_GT(shown.size(), 20u) << c.dir << ": no output block in the README";
+    TempDir tmp("validate_" + c.dir);
+    const std::string copy = tmp / c.dir;
+    fs::copy(src + "docs/validate/" + c.dir, copy, fs::copy_options::recursive);
+    std::vector<std::string> args = {"validate", "--out", copy, "--resume", "--threads", "1"};
+    args.insert(args.end(), c.flags.begin(), c.flags.end());
+    const Output o = run(args);
+    EXPECT_EQ(o.code, 1) << c.dir << ": " << o.err;
+    EXPECT_NE(o.err.find(" 0 of "), std::string::npos) << c.dir << ": the resume ran: " << o.err;
+    for (const std::string& line : shown)
+      EXPECT_NE(o.out.find(line + "\n"), std::string::npos) << c.dir << ": " << line;
+  }
 }
