@@ -39,6 +39,15 @@ TEST(PlotFigures, ShapePaletteIsDistinctAndMarkersAreTheShapes) {
     EXPECT_FALSE(std::abs(c.r - 240 / 255.0f) < 1e-3 && std::abs(c.g - 228 / 255.0f) < 1e-3);
   }
   EXPECT_EQ(colours.size(), all_shapes().size());
+  // Shapes registered at run time (ids from 100, as tests/engine/test_shape_parts.cpp's domino)
+  // get colours of their own, neither grey nor a built-in's, and two neighbours differ.
+  for (int id = 100; id < 106; ++id) {
+    const Color c = shape_color(static_cast<Shape>(id));
+    EXPECT_EQ(colours.count({c.r, c.g, c.b}), 0u) << id;
+    EXPECT_FALSE(c.r == c.g && c.g == c.b) << id << ": grey";
+    const Color next = shape_color(static_cast<Shape>(id + 1));
+    EXPECT_FALSE(same(c, next)) << id;
+  }
   const Color orange = shape_color(Shape::kTriangle);  // Okabe-Ito orange
   EXPECT_NEAR(orange.r, 230 / 255.0, 1e-6);
   EXPECT_NEAR(orange.g, 159 / 255.0, 1e-6);

@@ -29,7 +29,14 @@ Color shape_color(Shape shape) {
     case Shape::kOctagon:
       return rgb(204, 121, 167);
   }
-  return rgb(128, 128, 128);  // a shape registered later (no colour of its own): neutral grey
+  // A shape registered later (shapes/shape_registry.cpp) has no colour of its own: it takes one
+  // of these by its id, so that two such shapes in one figure differ and none looks like a
+  // built-in. Tol's muted scheme, without its pale colours (too faint on white, as Okabe & Ito's
+  // yellow) and its greys.
+  static constexpr Color kRegistered[] = {rgb(136, 34, 85),   rgb(68, 170, 153), rgb(153, 153, 51),
+                                          rgb(204, 102, 119), rgb(51, 34, 136),  rgb(170, 68, 153)};
+  constexpr unsigned kCount = sizeof(kRegistered) / sizeof(kRegistered[0]);
+  return kRegistered[static_cast<unsigned>(shape) % kCount];
 }
 
 Marker shape_marker(Shape shape) {
