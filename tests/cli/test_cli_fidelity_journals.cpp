@@ -48,6 +48,10 @@ TEST(FidelityJournals, TheBlockLimitFollowUpReportsItsCommittedTables) {
   expect_reports_again("fidelity-block-limit.json", "block-limit", true);
 }
 
+TEST(FidelityJournals, TheIterationsFollowUpReportsItsCommittedTables) {
+  expect_reports_again("fidelity-iterations.json", "iterations", true);
+}
+
 // The lines of the README's output block under the command that names `out_dir`.
 std::vector<std::string> readme_output_of(const std::string& out_dir) {
   std::istringstream readme(slurp(std::string(CLOGBOX_SOURCE_DIR) + "/README.md"));
