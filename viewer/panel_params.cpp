@@ -148,10 +148,8 @@ void choice_fields(App& app, Config& c, const std::set<std::string>& changed) {
   });
   field(app, "block-solver-limit", changed, [&] {
     ImGui::InputDouble("block solver limit", &c.block_solver_limit, 10, 100, "%.4g");
-    if (ImGui::IsItemHovered())
-      ImGui::SetTooltip(
-          "a side-to-side contact worse conditioned than this is solved at one point; 1000: "
-          "Box2D 2.4's own, 100: Box2D 2.1's");
+    const ConfigFieldInfo* info = find_config_field("block-solver-limit");  // its help, once
+    if (info && ImGui::IsItemHovered()) ImGui::SetTooltip("%s", info->help.c_str());
   });
 }
 

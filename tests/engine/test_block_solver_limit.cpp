@@ -35,6 +35,12 @@ struct TwoFaces {
     box.SetAsBox(0.5f, 0.5f);
     square->CreateFixture(&box, 1);
   }
+  // One step (under `listener`, if any, as Box2D's PreSolve callback); the touching contact.
+  b2Contact* step(b2ContactListener* listener = nullptr) {
+    if (listener) world.SetContactListener(listener);
+    world.Step(1.0f / 600, 8, 3);
+    return contact();
+  }
   b2Contact* contact() {
     for (b2Contact* c = world.GetContactList(); c; c = c->GetNext())
       if (c->IsTouching()) return c;
@@ -51,8 +57,7 @@ double condition(const BlockSystem& k) {
 
 TEST(BlockSolverLimit, FacesThatOverlapFullyAreAWellConditionedBlock) {
   TwoFaces s(1.0f);
-  s.world.Step(1.0f / 600, 8, 3);
-  b2Contact* c = s.contact();
+  b2Contact* c = s.step();
   ASSERT_NE(c, nullptr);
   ASSERT_EQ(c->GetManifold()->pointCount, 2);
   // A static slab: K = m^-1 + I^-1 rn_i rn_j with rn = -0.5 and +0.5 (points at the corners),
@@ -67,8 +72,7 @@ TEST(BlockSolverLimit, ASliverOfOverlapIsCutUnderBox2D21sLimitOnly) {
   // 2.5^2 / (6 * 0.07^2) = 213, between 2.1's 100 and 2.4's 1000: Box2D 2.4 solves it as a
   // block, Box2D 2.1 at one point.
   TwoFaces stock(0.05f);
-  stock.world.Step(1.0f / 600, 8, 3);
-  b2Contact* c = stock.contact();
+  b2Contact* c = stock.step();
   ASSERT_NE(c, nullptr);
   ASSERT_EQ(c->GetManifold()->pointCount, 2);
   const BlockSystem k = block_system(*c);
@@ -79,30 +83,27 @@ TEST(BlockSolverLimit, ASliverOfOverlapIsCutUnderBox2D21sLimitOnly) {
 
   TwoFaces old(0.05f);
   BlockSolverLimit limit(100);
-  old.world.SetContactListener(&limit);
-  old.world.Step(1.0f / 600, 8, 3);
-  ASSERT_NE(old.contact(), nullptr);
-  EXPECT_EQ(old.contact()->GetManifold()->pointCount, 1);
+  b2Contact* cut = old.step(&limit);
+  ASSERT_NE(cut, nullptr);
+  EXPECT_EQ(cut->GetManifold()->pointCount, 1);
   EXPECT_EQ(limit.cuts(), 1);
 
   // The full overlap keeps both points under the same listener.
   TwoFaces full(1.0f);
   BlockSolverLimit keep(100);
-  full.world.SetContactListener(&keep);
-  full.world.Step(1.0f / 600, 8, 3);
-  ASSERT_NE(full.contact(), nullptr);
-  EXPECT_EQ(full.contact()->GetManifold()->pointCount, 2);
+  b2Contact* kept = full.step(&keep);
+  ASSERT_NE(kept, nullptr);
+  EXPECT_EQ(kept->GetManifold()->pointCount, 2);
   EXPECT_EQ(keep.cuts(), 0);
 }
 
 TEST(BlockSolverLimit, ContactsWorseThanBox2DsOwnLimitAreLeftToBox2D) {
   TwoFaces s(0.01f);  // points 0.03 apart, condition 1157: Box2D cuts it in its own solver
   BlockSolverLimit limit(100);
-  s.world.SetContactListener(&limit);
-  s.world.Step(1.0f / 600, 8, 3);
-  ASSERT_NE(s.contact(), nullptr);
-  EXPECT_EQ(s.contact()->GetManifold()->pointCount, 2);
-  EXPECT_FALSE(block_system(*s.contact()).solvable_under(kBox2DBlockSolverLimit));
+  b2Contact* c = s.step(&limit);
+  ASSERT_NE(c, nullptr);
+  EXPECT_EQ(c->GetManifold()->pointCount, 2);
+  EXPECT_FALSE(block_system(*c).solvable_under(kBox2DBlockSolverLimit));
   EXPECT_EQ(limit.cuts(), 0);
 }
 
