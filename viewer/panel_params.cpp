@@ -121,7 +121,7 @@ void protocol_fields(App& app, Config& c, const std::set<std::string>& changed) 
 // The knobs the paper leaves open, each drawn from the engine's field table: a combo of its names.
 void choice_fields(App& app, Config& c, const std::set<std::string>& changed) {
   for (const char* name :
-       {"walls", "sleep", "settle-rule", "fill", "warm-starting", "continuous"}) {
+       {"walls", "sleep", "settle-rule", "fill", "warm-starting", "continuous", "reference-face"}) {
     const ConfigFieldInfo* info = find_config_field(name);
     if (!info) continue;
     field(app, name, changed, [&] {

@@ -111,6 +111,11 @@ const std::vector<Field>& fields() {
         "a two-point contact worse conditioned than this is solved at one point; 1000: Box2D "
         "2.4's own, 100: Box2D 2.1's"},
        &Config::block_solver_limit},
+      {{"reference-face",
+        F::kChoice,
+        "how Box2D picks a polygon contact's face: global (2.3 on), hill-climb (2.1, 2.2)",
+        {"global", "hill-climb"}},
+       choice_of<ReferenceFace, &Config::reference_face>()},
       {{"seed", F::kUnsigned, "seed of a run, or base seed of a batch"}, &Config::seed},
   };
   return table;

@@ -5,6 +5,7 @@
 #include "block_solver_limit.h"
 #include "clogbox/protocol.h"
 #include "memory_policy.h"
+#include "reference_face.h"
 
 namespace clogbox {
 
@@ -22,12 +23,13 @@ SiloWorld::SiloWorld(const Config& config, double wall_top)
   world_->SetContinuousPhysics(config.continuous);
   world_->SetAllowSleeping(config.sleep);
   world_->SetWarmStarting(config.warm_starting);
-  // Box2D's own limit needs no listener, so the default is bit for bit what Box2D alone does.
-  if (config.block_solver_limit < kBox2DBlockSolverLimit) {
-    block_solver_limit_ =
-        std::make_unique<BlockSolverLimit>(static_cast<float>(config.block_solver_limit));
-    world_->SetContactListener(block_solver_limit_.get());
-  }
+  // Box2D 2.4's own rules need no listener, so the defaults are bit for bit what Box2D alone does.
+  if (config.reference_face == ReferenceFace::kHillClimb)
+    contact_rules_.add(std::make_unique<HillClimbReferenceFace>());
+  if (config.block_solver_limit < kBox2DBlockSolverLimit)
+    contact_rules_.add(
+        std::make_unique<BlockSolverLimit>(static_cast<float>(config.block_solver_limit)));
+  if (!contact_rules_.empty()) world_->SetContactListener(&contact_rules_);
 
   b2BodyDef box_def;
   // The tap protocol moves the box, so it is kinematic there; otherwise static.

@@ -9,6 +9,7 @@
 
 #include "clogbox/config.h"
 #include "clogbox/geometry.h"
+#include "contact_rules.h"
 #include "shapes/grain_shape.h"
 
 namespace clogbox {
@@ -27,6 +28,8 @@ class SiloWorld {
   const Config& config() const { return config_; }
   const GrainGeometry& geometry() const { return shape_->geometry(); }
   const GrainShape& grain_shape() const { return *shape_; }
+  // The emulated rules of older Box2D releases this world applies (none by default).
+  const ContactRules& contact_rules() const { return contact_rules_; }
 
   // Creates grain `id` at rest. Ids are assigned by the caller in fill order.
   b2Body* add_grain(int id, float x, float y, float angle);
@@ -58,8 +61,8 @@ class SiloWorld {
   Config config_;
   std::unique_ptr<GrainShape> shape_;
   double wall_top_;
-  // Before world_, so that it outlives the world that calls it (Config::block_solver_limit).
-  std::unique_ptr<b2ContactListener> block_solver_limit_;
+  // Before world_, so that it outlives the world that calls it (contact_rules.h).
+  ContactRules contact_rules_;
   std::unique_ptr<b2World> world_;
   b2Body* box_ = nullptr;
   b2Fixture* base_ = nullptr;

@@ -1,5 +1,6 @@
 #include "clogbox/study.h"
 
+#include <algorithm>
 #include <cstdio>
 #include <nlohmann/json.hpp>
 #include <set>
@@ -239,8 +240,13 @@ std::string study_csv(const std::vector<StudyRow>& rows, const std::vector<int>&
 
 std::string study_table(const std::vector<StudyRow>& rows, const std::vector<int>& ns) {
   std::string out;
-  char buf[256];
-  std::snprintf(buf, sizeof buf, "%-16s %-9s %5s %5s %5s", "arm", "shape", "D", "aval", "unset");
+  char buf[512];
+  // The arm column is 16 wide, or as wide as the longest arm's name: the columns stay aligned.
+  int arm_width = 16;
+  for (const StudyRow& r : rows) arm_width = std::max(arm_width, static_cast<int>(r.arm.size()));
+  arm_width = std::min(arm_width, 200);  // the line buffer's bound; names are never this long
+  std::snprintf(buf, sizeof buf, "%-*s %-9s %5s %5s %5s", arm_width, "arm", "shape", "D", "aval",
+                "unset");
   out += buf;
   for (int n : ns) {
     std::snprintf(buf, sizeof buf, " %20s", ("J_" + std::to_string(n) + " [95%]").c_str());
@@ -250,7 +256,7 @@ std::string study_table(const std::vector<StudyRow>& rows, const std::vector<int
   for (const StudyRow& r : rows) {
     const GroupStatistics& g = r.stats;
     const Summary& s = g.summary;
-    std::snprintf(buf, sizeof buf, "%-16s %-9s %5s %5lld %5lld", r.arm.c_str(),
+    std::snprintf(buf, sizeof buf, "%-*s %-9s %5s %5lld %5lld", arm_width, r.arm.c_str(),
                   shape_name(g.shape).c_str(), format_double(g.aperture).c_str(),
                   static_cast<long long>(g.avalanches), static_cast<long long>(s.unsettled));
     out += buf;

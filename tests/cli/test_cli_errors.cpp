@@ -34,6 +34,7 @@ TEST(CliErrors, BadValuesExit2WithOneLineNamingThem) {
       {{"run", "--polygon-skin", "0.5"}, "polygon-skin: 0.5 d; allowed: 0.001 to 0.25 d"},
       {{"run", "--block-solver-limit", "5000"},
        "block-solver-limit: 5000; allowed: 1 to 1000 (Box2D 2.4's own; Box2D 2.1's: 100)"},
+      {{"run", "--reference-face", "2.1"}, "'2.1' is not one of: global, hill-climb"},
       {{"run", "--restitution-threshold", "nan"}, "restitution-threshold"},
       {{"study", "/nonexistent/study.json", "--out", "/tmp/clogbox-never"},
        "cannot read the study"},

@@ -110,9 +110,7 @@ TEST(BlockSolverLimit, ContactsWorseThanBox2DsOwnLimitAreLeftToBox2D) {
 TEST(BlockSolverLimit, TheKnobReachesTheSiloWorldOnlyBelowBox2DsOwn) {
   Config c = small_silo(Shape::kHeptagon, 3);
   EXPECT_EQ(c.block_solver_limit, 1000);
-  auto listener = [](const SiloWorld& w) {
-    return dynamic_cast<const BlockSolverLimit*>(w.world().GetContactManager().m_contactListener);
-  };
+  auto listener = [](const SiloWorld& w) { return w.contact_rules().find<BlockSolverLimit>(); };
   SiloWorld stock(c, c.height);
   EXPECT_EQ(listener(stock), nullptr);
   c.block_solver_limit = 100;

@@ -92,3 +92,27 @@ TEST(Study, TheShippedStudiesParse) {
   }
   EXPECT_GE(files, 3);
 }
+
+TEST(Study, TheTableWidensItsArmColumnForLongNames) {
+  // Two rows whose arms are shorter and longer than the usual 16 characters: every line of the
+  // table puts the shape column at the same place.
+  StudyRow short_arm{"default", {}}, long_arm{"reference-face-hill-climb", {}};
+  for (StudyRow* r : {&short_arm, &long_arm}) {
+    r->stats.shape = Shape::kHeptagon;
+    r->stats.aperture = 4.5;
+    r->stats.summary.jamming[15] = Proportion{};
+  }
+  const std::string table = study_table({short_arm, long_arm}, {15});
+  std::vector<size_t> shape_at;
+  size_t start = 0;
+  while (start < table.size()) {
+    const size_t end = table.find('\n', start);
+    const std::string line = table.substr(start, end - start);
+    shape_at.push_back(line.find(shape_at.empty() ? "shape" : "heptagon"));
+    start = end + 1;
+  }
+  ASSERT_EQ(shape_at.size(), 3u);
+  EXPECT_EQ(shape_at[0], std::string("reference-face-hill-climb").size() + 1);
+  EXPECT_EQ(shape_at[1], shape_at[0]);
+  EXPECT_EQ(shape_at[2], shape_at[0]);
+}

@@ -147,6 +147,31 @@ TEST(PlotLayout, CrowdedCategoryNamesTakeTwoRows) {
   }
 }
 
+// Names too long for two rows (twenty arms, one of them 25 characters) take three, and no two
+// names of a row touch: every row's names are the ones two rows apart.
+TEST(PlotLayout, NamesTooLongForTwoRowsTakeThree) {
+  Plot p;
+  p.x.min = 0.5;
+  p.x.max = 20.5;
+  for (int i = 1; i <= 20; ++i)
+    p.x.categories.push_back(
+        {i, i == 19 ? "reference-face-hill-climb" : "block-limit-" + std::to_string(i)});
+  p.series.push_back(series("a", {1, 20}, {0.2, 0.4}));
+  DrawList out;
+  const auto info = lay_out(p, out, 1600, 900);
+  std::map<float, std::vector<const TextItem*>> rows;
+  for (const auto& t : out.texts())
+    if (t.pos.y > info.axes.y1) rows[t.pos.y].push_back(&t);
+  ASSERT_EQ(rows.size(), 3u);
+  for (const auto& [y, names] : rows)
+    for (size_t i = 1; i < names.size(); ++i) {
+      const float gap =
+          (names[i]->pos.x - 0.5f * text_width(names[i]->text, names[i]->size_px)) -
+          (names[i - 1]->pos.x + 0.5f * text_width(names[i - 1]->text, names[i - 1]->size_px));
+      EXPECT_GT(gap, 0) << names[i - 1]->text << " runs into " << names[i]->text;
+    }
+}
+
 TEST(PlotLayout, LogAxisSkipsNonPositiveDataCleanly) {
   Plot p;
   p.y.scale = AxisScale::kLog;

@@ -41,6 +41,10 @@ enum class SettleRule { kSpeed, kEnergy, kAsleep };
 // a column twice the silo's height (the grains fall further and hit harder); or in layers of
 // about a hundred grains, each dropped onto the pile a few tau after the previous one.
 enum class FillMode { kBox, kColumn, kLayers };
+// How Box2D picks the face a contact of two polygons is built on: among every face, the other
+// polygon's only if clearly better (Box2D 2.3 on); or by a local climb from the face towards the
+// other's centroid, with Box2D 2.2's tolerances (2.1 and 2.2). Emulated (reference_face.h).
+enum class ReferenceFace { kGlobal, kHillClimb };
 
 // These read the shape registry (engine/src/shapes/shape_registry.cpp).
 std::string shape_name(Shape shape);  // "unknown" for an id nobody registered
@@ -122,6 +126,7 @@ struct Config {
   // number exceeds this; then at its first point only. 1000 is Box2D 2.4's own (and that of
   // every release since 2011); Box2D 2.1 had 100. A lower value is emulated (block_solver_limit.h).
   double block_solver_limit = 1000;
+  ReferenceFace reference_face = ReferenceFace::kGlobal;
 
   uint64_t seed = 1;  // base seed of a batch, or the seed of a single run
 

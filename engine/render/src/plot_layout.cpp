@@ -129,16 +129,29 @@ float draw_titles(const Plot& plot, PixelRect area, const PlotStyle& st, float t
   return top;
 }
 
-// Long x labels (a category axis of many arms) that would run into each other.
-bool labels_collide(const std::vector<Tick>& ticks, const AxisMap& x_map, const PlotStyle& st) {
-  float prev_end = -1e30f;
+// Long x labels (a category axis of many arms) that would run into each other when every
+// `rows`-th label shares a row (label k in row k % rows).
+bool labels_collide(const std::vector<Tick>& ticks, const AxisMap& x_map, const PlotStyle& st,
+                    int rows) {
+  std::vector<float> row_end(rows, -1e30f);
+  int labelled = 0;
   for (const auto& t : ticks) {
-    if (t.label.empty() || !x_map.valid(t.value)) continue;
+    if (t.label.empty()) continue;
+    float& prev_end = row_end[labelled++ % rows];
+    if (!x_map.valid(t.value)) continue;
     const float half = 0.5f * text_width(t.label, st.tick_px), x = x_map.map(t.value);
     if (x - half < prev_end + 0.5f * st.tick_px) return true;
     prev_end = x + half;
   }
   return false;
+}
+
+// The fewest label rows (up to kMaxLabelRows) in which no two x labels of a row collide.
+constexpr int kMaxLabelRows = 4;
+int x_label_rows(const std::vector<Tick>& ticks, const AxisMap& x_map, const PlotStyle& st) {
+  int rows = 1;
+  while (rows < kMaxLabelRows && labels_collide(ticks, x_map, st, rows)) ++rows;
+  return rows;
 }
 
 void draw_grid(const PlotLayout& info, const PlotStyle& st, DrawList& out) {
@@ -151,8 +164,8 @@ void draw_grid(const PlotLayout& info, const PlotStyle& st, DrawList& out) {
       out.line({a.x0, info.y.map(t.value)}, {a.x1, info.y.map(t.value)}, st.grid_px, st.grid);
 }
 
-// The frame, inward ticks and their labels (x labels alternate rows when row_step > 0).
-void draw_frame_and_ticks(const PlotLayout& info, const PlotStyle& st, float label_gap,
+// The frame, inward ticks and their labels (x labels in `rows` rows, row_step apart).
+void draw_frame_and_ticks(const PlotLayout& info, const PlotStyle& st, float label_gap, int rows,
                           float row_step, DrawList& out) {
   const float left = info.axes.x0, top = info.axes.y0, right = info.axes.x1, bottom = info.axes.y1;
   out.set_tag("frame");
@@ -162,7 +175,7 @@ void draw_frame_and_ticks(const PlotLayout& info, const PlotStyle& st, float lab
   for (const auto& t : info.x_ticks) {
     const float x = info.x.map(t.value), len = t.major ? st.tick_len_px : st.minor_tick_len_px;
     out.line({x, bottom}, {x, bottom - len}, st.frame_px, st.frame);
-    const float row = (labelled % 2) ? row_step : 0;
+    const float row = static_cast<float>(labelled % rows) * row_step;
     if (!t.label.empty()) ++labelled;
     if (!t.label.empty())
       out.text(TextItem{{x, bottom + label_gap + ascent(st.tick_px) + row},
@@ -239,12 +252,13 @@ PlotLayout layout_plot_into(const Plot& plot, PixelRect area, const PlotStyle& s
   if (plot.legend == LegendPosition::kOutsideRight)
     right_room = std::max(right_room, legend_width(plot, st) + 2 * legend_margin(st));
   const float right = area.x1 - pad - right_room;
-  // Long x labels (a category axis of many arms) that would run into each other alternate
-  // between two rows, the second one line lower.
+  // Long x labels (a category axis of many arms) that would run into each other take turns
+  // in as many rows as they need, each one line lower.
   const AxisMap x_map{plot.x.scale, xr.lo, xr.hi, left, right};
-  const bool stagger = labels_collide(info.x_ticks, x_map, st);
-  const float row_step = stagger ? 1.2f * st.tick_px : 0;
-  float bottom = area.y1 - pad - label_gap - st.tick_px - row_step;
+  const int label_rows = x_label_rows(info.x_ticks, x_map, st);
+  const float row_step = 1.2f * st.tick_px;
+  float bottom =
+      area.y1 - pad - label_gap - st.tick_px - static_cast<float>(label_rows - 1) * row_step;
   if (!plot.x.title.empty()) bottom -= 1.35f * st.axis_title_px;
   info.axes = PixelRect{left, top, right, bottom};
   info.x = AxisMap{plot.x.scale, xr.lo, xr.hi, left, right};
@@ -264,7 +278,7 @@ PlotLayout layout_plot_into(const Plot& plot, PixelRect area, const PlotStyle& s
     draw_series(out, plot.series[i], info.x, info.y, st, info, info.points[i]);
   out.pop_clip();
 
-  draw_frame_and_ticks(info, st, label_gap, row_step, out);
+  draw_frame_and_ticks(info, st, label_gap, label_rows, row_step, out);
   draw_axis_titles(plot, area, info.axes, st, out);
 
   out.set_tag("legend");
