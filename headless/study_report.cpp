@@ -93,19 +93,10 @@ std::vector<StudyPairing> study_pairings(const StudyPlan& plan,
 
 // Per arm, whether its knob moves one point more than another: the differences of its paired
 // shifts between the points of all its sweeps (none when the arm shares a single point).
-void print_shift_differences(const StudyPlan& plan, const std::vector<StudyPairing>& pairings) {
-  for (size_t i = 1; i < plan.arms.size(); ++i) {
-    std::vector<PairedShift> shifts;
-    for (const StudyPairing& p : pairings)
-      if (p.arm == plan.arms[i].name) shifts.insert(shifts.end(), p.shifts.begin(), p.shifts.end());
-    std::stable_sort(shifts.begin(), shifts.end(),
-                     [](const PairedShift& a, const PairedShift& b) { return a.n < b.n; });
-    const std::vector<ShiftDifference> differences = shift_differences(shifts);
-    if (differences.empty()) continue;
+void print_shift_differences(const std::vector<StudyShiftDifferences>& arms) {
+  for (const StudyShiftDifferences& arm : arms) {
     std::printf("\n");
-    std::fputs(
-        shift_difference_table(plan.arms[i].name, plan.arms.front().name, differences).c_str(),
-        stdout);
+    std::fputs(shift_difference_table(arm.arm, arm.reference, arm.differences).c_str(), stdout);
   }
 }
 
@@ -180,9 +171,15 @@ void report_study(const StudyPlan& plan, const std::string& out, const std::vect
       std::printf("\nsweep %s:\n", p.sweep.c_str());
       std::fputs(paired_table(p.arm, p.reference, p.shifts).c_str(), stdout);
     }
-    print_shift_differences(plan, pairings);
+    const std::vector<StudyShiftDifferences> differences = study_shift_differences(pairings);
+    print_shift_differences(differences);
     write_file_atomically(out + "/study_paired.csv", study_paired_csv(pairings));
     std::printf("study: wrote %s/study_paired.csv\n", out.c_str());
+    // Written when some arm has two points to compare, as its table is printed only then.
+    if (!differences.empty()) {
+      write_file_atomically(out + "/study_differences.csv", study_differences_csv(differences));
+      std::printf("study: wrote %s/study_differences.csv\n", out.c_str());
+    }
   }
   if (figure) {
     start_gl();

@@ -273,6 +273,43 @@ std::string study_table(const std::vector<StudyRow>& rows, const std::vector<int
   return out;
 }
 
+std::vector<StudyShiftDifferences> study_shift_differences(
+    const std::vector<StudyPairing>& pairings) {
+  std::vector<StudyShiftDifferences> out;
+  std::vector<std::string> arms;  // in order of first appearance
+  for (const StudyPairing& p : pairings)
+    if (std::find(arms.begin(), arms.end(), p.arm) == arms.end()) arms.push_back(p.arm);
+  for (const std::string& arm : arms) {
+    StudyShiftDifferences d{arm, "", {}};
+    std::vector<PairedShift> shifts;
+    for (const StudyPairing& p : pairings)
+      if (p.arm == arm) {
+        d.reference = p.reference;
+        shifts.insert(shifts.end(), p.shifts.begin(), p.shifts.end());
+      }
+    // By N, the points in sweep order within each: shift_differences pairs points at one N.
+    std::stable_sort(shifts.begin(), shifts.end(),
+                     [](const PairedShift& a, const PairedShift& b) { return a.n < b.n; });
+    d.differences = shift_differences(shifts);
+    if (!d.differences.empty()) out.push_back(std::move(d));
+  }
+  return out;
+}
+
+std::string study_differences_csv(const std::vector<StudyShiftDifferences>& arms) {
+  std::ostringstream os;
+  os << "arm,reference,N,first_shape,first_aperture,first_shift,second_shape,second_aperture,"
+        "second_shift,difference,low,high\n";
+  const auto d = format_double;
+  for (const StudyShiftDifferences& arm : arms)
+    for (const ShiftDifference& x : arm.differences)
+      os << arm.arm << ',' << arm.reference << ',' << x.first.n << ',' << shape_name(x.first.shape)
+         << ',' << d(x.first.aperture) << ',' << d(x.first.shift) << ','
+         << shape_name(x.second.shape) << ',' << d(x.second.aperture) << ',' << d(x.second.shift)
+         << ',' << d(x.difference) << ',' << d(x.low) << ',' << d(x.high) << '\n';
+  return os.str();
+}
+
 std::string study_paired_csv(const std::vector<StudyPairing>& pairings) {
   std::ostringstream os;
   os << "arm,reference,sweep,shape,aperture,N,pairs,only_arm,only_reference,shift,shift_low,"

@@ -1,6 +1,6 @@
 // The fidelity studies' journals committed in docs/fidelity/ report again to the committed
 // tables: `clogbox study FILE --out COPY --report` on a copy of each directory writes the same
-// study.csv and study_paired.csv byte for byte, so the numbers in docs/fidelity.md can be drawn
+// study.csv, study_paired.csv and study_differences.csv byte for byte, so the numbers in docs/fidelity.md can be drawn
 // again by anyone from the repository, as it says.
 #include <gtest/gtest.h>
 
@@ -24,13 +24,16 @@ void expect_reports_again(const std::string& study, const std::string& journals,
   fs::copy(src + "docs/fidelity/" + journals, copy, fs::copy_options::recursive);
   fs::remove(copy + "/study.csv");
   fs::remove(copy + "/study_paired.csv");
+  fs::remove(copy + "/study_differences.csv");
   const Output o =
       run({"study", src + "assets/studies/" + study, "--out", copy, "--report", "--no-figure"});
   ASSERT_EQ(o.code, 0) << o.err;
   EXPECT_EQ(slurp(copy + "/study.csv"), slurp(src + "docs/fidelity/" + journals + "/study.csv"));
   if (paired_committed) {
-    EXPECT_EQ(slurp(copy + "/study_paired.csv"),
-              slurp(src + "docs/fidelity/" + journals + "/study_paired.csv"));
+    for (const char* table : {"/study_paired.csv", "/study_differences.csv"}) {
+      ASSERT_TRUE(fs::exists(copy + table)) << table;
+      EXPECT_EQ(slurp(copy + table), slurp(src + "docs/fidelity/" + journals + table)) << table;
+    }
   }
 }
 

@@ -1,6 +1,7 @@
 // Study files: what is accepted, what is refused (naming file and key), and the arm settings.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 
 #include "clogbox/study.h"
@@ -115,4 +116,39 @@ TEST(Study, TheTableWidensItsArmColumnForLongNames) {
   EXPECT_EQ(shape_at[0], std::string("reference-face-hill-climb").size() + 1);
   EXPECT_EQ(shape_at[1], shape_at[0]);
   EXPECT_EQ(shape_at[2], shape_at[0]);
+}
+
+TEST(Study, ShiftDifferencesAreWrittenPerArmAndN) {
+  // Arm "knob" shifts heptagons by -0.25 and squares by -0.05 at N = 15 (standard errors 0.03 and
+  // 0.04: 0.05 together), in two sweeps; arm "other" has one point only and so no difference.
+  auto shift = [](Shape shape, int n, double value, double se) {
+    PairedShift p;
+    p.shape = shape;
+    p.aperture = 4.5;
+    p.n = n;
+    p.shift = value;
+    p.standard_error = se;
+    return p;
+  };
+  const std::vector<StudyPairing> pairings = {
+      {"knob", "default", "hept", {shift(Shape::kHeptagon, 15, -0.25, 0.03)}},
+      {"knob", "default", "square", {shift(Shape::kSquare, 15, -0.05, 0.04)}},
+      {"other", "default", "hept", {shift(Shape::kHeptagon, 15, 0.1, 0.02)}},
+  };
+  const std::vector<StudyShiftDifferences> arms = study_shift_differences(pairings);
+  ASSERT_EQ(arms.size(), 1u);
+  EXPECT_EQ(arms[0].arm, "knob");
+  EXPECT_EQ(arms[0].reference, "default");
+  ASSERT_EQ(arms[0].differences.size(), 1u);
+  const ShiftDifference& d = arms[0].differences[0];
+  EXPECT_DOUBLE_EQ(d.difference, -0.2);
+  EXPECT_NEAR(d.low, -0.2 - 1.959963984540054 * 0.05, 1e-12);
+  EXPECT_NEAR(d.high, -0.2 + 1.959963984540054 * 0.05, 1e-12);
+  const std::string csv = study_differences_csv(arms);
+  const std::string header =
+      "arm,reference,N,first_shape,first_aperture,first_shift,second_shape,second_aperture,"
+      "second_shift,difference,low,high\n";
+  ASSERT_EQ(csv.substr(0, header.size()), header);
+  EXPECT_EQ(csv.substr(header.size(), 45), "knob,default,15,heptagon,4.5,-0.25,square,4.5");
+  EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 2);
 }

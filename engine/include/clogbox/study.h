@@ -87,4 +87,18 @@ struct StudyPairing {
 // shift_low,shift_high,mcnemar_p; one line per pairing, point and N, in the order given.
 std::string study_paired_csv(const std::vector<StudyPairing>& pairings);
 
+// Does an arm move one point more than another? Its shifts against the reference over all its
+// sweeps, differenced between every two points at each N (shift_differences).
+struct StudyShiftDifferences {
+  std::string arm, reference;
+  std::vector<ShiftDifference> differences;
+};
+// Per arm of `pairings` (in their order), its differences; arms with fewer than two points at an
+// N have none and are left out.
+std::vector<StudyShiftDifferences> study_shift_differences(
+    const std::vector<StudyPairing>& pairings);
+// OUT/study_differences.csv: arm,reference,N,first_shape,first_aperture,first_shift,second_shape,
+// second_aperture,second_shift,difference,low,high; one line per arm, N and two points.
+std::string study_differences_csv(const std::vector<StudyShiftDifferences>& arms);
+
 }  // namespace clogbox
