@@ -1,7 +1,7 @@
 // The fidelity studies' journals committed in docs/fidelity/ report again to the committed
 // tables: `clogbox study FILE --out COPY --report` on a copy of each directory writes the same
-// study.csv, study_paired.csv and study_differences.csv byte for byte, so the numbers in docs/fidelity.md can be drawn
-// again by anyone from the repository, as it says.
+// study.csv, study_paired.csv and study_differences.csv byte for byte, so the numbers in
+// docs/fidelity.md can be drawn again by anyone from the repository, as it says.
 #include <gtest/gtest.h>
 
 #include <filesystem>
