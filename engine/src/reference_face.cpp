@@ -111,8 +111,7 @@ ReferenceFaceChoice manifold_face(const b2Manifold& manifold) {
 
 b2Manifold manifold_on_face(const b2PolygonShape& a, const b2Transform& xa, const b2PolygonShape& b,
                             const b2Transform& xb, const ReferenceFaceChoice& choice) {
-  b2Manifold m;
-  m.pointCount = 0;
+  b2Manifold m{};  // every field zero: no points until the clipping leaves some
   m.type = choice.on_b ? b2Manifold::e_faceB : b2Manifold::e_faceA;
   const Placed ref = choice.on_b ? Placed{b, xb} : Placed{a, xa};
   const Placed inc = choice.on_b ? Placed{a, xa} : Placed{b, xb};
