@@ -51,6 +51,10 @@ TEST(FidelityJournals, TheBlockLimitFollowUpReportsItsCommittedTables) {
   expect_reports_again("fidelity-block-limit.json", "block-limit", true);
 }
 
+TEST(FidelityJournals, TheBox2D21FollowUpReportsItsCommittedTables) {
+  expect_reports_again("fidelity-box2d-2.1.json", "box2d-2.1", true);
+}
+
 TEST(FidelityJournals, TheIterationsFollowUpReportsItsCommittedTables) {
   expect_reports_again("fidelity-iterations.json", "iterations", true);
 }
