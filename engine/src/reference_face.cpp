@@ -192,9 +192,10 @@ void HillClimbReferenceFace::PreSolve(b2Contact* contact, const b2Manifold* old_
   const ReferenceFaceChoice old_rule = hill_climb_reference_face(a, xa, b, xb);
   if (!old_rule.separated && old_rule.same_face(manifold_face(*manifold))) return;
 
+  // No points when the old rule found the pair apart, or its face clips to nothing.
   const b2Manifold rebuilt =
       old_rule.separated ? b2Manifold{} : manifold_on_face(a, xa, b, xb, old_rule);
-  if (old_rule.separated || rebuilt.pointCount == 0) {
+  if (rebuilt.pointCount == 0) {
     // Box2D 2.2 had no contact here: not solved, and nothing to warm-start from next step.
     contact->SetEnabled(false);
     for (int i = 0; i < manifold->pointCount; ++i) {

@@ -7,6 +7,7 @@
 
 #include "block_solver_limit.h"
 #include "clogbox/simulation.h"
+#include "grain_pile.h"
 #include "silo_world.h"
 #include "test_helpers.h"
 
@@ -118,12 +119,7 @@ TEST(BlockSolverLimit, TheKnobReachesTheSiloWorldOnlyBelowBox2DsOwn) {
   const BlockSolverLimit* limit = listener(old);
   ASSERT_NE(limit, nullptr);
   // Heptagons poured onto the base: some of their side-to-side contacts begin as slivers.
-  for (int row = 0; row < 6; ++row)
-    for (int col = 0; col < 7; ++col) {
-      const int id = 7 * row + col;
-      old.add_grain(id, 1.0f + 1.2f * col + 0.3f * (row % 2), 1.0f + 1.2f * row, 0.37f * id);
-    }
-  for (int i = 0; i < 1500; ++i) old.step();
+  pour_staggered_rows(old);
   EXPECT_GT(limit->cuts(), 0);
 }
 

@@ -9,6 +9,7 @@
 
 #include "block_solver_limit.h"
 #include "clogbox/simulation.h"
+#include "grain_pile.h"
 #include "reference_face.h"
 #include "silo_world.h"
 #include "test_helpers.h"
@@ -189,12 +190,7 @@ TEST(ReferenceFace, TheKnobReachesTheSiloWorldAndChangesContactsOfPiledHeptagons
   const HillClimbReferenceFace* rule = old.contact_rules().find<HillClimbReferenceFace>();
   ASSERT_NE(rule, nullptr);
   EXPECT_NE(old.contact_rules().find<BlockSolverLimit>(), nullptr);  // the two rules together
-  for (int row = 0; row < 6; ++row)
-    for (int col = 0; col < 7; ++col) {
-      const int id = 7 * row + col;
-      old.add_grain(id, 1.0f + 1.2f * col + 0.3f * (row % 2), 1.0f + 1.2f * row, 0.37f * id);
-    }
-  for (int i = 0; i < 1500; ++i) old.step();
+  pour_staggered_rows(old);
   EXPECT_GT(rule->polygon_contacts(), 10000);
   EXPECT_GT(rule->rebuilt(), 0);
   // A small share: the rules part on nearly parallel faces only.
