@@ -168,6 +168,13 @@ void report_study(const StudyPlan& plan, const std::string& out, const std::vect
   if (plan.arms.size() > 1) {
     const std::vector<StudyPairing> pairings = study_pairings(plan, journals, ns);
     for (const StudyPairing& p : pairings) {
+      // Both journals exist but share no avalanche yet (one was just started): a line saying
+      // so, where a table would be a header over nothing.
+      if (p.shifts.empty()) {
+        std::printf("\nsweep %s: no paired runs of %s and %s yet\n", p.sweep.c_str(), p.arm.c_str(),
+                    p.reference.c_str());
+        continue;
+      }
       std::printf("\nsweep %s:\n", p.sweep.c_str());
       std::fputs(paired_table(p.arm, p.reference, p.shifts).c_str(), stdout);
     }

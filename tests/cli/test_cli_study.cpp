@@ -3,6 +3,7 @@
 // two arms' journals; a study of one arm has none.
 #include <gtest/gtest.h>
 
+#include <filesystem>
 #include <fstream>
 #include <map>
 #include <set>
@@ -167,6 +168,23 @@ TEST_F(CliStudy, PrintsOnePairedTablePerSharedSweepAndReportRepeatsIt) {
   ASSERT_LE(o.out.size(), out.size());
   EXPECT_EQ(out.substr(out.size() - o.out.size()), o.out);
   EXPECT_EQ(slurp(at("study_paired.csv")), before);
+}
+
+TEST_F(CliStudy, ASweepWhoseArmJournalIsStillEmptySaysSoInsteadOfAnEmptyTable) {
+  // A copy of the study in which the arm's batch over "mix" has just started: its journal holds
+  // the header only.
+  TempDir copy("study-empty-arm");
+  std::filesystem::copy(*dir_ / "s", copy / "s", std::filesystem::copy_options::recursive);
+  const std::string journal = copy / "s/bouncy/mix/runs.csv";
+  const std::string text = slurp(journal);
+  std::ofstream(journal, std::ios::trunc) << text.substr(0, text.find('\n') + 1);
+  const Output o = run({"study", *dir_ / "study.json", "--out", copy / "s", "--N", "5,15",
+                        "--report", "--no-figure"});
+  ASSERT_EQ(o.code, 0) << o.err;
+  EXPECT_NE(o.out.find("\nsweep mix: no paired runs of bouncy and default yet\n"),
+            std::string::npos)
+      << o.out;
+  EXPECT_EQ(o.out.find("paired: J_N(bouncy)"), std::string::npos) << o.out;
 }
 
 TEST(CliStudyOneArm, WritesNoPairedFileAndPrintsNoPairedTable) {
