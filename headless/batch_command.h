@@ -13,21 +13,9 @@
 #include "clogbox/batch_directory.h"
 #include "clogbox/precision_rule.h"
 #include "commands.h"
+#include "precision_flags.h"
 
 namespace clogbox::cli {
-
-// The flags of a precision rule as given (nothing: not given).
-struct PrecisionFlags {
-  std::optional<double> precision;  // --precision H; without it a fixed number of runs per point
-  std::optional<int64_t> min_runs;  // --min-runs (not given: default_pilot_runs(H, max-runs))
-  std::optional<int64_t> max_runs;  // --max-runs (not given: the sweep's runs)
-  bool targets = false;             // --targets DIR given
-};
-
-// The rule of the flags for a sweep of `runs` per point over the J_N of `ns` (off without
-// --precision), checked: UsageError with one line naming the bad flag. Under a rule the sweep
-// runs rule.max_runs per point at most (BatchRequest::sweep.runs).
-PrecisionRule precision_rule(const PrecisionFlags& flags, int64_t runs, const std::vector<int>& ns);
 
 // Every (shape, D) configuration of the sweep over `base`: UsageError "square at D = 9: ..." for
 // the first invalid one (a value `origin`'s --config file set names the file).

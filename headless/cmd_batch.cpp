@@ -10,7 +10,6 @@
 #include "clogbox/batch_directory.h"
 #include "clogbox/journal.h"
 #include "clogbox/number_format.h"
-#include "clogbox/precision.h"
 #include "commands.h"
 #include "gl_flag.h"
 #include "progress.h"
@@ -27,14 +26,11 @@ struct BatchOptions {
   int threads = 0;
   bool resume = false, quiet = false;
   std::vector<int> ns = {15, 50};
-  // --precision H (not given: a fixed --runs per point), --min-runs (not given:
-  // default_pilot_runs(H, max-runs), precision.h), --max-runs (not given: --runs).
-  double precision = 0;
+  // --precision H (not given: a fixed --runs per point), --min-runs, --max-runs.
+  PrecisionFlagSet precision;
   // --targets DIR: with --precision, the final sizes a merge of the shards' pilots fixed
   // (DIR/batch.json); empty: none.
   std::string targets;
-  int64_t min_runs = 0, max_runs = 0;
-  bool precision_given = false, min_runs_given = false, max_runs_given = false;
   std::vector<std::shared_ptr<BatchPlugin>> plugins;
 };
 
@@ -53,10 +49,7 @@ void install_signal_handlers() {
 }
 
 PrecisionFlags precision_flags(const BatchOptions& o) {
-  PrecisionFlags f;
-  if (o.precision_given) f.precision = o.precision;
-  if (o.min_runs_given) f.min_runs = o.min_runs;
-  if (o.max_runs_given) f.max_runs = o.max_runs;
+  PrecisionFlags f = o.precision.given();
   f.targets = !o.targets.empty();
   return f;
 }
@@ -75,7 +68,8 @@ Sweep make_sweep(const BatchOptions& o, const Config& base) {
   } catch (const std::invalid_argument& e) {
     throw UsageError(std::string("--apertures: ") + e.what());
   }
-  sweep.runs = o.precision_given && o.max_runs_given ? o.max_runs : o.runs;
+  const PrecisionFlags precision = o.precision.given();
+  sweep.runs = precision.precision && precision.max_runs ? *precision.max_runs : o.runs;
   return sweep;
 }
 
@@ -96,34 +90,6 @@ class ProgressBar : public BatchProgress {
 };
 
 }  // namespace
-
-PrecisionRule precision_rule(const PrecisionFlags& flags, int64_t runs,
-                             const std::vector<int>& ns) {
-  PrecisionRule rule;
-  if (!flags.precision) {
-    if (flags.min_runs || flags.max_runs || flags.targets)
-      throw UsageError(std::string(flags.min_runs   ? "--min-runs"
-                                   : flags.max_runs ? "--max-runs"
-                                                    : "--targets") +
-                       ": only with --precision H");
-    return rule;
-  }
-  rule.halfwidth = *flags.precision;
-  rule.max_runs = flags.max_runs.value_or(runs);
-  if (rule.max_runs < 1)
-    throw UsageError("--max-runs: " + std::to_string(rule.max_runs) + "; allowed: integers >= 1");
-  rule.ns = ns;
-  try {
-    // The default pilot depends on H, so H is checked first (with a stand-in pilot of 1).
-    rule.min_runs = 1;
-    check_precision_rule(rule);
-    rule.min_runs = flags.min_runs.value_or(default_pilot_runs(rule.halfwidth, rule.max_runs));
-    check_precision_rule(rule);
-  } catch (const std::invalid_argument& e) {
-    throw UsageError(e.what());
-  }
-  return rule;
-}
 
 void check_sweep(const Config& base, const Sweep& sweep, const ConfigOptions& origin) {
   for (Shape shape : sweep.shapes)
@@ -237,38 +203,21 @@ void add_batch_command(CLI::App& app, std::vector<std::shared_ptr<BatchPlugin>> 
       ->delimiter(',')
       ->capture_default_str()
       ->type_name("LIST");
-  CLI::Option* precision =
-      sub->add_option(
-             "--precision", o->precision,
-             "run each (shape, D) point until the 95% Wilson intervals of its J_N (--N) are "
-             "about +-H: a pilot of --min-runs fixes the point's final size, at most "
-             "--max-runs (docs/cli.md)")
-          ->type_name("H")
-          ->multi_option_policy(CLI::MultiOptionPolicy::TakeLast);
-  CLI::Option* min_runs =
-      sub->add_option(
-             "--min-runs", o->min_runs,
-             "with --precision: the pilot's runs per point [default: the smallest pilot whose "
-             "all-clog outcome ends the point, at most --max-runs; docs/cli.md]")
-          ->type_name("M")
-          ->multi_option_policy(CLI::MultiOptionPolicy::TakeLast);
+  o->precision.add_to(
+      *sub,
+      {"run each (shape, D) point until the 95% Wilson intervals of its J_N (--N) are about +-H: "
+       "a pilot of --min-runs fixes the point's final size, at most --max-runs (docs/cli.md)",
+       "--runs"},
+      /*take_last=*/true);
   sub->add_option("--targets", o->targets,
                   "with --precision and --shard: the points' final sizes, fixed by a merge of the "
                   "shards' pilots (clogbox stats SHARD_DIRS... --out DIR; docs/cli.md)")
       ->type_name("DIR")
       ->multi_option_policy(CLI::MultiOptionPolicy::TakeLast);
-  CLI::Option* max_runs =
-      sub->add_option("--max-runs", o->max_runs,
-                      "with --precision: the most runs per point [default: --runs]")
-          ->type_name("M")
-          ->multi_option_policy(CLI::MultiOptionPolicy::TakeLast);
   sub->add_flag("--quiet", o->quiet, "no progress on stderr");
   add_config_flags(*sub, o->config);
   for (const auto& p : o->plugins) p->add_flags(*sub);
-  sub->callback([o, precision, min_runs, max_runs] {
-    o->precision_given = precision->count() > 0;
-    o->min_runs_given = min_runs->count() > 0;
-    o->max_runs_given = max_runs->count() > 0;
+  sub->callback([o] {
     drop_duplicates(o->ns);
     batch_command(*o);
   });

@@ -35,9 +35,7 @@ struct ReproduceOptions {
   bool resume = false, quiet = false;
   // --precision, --min-runs, --max-runs, --targets: the batch checks them (max-runs defaults to
   // the preset's runs, the batch's --runs).
-  double precision = 0;
-  int64_t min_runs = 0, max_runs = 0;
-  bool precision_given = false, min_runs_given = false, max_runs_given = false;
+  PrecisionFlagSet precision;
   std::string targets;
   ConfigOptions config;
   FigureFlags figures;
@@ -56,13 +54,10 @@ Config resolve_over_preset(const ReproduceOptions& o, const Preset& preset) {
 // The precision rule's flags: the preset's sweep.precision / sweep.min_runs unless the flags say
 // otherwise (a --precision of its own drops the preset's pilot size too).
 PrecisionFlags precision_flags(const ReproduceOptions& o, const Preset& preset) {
-  PrecisionFlags f;
-  f.precision = o.precision_given ? std::optional<double>(o.precision) : preset.precision;
-  if (o.min_runs_given)
-    f.min_runs = o.min_runs;
-  else if (!o.precision_given)
-    f.min_runs = preset.min_runs;
-  if (o.max_runs_given) f.max_runs = o.max_runs;
+  const PrecisionFlags given = o.precision.given();
+  PrecisionFlags f = given;
+  if (!given.precision) f.precision = preset.precision;
+  if (!given.min_runs && !given.precision) f.min_runs = preset.min_runs;
   f.targets = !o.targets.empty();
   return f;
 }
@@ -203,18 +198,9 @@ void add_reproduce_command(CLI::App& app) {
       ->capture_default_str()
       ->type_name("i/n");
   sub->add_flag("--resume", o->resume, "finish a killed or stopped reproduce in --out");
-  CLI::Option* precision =
-      sub->add_option("--precision", o->precision,
-                      "each (shape, D) point runs until its J_N intervals are about +-H (as for "
-                      "batch; the preset's runs are the most per point)")
-          ->type_name("H");
-  CLI::Option* min_runs =
-      sub->add_option("--min-runs", o->min_runs, "with --precision: the pilot's runs per point")
-          ->type_name("M");
-  CLI::Option* max_runs =
-      sub->add_option("--max-runs", o->max_runs,
-                      "with --precision: the most runs per point [default: the preset's runs]")
-          ->type_name("M");
+  o->precision.add_to(*sub, {"each (shape, D) point runs until its J_N intervals are about +-H (as "
+                             "for batch; the preset's runs are the most per point)",
+                             "the preset's runs"});
   sub->add_option("--targets", o->targets,
                   "with --precision and --shard: the points' final sizes fixed by a merge of the "
                   "shards' pilots (as for batch)")
@@ -223,12 +209,7 @@ void add_reproduce_command(CLI::App& app) {
   o->figures.add_to(*sub);
   add_gl_flag(*sub);
   add_config_flags(*sub, o->config);
-  sub->callback([o, precision, min_runs, max_runs] {
-    o->precision_given = precision->count() > 0;
-    o->min_runs_given = min_runs->count() > 0;
-    o->max_runs_given = max_runs->count() > 0;
-    reproduce_command(*o);
-  });
+  sub->callback([o] { reproduce_command(*o); });
 }
 
 }  // namespace clogbox::cli

@@ -28,9 +28,7 @@ struct StudyOptions {
   bool resume = false, report = false, quiet = false, figure = true;
   std::vector<int> ns = {15, 50};
   // --precision H, --min-runs, --max-runs as for batch; --precision over the file's "precision".
-  PrecisionFlags precision;
-  double precision_value = 0;  // what --precision, --min-runs, --max-runs parse into
-  int64_t min_runs_value = 0, max_runs_value = 0;
+  PrecisionFlagSet precision;
 };
 
 std::vector<const StudyArm*> chosen_arms(const StudyPlan& plan, const std::string& list) {
@@ -119,7 +117,7 @@ void study_command(const StudyOptions& o) {
     if (n < 1) throw UsageError("--N: " + std::to_string(n) + "; allowed: integers >= 1");
   // The batches' precision rule, checked here as the batch checks it, before the study writes
   // anything; the flag wins over the file's "precision".
-  PrecisionFlags flags = o.precision;
+  PrecisionFlags flags = o.precision.given();
   if (!flags.precision && plan.precision > 0) flags.precision = plan.precision;
   const int64_t runs = o.runs > 0 ? o.runs : plan.runs;
   const PrecisionRule rule = precision_rule(flags, runs, o.ns);
@@ -156,24 +154,13 @@ void add_study_command(CLI::App& app) {
       ->delimiter(',')
       ->capture_default_str()
       ->type_name("LIST");
-  CLI::Option* precision =
-      sub->add_option("--precision", o->precision_value,
-                      "every batch runs each (shape, D) point until its J_N intervals are about "
-                      "+-H, as batch --precision [default: the study file's \"precision\", if any]")
-          ->type_name("H");
-  CLI::Option* min_runs = sub->add_option("--min-runs", o->min_runs_value,
-                                          "with --precision: the pilot's runs per point")
-                              ->type_name("M");
-  CLI::Option* max_runs =
-      sub->add_option("--max-runs", o->max_runs_value,
-                      "with --precision: the most runs per point [default: --runs]")
-          ->type_name("M");
+  o->precision.add_to(
+      *sub, {"every batch runs each (shape, D) point until its J_N intervals are about +-H, as "
+             "batch --precision [default: the study file's \"precision\", if any]",
+             "--runs"});
   sub->add_flag("--quiet", o->quiet, "no progress on stderr");
   add_gl_flag(*sub);
-  sub->callback([o, precision, min_runs, max_runs] {
-    if (precision->count() > 0) o->precision.precision = o->precision_value;
-    if (min_runs->count() > 0) o->precision.min_runs = o->min_runs_value;
-    if (max_runs->count() > 0) o->precision.max_runs = o->max_runs_value;
+  sub->callback([o] {
     drop_duplicates(o->ns);
     study_command(*o);
   });

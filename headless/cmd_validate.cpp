@@ -24,9 +24,7 @@ struct ValidateOptions {
   std::string apertures, out;  // apertures empty: 3.5,4.5 (the paper's small D); out empty: temp
   int64_t runs = 0;            // 0: 100 (quick: 8)
   int threads = 0;
-  PrecisionFlags precision;
-  double precision_value = 0;  // what --precision, --min-runs, --max-runs parse into
-  int64_t min_runs_value = 0, max_runs_value = 0;
+  PrecisionFlagSet precision;
 };
 
 // The small silo of --quick: a few minutes on two cores, enough to see the pipeline give verdicts
@@ -40,7 +38,7 @@ BatchRequest validate_request(const ValidateOptions& o) {
   const std::vector<int> ns = {15, 50};
   const int64_t runs = o.runs > 0 ? o.runs : o.quick ? 8 : 100;
   BatchRequest r;
-  r.precision = precision_rule(o.precision, runs, ns);
+  r.precision = precision_rule(o.precision.given(), runs, ns);
   if (o.out.empty() && o.resume)
     throw UsageError("--resume: needs --out DIR (the batch to finish)");
   ConfigOptions config = o.config;
@@ -119,26 +117,13 @@ void add_validate_command(CLI::App& app) {
   sub->add_flag("--resume", o->resume, "finish or extend the batch in --out");
   sub->add_option("--threads", o->threads, "worker threads [default: all cores]")
       ->check(CLI::Range(0, 4096));
-  CLI::Option* precision =
-      sub->add_option("--precision", o->precision_value,
-                      "run each (shape, D) point until its J_N intervals are about +-H, as batch "
-                      "--precision (--runs is then the most per point)")
-          ->type_name("H");
-  CLI::Option* min_runs = sub->add_option("--min-runs", o->min_runs_value,
-                                          "with --precision: the pilot's runs per point")
-                              ->type_name("M");
-  CLI::Option* max_runs =
-      sub->add_option("--max-runs", o->max_runs_value,
-                      "with --precision: the most runs per point [default: --runs]")
-          ->type_name("M");
+  o->precision.add_to(*sub,
+                      {"run each (shape, D) point until its J_N intervals are about +-H, as batch "
+                       "--precision (--runs is then the most per point)",
+                       "--runs"});
   sub->add_flag("--quiet", o->quiet, "no progress on stderr");
   add_config_flags(*sub, o->config);
-  sub->callback([o, precision, min_runs, max_runs] {
-    if (precision->count() > 0) o->precision.precision = o->precision_value;
-    if (min_runs->count() > 0) o->precision.min_runs = o->min_runs_value;
-    if (max_runs->count() > 0) o->precision.max_runs = o->max_runs_value;
-    validate_command(*o);
-  });
+  sub->callback([o] { validate_command(*o); });
 }
 
 }  // namespace clogbox::cli
