@@ -86,19 +86,29 @@ int count_lines(const std::string& path) {
 
 bool exists(const std::string& path) { return std::filesystem::exists(path); }
 
+std::vector<std::string> split_csv_line(const std::string& line) {
+  std::vector<std::string> cells;
+  std::stringstream ss(line);
+  std::string cell;
+  while (std::getline(ss, cell, ',')) cells.push_back(cell);
+  if (!line.empty() && line.back() == ',') cells.push_back("");
+  return cells;
+}
+
+std::vector<std::vector<std::string>> csv_rows(const std::string& path) {
+  std::istringstream in(slurp(path));
+  std::vector<std::vector<std::string>> rows;
+  std::string line;
+  while (std::getline(in, line)) rows.push_back(split_csv_line(line));
+  return rows;
+}
+
 std::vector<std::string> comparable_runs(const std::string& journal_path) {
   // Text, not parsed records: the lines themselves must agree, minus the wall-clock columns.
   std::istringstream in(slurp(journal_path));
   std::string header, line;
   std::getline(in, header);
-  auto split = [](const std::string& l) {
-    std::vector<std::string> f;
-    std::stringstream ss(l);
-    std::string x;
-    while (std::getline(ss, x, ',')) f.push_back(x);
-    return f;
-  };
-  const auto names = split(header);
+  const auto names = split_csv_line(header);
   std::vector<bool> keep(names.size(), true);
   for (size_t i = 0; i < names.size(); ++i)
     for (const auto& wall : clogbox::journal_wall_clock_columns())
@@ -106,7 +116,7 @@ std::vector<std::string> comparable_runs(const std::string& journal_path) {
   std::vector<std::string> out;
   while (std::getline(in, line)) {
     if (in.eof()) break;  // a torn last line (no '\n') is not a run
-    const auto f = split(line);
+    const auto f = split_csv_line(line);
     std::string kept;
     for (size_t i = 0; i < f.size(); ++i)
       if (i >= keep.size() || keep[i]) kept += f[i] + ",";

@@ -30,6 +30,10 @@ struct TempDir {
 };
 
 std::string slurp(const std::string& path);
+// The cells of one CSV line (no quoting in clogbox's files); a trailing ',' is a last empty cell.
+std::vector<std::string> split_csv_line(const std::string& line);
+// Every line of a CSV file (its header first), split.
+std::vector<std::vector<std::string>> csv_rows(const std::string& path);
 int count_lines(const std::string& path);
 bool exists(const std::string& path);
 

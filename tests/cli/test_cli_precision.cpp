@@ -53,14 +53,6 @@ std::vector<std::string> batch(const std::string& out, std::vector<std::string> 
                 {});
 }
 
-std::vector<std::string> split(const std::string& line) {
-  std::vector<std::string> out;
-  std::stringstream ss(line);
-  std::string cell;
-  while (std::getline(ss, cell, ',')) out.push_back(cell);
-  return out;
-}
-
 class CliPrecision : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
@@ -96,14 +88,14 @@ TEST_F(CliPrecision, EachPointStopsAtTheSizeItsPilotFixes) {
   std::stringstream summary(slurp(ref("summary.csv")));
   std::string line;
   std::getline(summary, line);
-  const auto head = split(line);
+  const auto head = split_csv_line(line);
   auto col = [&](const std::string& name) {
     return static_cast<size_t>(std::find(head.begin(), head.end(), name) - head.begin());
   };
   ASSERT_LT(col("halfwidth_J_15"), head.size()) << line;
   int rows = 0;
   while (std::getline(summary, line)) {
-    const auto cells = split(line);
+    const auto cells = split_csv_line(line);
     ASSERT_EQ(cells.size(), head.size()) << line;
     EXPECT_EQ(cells[col("runs_target")], cells[col("runs")]) << line;
     const double half =

@@ -22,23 +22,15 @@ namespace {
 
 using Row = std::map<std::string, std::string>;
 
-std::vector<std::string> split(const std::string& line) {
-  std::vector<std::string> fields;
-  std::stringstream ss(line);
-  std::string field;
-  while (std::getline(ss, field, ',')) fields.push_back(field);
-  return fields;
-}
-
 // The CSV's header and its lines as column -> text.
 std::pair<std::string, std::vector<Row>> read_csv(const std::string& path) {
   std::istringstream in(slurp(path));
   std::string header, line;
   std::getline(in, header);
-  const auto names = split(header);
+  const auto names = split_csv_line(header);
   std::vector<Row> rows;
   while (std::getline(in, line)) {
-    const auto fields = split(line);
+    const auto fields = split_csv_line(line);
     Row row;
     for (size_t i = 0; i < names.size() && i < fields.size(); ++i) row[names[i]] = fields[i];
     rows.push_back(row);

@@ -59,20 +59,6 @@ int count_colour(const Png& png, std::array<int, 3> rgb, int x0, int x1, int tol
   return n;
 }
 
-std::vector<std::vector<std::string>> csv_rows(const std::string& path) {
-  std::istringstream in(slurp(path));
-  std::vector<std::vector<std::string>> rows;
-  std::string line;
-  while (std::getline(in, line)) {
-    std::vector<std::string> f;
-    std::stringstream ss(line);
-    std::string x;
-    while (std::getline(ss, x, ',')) f.push_back(x);
-    rows.push_back(f);
-  }
-  return rows;
-}
-
 class Compare : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {

@@ -74,21 +74,6 @@ int count_colour(const Png& png, std::array<int, 3> rgb, const json& rect, const
   return n;
 }
 
-std::vector<std::vector<std::string>> csv_rows(const std::string& path) {
-  std::istringstream in(slurp(path));
-  std::vector<std::vector<std::string>> rows;
-  std::string line;
-  while (std::getline(in, line)) {
-    std::vector<std::string> f;
-    std::stringstream ss(line);
-    std::string x;
-    while (std::getline(ss, x, ',')) f.push_back(x);
-    if (!line.empty() && line.back() == ',') f.push_back("");
-    rows.push_back(f);
-  }
-  return rows;
-}
-
 // The reference: one uninterrupted reproduce, shared by the tests.
 class Reproduce : public ::testing::Test {
  protected:
