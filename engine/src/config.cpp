@@ -73,13 +73,16 @@ struct Checks {
   static bool in_range(double v, double lo, double hi) {
     return std::isfinite(v) && v >= lo && v <= hi;
   }
+  // The groups of checks, in the order validate() runs them.
+  void grains();
+  void box();
+  void solver();
+  void protocol_and_knobs();
+  void capacity();
 };
 
 // The grains and their material.
-void check_grains(Checks& k) {
-  const Config& c = k.c;
-  auto fail = [&](const char* f, std::string m) { k.fail(f, std::move(m)); };
-  auto in_range = Checks::in_range;
+void Checks::grains() {
   if (!is_known_shape(c.shape)) fail("shape", "unknown shape; allowed: " + shape_names_joined());
   if (!(c.grains >= 1 && c.grains <= 200000))
     fail("grains", std::to_string(c.grains) + " grains; allowed: 1 to 200000");
@@ -94,10 +97,7 @@ void check_grains(Checks& k) {
 }
 
 // The box and the aperture, against the grain's size.
-void check_box(Checks& k) {
-  const Config& c = k.c;
-  auto fail = [&](const char* f, std::string m) { k.fail(f, std::move(m)); };
-  auto in_range = Checks::in_range;
+void Checks::box() {
   const bool known_shape = is_known_shape(c.shape);
   // The size checks below need a geometry: the disk's stands in for an unknown shape.
   const GrainGeometry g = make_grain_geometry(known_shape ? c.shape : Shape::kDisk, c.criterion);
@@ -129,10 +129,7 @@ void check_box(Checks& k) {
 }
 
 // The solver and the durations of the phases.
-void check_solver(Checks& k) {
-  const Config& c = k.c;
-  auto fail = [&](const char* f, std::string m) { k.fail(f, std::move(m)); };
-  auto in_range = Checks::in_range;
+void Checks::solver() {
   if (!in_range(c.dt_factor, 1e-5, 0.5))
     fail("dt-factor", num(c.dt_factor) + "; allowed: 1e-5 to 0.5 (units of sqrt(d/g))");
   if (!(c.velocity_iterations >= 1 && c.velocity_iterations <= 1000))
@@ -159,10 +156,7 @@ void check_solver(Checks& k) {
 }
 
 // The protocols' parameters and the knobs of docs/fidelity.md.
-void check_protocol_and_knobs(Checks& k) {
-  const Config& c = k.c;
-  auto fail = [&](const char* f, std::string m) { k.fail(f, std::move(m)); };
-  auto in_range = Checks::in_range;
+void Checks::protocol_and_knobs() {
   if (!(c.avalanches >= 1 && c.avalanches <= 1000000))
     fail("avalanches", std::to_string(c.avalanches) + "; allowed: 1 to 1000000");
   if (!(c.taps >= 0 && c.taps <= 100000))
@@ -187,9 +181,7 @@ void check_protocol_and_knobs(Checks& k) {
 }
 
 // More grains than can ever be placed.
-void check_capacity(Checks& k) {
-  const Config& c = k.c;
-  auto fail = [&](const char* f, std::string m) { k.fail(f, std::move(m)); };
+void Checks::capacity() {
   const GrainGeometry g =
       make_grain_geometry(is_known_shape(c.shape) ? c.shape : Shape::kDisk, c.criterion);
   // More grains than can ever be placed: the fill extends the walls upward, but a column
@@ -209,11 +201,11 @@ void check_capacity(Checks& k) {
 
 std::vector<ConfigError> validate(const Config& c) {
   Checks k{c, {}};
-  check_grains(k);
-  check_box(k);
-  check_solver(k);
-  check_protocol_and_knobs(k);
-  check_capacity(k);
+  k.grains();
+  k.box();
+  k.solver();
+  k.protocol_and_knobs();
+  k.capacity();
   return std::move(k.errors);
 }
 

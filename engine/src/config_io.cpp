@@ -139,8 +139,12 @@ std::string quoted(std::string_view text) {
 
 }  // namespace
 
-std::optional<double> parse_double(std::string_view text) {
-  double v = 0;
+namespace {
+
+// The whole of `text` as a T, or nothing: no leading or trailing junk, no empty text.
+template <typename T>
+std::optional<T> parse_number(std::string_view text) {
+  T v{};
   // from_chars rejects a leading '+', which people type; accept it by hand.
   if (!text.empty() && text.front() == '+') text.remove_prefix(1);
   auto res = std::from_chars(text.data(), text.data() + text.size(), v);
@@ -149,23 +153,11 @@ std::optional<double> parse_double(std::string_view text) {
   return v;
 }
 
-std::optional<int64_t> parse_int(std::string_view text) {
-  int64_t v = 0;
-  if (!text.empty() && text.front() == '+') text.remove_prefix(1);
-  auto res = std::from_chars(text.data(), text.data() + text.size(), v);
-  if (text.empty() || res.ec != std::errc() || res.ptr != text.data() + text.size())
-    return std::nullopt;
-  return v;
-}
+}  // namespace
 
-std::optional<uint64_t> parse_uint(std::string_view text) {
-  uint64_t v = 0;
-  if (!text.empty() && text.front() == '+') text.remove_prefix(1);
-  auto res = std::from_chars(text.data(), text.data() + text.size(), v);
-  if (text.empty() || res.ec != std::errc() || res.ptr != text.data() + text.size())
-    return std::nullopt;
-  return v;
-}
+std::optional<double> parse_double(std::string_view text) { return parse_number<double>(text); }
+std::optional<int64_t> parse_int(std::string_view text) { return parse_number<int64_t>(text); }
+std::optional<uint64_t> parse_uint(std::string_view text) { return parse_number<uint64_t>(text); }
 
 const std::vector<ConfigFieldInfo>& config_fields() {
   static const std::vector<ConfigFieldInfo> infos = [] {
