@@ -52,7 +52,7 @@ stage "clogbox validate --quick: the paper's claims on a small silo (a failing c
 status=0
 build/headless/clogbox validate --quick --quiet --threads 2 | tee "$out/validate.txt" || status=$?
 [ "$status" -le 1 ] || { echo "validate --quick exited $status"; exit 1; }
-for claim in disks-vs-polygons triangles-vs-squares heptagons-vs-disks j15-ordering; do
+for claim in disks-vs-polygons triangles-vs-polygons heptagons-vs-disks j15-ordering; do
   grep -q "^$claim " "$out/validate.txt" || { echo "validate printed no verdict for $claim"; exit 1; }
 done
 [ "$status" -eq 0 ] || echo "note: a claim of the paper FAILS at this sample size (above)"

@@ -81,11 +81,16 @@ std::vector<Claim> evaluate_paper_claims(const std::vector<GroupStatistics>& gro
     dp.comparisons.push_back(compare(groups, Shape::kDisk, p, small, 15));
   out.push_back(dp);
 
-  Claim ts{"triangles-vs-squares", "triangles jam less than squares (J_15 and J_50, every D)", {}};
+  // The paper's words: "a marked reduction in clogging if compared to squares, pentagons and
+  // hexagons" (not heptagons, nor disks).
+  Claim tp{"triangles-vs-polygons",
+           "triangles jam less than squares, pentagons and hexagons (J_15 and J_50, every D)",
+           {}};
   for (double d : apertures)
     for (int n : {15, 50})
-      ts.comparisons.push_back(compare(groups, Shape::kTriangle, Shape::kSquare, d, n));
-  out.push_back(ts);
+      for (Shape p : {Shape::kSquare, Shape::kPentagon, Shape::kHexagon})
+        tp.comparisons.push_back(compare(groups, Shape::kTriangle, p, d, n));
+  out.push_back(tp);
 
   Claim hd{"heptagons-vs-disks", "heptagons jam less than disks (J_15" + at_small + ")", {}};
   hd.comparisons.push_back(compare(groups, Shape::kHeptagon, Shape::kDisk, small, 15));

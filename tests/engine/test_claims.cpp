@@ -69,7 +69,27 @@ TEST(Claims, HeptagonsJammingLikePolygonsFailTheirClaims) {
   EXPECT_EQ(find(claims, "heptagons-vs-disks").verdict, Verdict::kFails);
   EXPECT_EQ(find(claims, "j15-ordering").verdict, Verdict::kFails);
   EXPECT_EQ(find(claims, "disks-vs-polygons").verdict, Verdict::kHolds);
-  EXPECT_EQ(find(claims, "triangles-vs-squares").verdict, Verdict::kHolds);
+  EXPECT_EQ(find(claims, "triangles-vs-polygons").verdict, Verdict::kHolds);
+}
+
+TEST(Claims, TrianglesMustJamLessThanSquaresPentagonsAndHexagons) {
+  // Triangles well below squares and hexagons but above pentagons: the triangle claim fails on
+  // the pentagons alone, and it compares with each of the three at both N.
+  const auto claims = claims_for({{Shape::kSquare, 190},
+                                  {Shape::kHexagon, 160},
+                                  {Shape::kPentagon, 60},
+                                  {Shape::kTriangle, 110},
+                                  {Shape::kDisk, 20},
+                                  {Shape::kHeptagon, 10}});
+  const Claim& t = find(claims, "triangles-vs-polygons");
+  EXPECT_EQ(t.verdict, Verdict::kFails) << format_claims(claims);
+  ASSERT_EQ(t.comparisons.size(), 3u * 2u);  // one D, N = 15 and 50, three polygons
+  for (const Comparison& c : t.comparisons) {
+    EXPECT_EQ(c.less, Shape::kTriangle);
+    // Every avalanche is 3 or 100 grains, so J_50 is J_15 here.
+    const Verdict expected = c.more == Shape::kPentagon ? Verdict::kFails : Verdict::kHolds;
+    EXPECT_EQ(c.verdict, expected) << shape_name(c.more) << " N = " << c.n;
+  }
 }
 
 TEST(Claims, SmallSamplesAreNotResolved) {

@@ -26,7 +26,7 @@ struct Comparison {
 };
 
 struct Claim {
-  std::string id;    // short name: disks-vs-polygons, triangles-vs-squares, ...
+  std::string id;    // short name: disks-vs-polygons, triangles-vs-polygons, ...
   std::string text;  // what the paper says, in a line
   std::vector<Comparison> comparisons;
   Verdict verdict = Verdict::kNotResolved;  // fails if any fails; holds if every one holds
@@ -38,7 +38,8 @@ Verdict compare_less(const Proportion& a, const Proportion& b);
 // aperture of the groups; triangles against squares are compared at every aperture.
 //  - disks-vs-polygons: at small D, J_15 of disks is below that of triangles, squares,
 //    pentagons and hexagons (heptagons are the paper's exception, and have their own claim);
-//  - triangles-vs-squares: J_15 and J_50 of triangles below those of squares;
+//  - triangles-vs-polygons: J_15 and J_50 of triangles below those of squares, pentagons and
+//    hexagons;
 //  - heptagons-vs-disks: at small D, J_15 of heptagons is below that of disks;
 //  - j15-ordering: at small D, J_15 falls from squares to hexagons/pentagons (a tie allowed: the
 //    paper finds them very close) to triangles, disks and heptagons.
