@@ -22,8 +22,8 @@ namespace clogbox::cli {
 namespace {
 
 struct StudyOptions {
-  std::string file, out, arms;
-  int64_t runs = 0;  // 0: the study file's
+  std::string file, out, arms, sweeps;  // arms, sweeps: empty for all of the file's
+  int64_t runs = 0;                     // 0: the study file's
   int threads = 0;
   bool resume = false, report = false, quiet = false, figure = true;
   std::vector<int> ns = {15, 50};
@@ -31,22 +31,26 @@ struct StudyOptions {
   PrecisionFlagSet precision;
 };
 
-std::vector<const StudyArm*> chosen_arms(const StudyPlan& plan, const std::string& list) {
-  std::vector<const StudyArm*> out;
+// The arms or sweeps of the file that `list` names (comma-separated; empty: all of them), in the
+// list's order; UsageError naming `flag` and the names allowed for a name the file lacks.
+template <typename Item>
+std::vector<const Item*> chosen(const std::vector<Item>& all, const std::string& list,
+                                const std::string& flag, const std::string& what) {
+  std::vector<const Item*> out;
   if (list.empty()) {
-    for (const auto& a : plan.arms) out.push_back(&a);
+    for (const Item& item : all) out.push_back(&item);
     return out;
   }
   std::stringstream ss(list);
   std::string name;
   while (std::getline(ss, name, ',')) {
-    const StudyArm* found = nullptr;
-    for (const auto& a : plan.arms)
-      if (a.name == name) found = &a;
+    const Item* found = nullptr;
+    for (const Item& item : all)
+      if (item.name == name) found = &item;
     if (!found) {
-      std::string all;
-      for (const auto& a : plan.arms) all += (all.empty() ? "" : ", ") + a.name;
-      throw UsageError("--arms: no arm '" + name + "' in the study; allowed: " + all);
+      std::string names;
+      for (const Item& item : all) names += (names.empty() ? "" : ", ") + item.name;
+      throw UsageError(flag + ": no " + what + " '" + name + "' in the study; allowed: " + names);
     }
     out.push_back(found);
   }
@@ -79,7 +83,8 @@ BatchRequest arm_request(const StudyPlan& plan, const StudyArm& arm, const Study
 // Creates OUT (refused if it holds a study and there is no --resume), copies the study file there,
 // then runs or resumes every chosen arm over its sweeps.
 void run_arms(const StudyPlan& plan, const std::vector<const StudyArm*>& arms,
-              const StudyOptions& o, const PrecisionRule& rule, int64_t runs) {
+              const std::vector<const StudySweep*>& sweeps, const StudyOptions& o,
+              const PrecisionRule& rule, int64_t runs) {
   namespace fs = std::filesystem;
   std::error_code ec;
   if (fs::exists(o.out, ec) && !fs::is_empty(o.out, ec) && !o.resume)
@@ -95,7 +100,8 @@ void run_arms(const StudyPlan& plan, const std::vector<const StudyArm*>& arms,
                                                      ", at most " + std::to_string(rule.max_runs)
                                                : std::to_string(runs);
   for (const StudyArm* arm : arms)
-    for (const StudySweep& sweep : plan.sweeps) {
+    for (const StudySweep* chosen_sweep : sweeps) {
+      const StudySweep& sweep = *chosen_sweep;
       if (!arm->runs_sweep(sweep.name)) continue;
       BatchRequest request = arm_request(plan, *arm, sweep, o, rule, runs);
       std::fprintf(stderr, "clogbox study: arm %s, sweep %s (%s at D = %s), %s runs -> %s\n",
@@ -112,7 +118,8 @@ void study_command(const StudyOptions& o) {
   } catch (const StudyError& e) {
     throw UsageError(e.what());
   }
-  const auto arms = chosen_arms(plan, o.arms);
+  const auto arms = chosen(plan.arms, o.arms, "--arms", "arm");
+  const auto sweeps = chosen(plan.sweeps, o.sweeps, "--sweeps", "sweep");
   for (int n : o.ns)
     if (n < 1) throw UsageError("--N: " + std::to_string(n) + "; allowed: integers >= 1");
   // The batches' precision rule, checked here as the batch checks it, before the study writes
@@ -121,7 +128,7 @@ void study_command(const StudyOptions& o) {
   if (!flags.precision && plan.precision > 0) flags.precision = plan.precision;
   const int64_t runs = o.runs > 0 ? o.runs : plan.runs;
   const PrecisionRule rule = precision_rule(flags, runs, o.ns);
-  if (!o.report) run_arms(plan, arms, o, rule, runs);
+  if (!o.report) run_arms(plan, arms, sweeps, o, rule, runs);
   report_study(plan, o.out, o.ns, o.figure);
 }
 
@@ -142,6 +149,10 @@ void add_study_command(CLI::App& app) {
   sub->add_option("--runs", o->runs, "runs per shape and aperture [default: the study file's]")
       ->check(CLI::Range(int64_t{1}, int64_t{100000000}));
   sub->add_option("--arms", o->arms, "run only these arms (comma-separated names)")
+      ->type_name("LIST");
+  sub->add_option("--sweeps", o->sweeps,
+                  "run only these sweeps (comma-separated names); the report still reads every "
+                  "journal in --out")
       ->type_name("LIST");
   sub->add_option("--threads", o->threads, "worker threads, one world each [default: all cores]")
       ->check(CLI::Range(0, 4096));

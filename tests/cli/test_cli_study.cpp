@@ -179,6 +179,34 @@ TEST_F(CliStudy, ASweepWhoseArmJournalIsStillEmptySaysSoInsteadOfAnEmptyTable) {
   EXPECT_EQ(o.out.find("paired: J_N(bouncy)"), std::string::npos) << o.out;
 }
 
+TEST_F(CliStudy, ArmsAndSweepsRunOnlyTheNamedOnesAndRefuseAnUnknownName) {
+  TempDir dir("study-sweeps");
+  const Output o = run({"study", *dir_ / "study.json", "--out", dir / "s", "--sweeps", "sq", "--N",
+                        "5,15", "--no-figure", "--threads", "2", "--quiet"});
+  ASSERT_EQ(o.code, 0) << o.err;
+  EXPECT_TRUE(exists(dir / "s/default/sq/runs.csv"));
+  EXPECT_FALSE(exists(dir / "s/default/mix"));
+  EXPECT_FALSE(exists(dir / "s/bouncy"));
+  // The same runs as the whole study's: the sweep's seeds do not depend on the others.
+  EXPECT_EQ(comparable_runs(dir / "s/default/sq/runs.csv"),
+            comparable_runs(at("default/sq/runs.csv")));
+
+  const Output bad = run({"study", *dir_ / "study.json", "--out", dir / "t", "--sweeps", "sq,mux",
+                          "--no-figure", "--quiet"});
+  EXPECT_EQ(bad.code, 2) << bad.err;
+  EXPECT_NE(bad.err.find("--sweeps: no sweep 'mux' in the study; allowed: mix, sq"),
+            std::string::npos)
+      << bad.err;
+  EXPECT_FALSE(exists(dir / "t"));
+  const Output bad_arm = run({"study", *dir_ / "study.json", "--out", dir / "t", "--arms",
+                              "bouncy,springy", "--no-figure", "--quiet"});
+  EXPECT_EQ(bad_arm.code, 2) << bad_arm.err;
+  EXPECT_NE(bad_arm.err.find("--arms: no arm 'springy' in the study; allowed: default, bouncy"),
+            std::string::npos)
+      << bad_arm.err;
+  EXPECT_FALSE(exists(dir / "t"));
+}
+
 TEST(CliStudyOneArm, WritesNoPairedFileAndPrintsNoPairedTable) {
   TempDir dir("study-one-arm");
   std::ofstream(dir / "study.json") << R"({"runs": 2,
