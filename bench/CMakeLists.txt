@@ -14,3 +14,8 @@ target_link_libraries(clogbox_bench_settle_once PRIVATE clogbox_engine benchmark
 # The allocator policy (clogbox/memory.h): glibc's default thresholds against the engine's.
 add_executable(clogbox_bench_memory bench_memory.cpp)
 target_link_libraries(clogbox_bench_memory PRIVATE clogbox_engine benchmark::benchmark)
+
+# Not a benchmark: how deep the silo's contacts are after each step, where Box2D 2.1's position
+# solver tolerance and 2.4's could part (docs/fidelity.md).
+add_executable(clogbox_probe_position_exit probe_position_exit.cpp)
+target_link_libraries(clogbox_probe_position_exit PRIVATE clogbox_engine box2d::box2d)
