@@ -151,6 +151,11 @@ void choice_fields(App& app, Config& c, const std::set<std::string>& changed) {
     const ConfigFieldInfo* info = find_config_field("block-solver-limit");  // its help, once
     if (info && ImGui::IsItemHovered()) ImGui::SetTooltip("%s", info->help.c_str());
   });
+  field(app, "position-tolerance", changed, [&] {
+    ImGui::InputDouble("position tolerance (slops)", &c.position_tolerance, 0.5, 0.5, "%.3g");
+    const ConfigFieldInfo* info = find_config_field("position-tolerance");
+    if (info && ImGui::IsItemHovered()) ImGui::SetTooltip("%s", info->help.c_str());
+  });
 }
 
 }  // namespace

@@ -37,6 +37,7 @@ const std::vector<FieldInfo>& panel_fields() {
       {"restitution-threshold", Takes::kNewFill},
       {"polygon-skin", Takes::kNewFill},
       {"block-solver-limit", Takes::kNewFill},
+      {"position-tolerance", Takes::kNewFill},
       {"reference-face", Takes::kNewFill},
   };
   return fields;

@@ -176,6 +176,12 @@ void Checks::protocol_and_knobs() {
   if (!in_range(c.block_solver_limit, 1, 1000))
     fail("block-solver-limit",
          num(c.block_solver_limit) + "; allowed: 1 to 1000 (Box2D 2.4's own; Box2D 2.1's: 100)");
+  // Above Box2D's own tolerance cannot be emulated (Box2D has stopped by then); at 1 slop or less
+  // Baumgarte's correction, which stops at one slop, could never reach it.
+  if (!in_range(c.position_tolerance, 1.01, 3))
+    fail("position-tolerance", num(c.position_tolerance) +
+                                   " slops; allowed: 1.01 to 3 linear slops (Box2D 2.4's own: 3; "
+                                   "Box2D 2.1's: 1.5)");
   if (c.settle_rule == SettleRule::kAsleep && !c.sleep)
     fail("settle-rule", "'asleep' needs sleeping; allowed with --sleep off: speed, energy");
 }

@@ -116,6 +116,10 @@ const std::vector<Field>& fields() {
         "how Box2D picks a polygon contact's face: global (2.3 on), hill-climb (2.1, 2.2)",
         {"global", "hill-climb"}},
        choice_of<ReferenceFace, &Config::reference_face>()},
+      {{"position-tolerance", F::kReal,
+        "Box2D's position solver stops once no contact overlaps by more than this many linear "
+        "slops; 3: Box2D 2.4's own, 1.5: Box2D 2.1's"},
+       &Config::position_tolerance},
       {{"seed", F::kUnsigned, "seed of a run, or base seed of a batch"}, &Config::seed},
   };
   return table;

@@ -5,6 +5,7 @@
 #include "block_solver_limit.h"
 #include "clogbox/protocol.h"
 #include "memory_policy.h"
+#include "position_tolerance.h"
 #include "reference_face.h"
 
 namespace clogbox {
@@ -153,6 +154,10 @@ std::vector<b2Vec2> SiloWorld::wall_segments() const {
 
 void SiloWorld::step() {
   world_->Step(dt_, config_.velocity_iterations, config_.position_iterations);
+  // Box2D ran at least one pass of its own: at most position-iterations in all.
+  if (config_.position_tolerance < kBox2DPositionTolerance)
+    last_tightening_ = tighten_positions(*world_, static_cast<float>(config_.position_tolerance),
+                                         std::max(0, config_.position_iterations - 1));
 }
 
 }  // namespace clogbox

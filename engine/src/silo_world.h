@@ -10,6 +10,7 @@
 #include "clogbox/config.h"
 #include "clogbox/geometry.h"
 #include "contact_rules.h"
+#include "position_tolerance.h"
 #include "shapes/grain_shape.h"
 
 namespace clogbox {
@@ -46,6 +47,8 @@ class SiloWorld {
   std::vector<b2Vec2> wall_segments() const;
 
   void step();
+  // What the emulated position tolerance did in the last step (nothing at Box2D's own).
+  const TighteningResult& last_tightening() const { return last_tightening_; }
 
  private:
   // A wall piece whose inner face is the segment a-b: an edge, or a box behind it (Config::walls).
@@ -68,6 +71,7 @@ class SiloWorld {
   b2Fixture* base_ = nullptr;
   bool open_ = false;
   float dt_;
+  TighteningResult last_tightening_;
 };
 
 }  // namespace clogbox

@@ -35,6 +35,9 @@ TEST(CliErrors, BadValuesExit2WithOneLineNamingThem) {
       {{"run", "--block-solver-limit", "5000"},
        "block-solver-limit: 5000; allowed: 1 to 1000 (Box2D 2.4's own; Box2D 2.1's: 100)"},
       {{"run", "--reference-face", "2.1"}, "'2.1' is not one of: global, hill-climb"},
+      {{"run", "--position-tolerance", "4"},
+       "position-tolerance: 4 slops; allowed: 1.01 to 3 linear slops (Box2D 2.4's own: 3; Box2D "
+       "2.1's: 1.5)"},
       {{"run", "--restitution-threshold", "nan"}, "restitution-threshold"},
       {{"study", "/nonexistent/study.json", "--out", "/tmp/clogbox-never"},
        "cannot read the study"},

@@ -127,6 +127,10 @@ struct Config {
   // every release since 2011); Box2D 2.1 had 100. A lower value is emulated (block_solver_limit.h).
   double block_solver_limit = 1000;
   ReferenceFace reference_face = ReferenceFace::kGlobal;
+  // Box2D's position solver stops once no contact is deeper than this many linear slops: 3 in
+  // Box2D 2.2.1 and later (2.4 included), 1.5 in Box2D 2.1. A smaller value is emulated by
+  // further passes after the step (position_tolerance.h).
+  double position_tolerance = 3;
 
   uint64_t seed = 1;  // base seed of a batch, or the seed of a single run
 
