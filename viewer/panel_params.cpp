@@ -152,7 +152,7 @@ void choice_fields(App& app, Config& c, const std::set<std::string>& changed) {
     if (info && ImGui::IsItemHovered()) ImGui::SetTooltip("%s", info->help.c_str());
   });
   field(app, "position-tolerance", changed, [&] {
-    ImGui::InputDouble("position tolerance (slops)", &c.position_tolerance, 0.5, 0.5, "%.3g");
+    ImGui::InputDouble("position tolerance", &c.position_tolerance, 0.5, 0.5, "%.3g");
     const ConfigFieldInfo* info = find_config_field("position-tolerance");
     if (info && ImGui::IsItemHovered()) ImGui::SetTooltip("%s", info->help.c_str());
   });
