@@ -55,13 +55,17 @@ TEST(FidelityJournals, TheBox2D21FollowUpReportsItsCommittedTables) {
   expect_reports_again("fidelity-box2d-2.1.json", "box2d-2.1", true);
 }
 
-// The confirmation has only its default arm's first sweep so far: a table, nothing to pair yet.
+// The confirmation has only its default arm so far: a table, nothing to pair yet.
 TEST(FidelityJournals, TheConfirmationSoFarReportsItsCommittedTable) {
   expect_reports_again("fidelity-confirm.json", "confirm", false);
 }
 
 TEST(FidelityJournals, TheIterationsFollowUpReportsItsCommittedTables) {
   expect_reports_again("fidelity-iterations.json", "iterations", true);
+}
+
+TEST(FidelityJournals, ThePositionToleranceFollowUpReportsItsCommittedTables) {
+  expect_reports_again("fidelity-position-tolerance.json", "position-tolerance", true);
 }
 
 // The lines of the README's output block under the command that names `out_dir`.
