@@ -19,3 +19,5 @@ target_link_libraries(clogbox_bench_memory PRIVATE clogbox_engine benchmark::ben
 # solver tolerance and 2.4's could part (docs/fidelity.md).
 add_executable(clogbox_probe_position_exit probe_position_exit.cpp)
 target_link_libraries(clogbox_probe_position_exit PRIVATE clogbox_engine box2d::box2d)
+# It reads the world with the engine's own measure of the deepest solved contact (engine/src).
+target_include_directories(clogbox_probe_position_exit PRIVATE ${PROJECT_SOURCE_DIR}/engine/src)

@@ -32,33 +32,11 @@
 #include "clogbox/config.h"
 #include "clogbox/config_io.h"
 #include "clogbox/simulation.h"
+#include "position_tolerance.h"  // deepest_solved_contact: the knob's own measure
 
 using namespace clogbox;
 
 namespace {
-
-// The deepest overlap, in linear slops (negative: overlapping), of the contacts Box2D's position
-// solver has just worked on: touching, enabled, with an awake dynamic body (every body of a
-// solved island is awake after the step). 0 when there is none.
-float deepest_solved_contact(b2World& world) {
-  float deepest = 0;
-  for (b2Contact* c = world.GetContactList(); c; c = c->GetNext()) {
-    if (!c->IsTouching() || !c->IsEnabled()) continue;
-    const b2Body* a = c->GetFixtureA()->GetBody();
-    const b2Body* b = c->GetFixtureB()->GetBody();
-    auto solved = [](const b2Body* body) {
-      return body->GetType() == b2_dynamicBody && body->IsAwake();
-    };
-    if (!solved(a) && !solved(b)) continue;
-    // The separations the solver's next pass would evaluate: the manifold's points at the bodies'
-    // present transforms, radii included.
-    b2WorldManifold wm;
-    c->GetWorldManifold(&wm);
-    for (int i = 0; i < c->GetManifold()->pointCount; ++i)
-      deepest = std::min(deepest, wm.separations[i]);
-  }
-  return deepest / b2_linearSlop;
-}
 
 double percentile(std::vector<float> v, double q) {
   if (v.empty()) return 0;

@@ -100,13 +100,12 @@ void run_arms(const StudyPlan& plan, const std::vector<const StudyArm*>& arms,
                                                      ", at most " + std::to_string(rule.max_runs)
                                                : std::to_string(runs);
   for (const StudyArm* arm : arms)
-    for (const StudySweep* chosen_sweep : sweeps) {
-      const StudySweep& sweep = *chosen_sweep;
-      if (!arm->runs_sweep(sweep.name)) continue;
-      BatchRequest request = arm_request(plan, *arm, sweep, o, rule, runs);
+    for (const StudySweep* sweep : sweeps) {
+      if (!arm->runs_sweep(sweep->name)) continue;
+      BatchRequest request = arm_request(plan, *arm, *sweep, o, rule, runs);
       std::fprintf(stderr, "clogbox study: arm %s, sweep %s (%s at D = %s), %s runs -> %s\n",
-                   arm->name.c_str(), sweep.name.c_str(), sweep.shapes.c_str(),
-                   sweep.apertures.c_str(), runs_text.c_str(), request.out.c_str());
+                   arm->name.c_str(), sweep->name.c_str(), sweep->shapes.c_str(),
+                   sweep->apertures.c_str(), runs_text.c_str(), request.out.c_str());
       run_batch_request(std::move(request));  // a signal stops it (ExitStatus) and the study
     }
 }

@@ -191,20 +191,19 @@ TEST_F(CliStudy, ArmsAndSweepsRunOnlyTheNamedOnesAndRefuseAnUnknownName) {
   EXPECT_EQ(comparable_runs(dir / "s/default/sq/runs.csv"),
             comparable_runs(at("default/sq/runs.csv")));
 
-  const Output bad = run({"study", *dir_ / "study.json", "--out", dir / "t", "--sweeps", "sq,mux",
-                          "--no-figure", "--quiet"});
-  EXPECT_EQ(bad.code, 2) << bad.err;
-  EXPECT_NE(bad.err.find("--sweeps: no sweep 'mux' in the study; allowed: mix, sq"),
-            std::string::npos)
-      << bad.err;
-  EXPECT_FALSE(exists(dir / "t"));
-  const Output bad_arm = run({"study", *dir_ / "study.json", "--out", dir / "t", "--arms",
-                              "bouncy,springy", "--no-figure", "--quiet"});
-  EXPECT_EQ(bad_arm.code, 2) << bad_arm.err;
-  EXPECT_NE(bad_arm.err.find("--arms: no arm 'springy' in the study; allowed: default, bouncy"),
-            std::string::npos)
-      << bad_arm.err;
-  EXPECT_FALSE(exists(dir / "t"));
+  struct BadName {
+    std::string flag, list, says;
+  };
+  for (const BadName& b :
+       {BadName{"--sweeps", "sq,mux", "--sweeps: no sweep 'mux' in the study; allowed: mix, sq"},
+        BadName{"--arms", "bouncy,springy",
+                "--arms: no arm 'springy' in the study; allowed: default, bouncy"}}) {
+    const Output bad = run({"study", *dir_ / "study.json", "--out", dir / "t", b.flag, b.list,
+                            "--no-figure", "--quiet"});
+    EXPECT_EQ(bad.code, 2) << bad.err;
+    EXPECT_NE(bad.err.find(b.says), std::string::npos) << bad.err;
+    EXPECT_FALSE(exists(dir / "t"));
+  }
 }
 
 TEST(CliStudyOneArm, WritesNoPairedFileAndPrintsNoPairedTable) {
