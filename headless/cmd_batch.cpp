@@ -157,18 +157,15 @@ void add_sweep_flags(CLI::App& sub, BatchOptions& o) {
   sub.add_option("--shapes", o.shapes,
                  "comma-separated shapes (" + shape_names_joined() + ") or all [default: --shape]")
       ->type_name("LIST")
-      ->check(non_empty_list("shape names, comma-separated, or all"))
-      ->multi_option_policy(CLI::MultiOptionPolicy::TakeLast);
+      ->check(non_empty_list("shape names, comma-separated, or all"));
   sub.add_option("--apertures", o.apertures,
                  "comma-separated apertures in d, each a number or start:stop:step (inclusive) "
                  "[default: --aperture]")
       ->type_name("LIST")
-      ->check(non_empty_list("apertures in d, comma-separated, each a number or start:stop:step"))
-      ->multi_option_policy(CLI::MultiOptionPolicy::TakeLast);
+      ->check(non_empty_list("apertures in d, comma-separated, each a number or start:stop:step"));
   sub.add_option("--runs", o.runs, "runs per shape and aperture")
       ->capture_default_str()
-      ->check(CLI::Range(int64_t{1}, int64_t{100000000}))
-      ->multi_option_policy(CLI::MultiOptionPolicy::TakeLast);
+      ->check(CLI::Range(int64_t{1}, int64_t{100000000}));
 }
 
 }  // namespace
@@ -185,15 +182,12 @@ void add_batch_command(CLI::App& app, std::vector<std::shared_ptr<BatchPlugin>> 
   add_sweep_flags(*sub, *o);
   sub->add_option("--out", o->out, "output directory (created if needed)")
       ->required()
-      ->type_name("DIR")
-      ->multi_option_policy(CLI::MultiOptionPolicy::TakeLast);
+      ->type_name("DIR");
   sub->add_option("--threads", o->threads, "worker threads, one world each [default: all cores]")
-      ->check(CLI::Range(0, 4096))
-      ->multi_option_policy(CLI::MultiOptionPolicy::TakeLast);
+      ->check(CLI::Range(0, 4096));
   sub->add_option("--shard", o->shard,
                   "run only shard i of n (0-based, 0 <= i < n, as Slurm's SLURM_ARRAY_TASK_ID): "
                   "unit k of the sweep goes to shard k mod n; merge shards with clogbox stats")
-      ->multi_option_policy(CLI::MultiOptionPolicy::TakeLast)
       ->capture_default_str()
       ->type_name("i/n");
   sub->add_flag("--resume", o->resume,
@@ -207,13 +201,11 @@ void add_batch_command(CLI::App& app, std::vector<std::shared_ptr<BatchPlugin>> 
       *sub,
       {"run each (shape, D) point until the 95% Wilson intervals of its J_N (--N) are about +-H: "
        "a pilot of --min-runs fixes the point's final size, at most --max-runs (docs/cli.md)",
-       "--runs"},
-      /*take_last=*/true);
+       "--runs"});
   sub->add_option("--targets", o->targets,
                   "with --precision and --shard: the points' final sizes, fixed by a merge of the "
                   "shards' pilots (clogbox stats SHARD_DIRS... --out DIR; docs/cli.md)")
-      ->type_name("DIR")
-      ->multi_option_policy(CLI::MultiOptionPolicy::TakeLast);
+      ->type_name("DIR");
   sub->add_flag("--quiet", o->quiet, "no progress on stderr");
   add_config_flags(*sub, o->config);
   for (const auto& p : o->plugins) p->add_flags(*sub);

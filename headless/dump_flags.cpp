@@ -16,12 +16,10 @@ void add_dump_flags(CLI::App& app, DumpOptions& o, const std::string& what) {
                  "write the grains' states as VTK XML files (ParaView) into DIR: " + what +
                      ", walls.vtp and states.pvd (docs/cli.md, \"State dumps\")")
       ->type_name("DIR")
-      ->multi_option_policy(CLI::MultiOptionPolicy::TakeLast)
       ->group("State dumps");
   app.add_option("--dump-every", o.every, "with --dump: a frame every K steps from the opening")
       ->type_name("K")
       ->check(integer_in(1, INT64_MAX))
-      ->multi_option_policy(CLI::MultiOptionPolicy::TakeLast)
       ->group("State dumps");
   app.add_option_function<std::string>(
          "--dump-at",
@@ -32,7 +30,6 @@ void add_dump_flags(CLI::App& app, DumpOptions& o, const std::string& what) {
          std::string("with --dump: frames at these events (") + kDumpEventNames +
              ", comma-separated) [default: open,clog without --dump-every]")
       ->type_name("EVENTS")
-      ->multi_option_policy(CLI::MultiOptionPolicy::TakeLast)
       ->group("State dumps");
 }
 

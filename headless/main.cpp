@@ -24,6 +24,10 @@ void add_commands(CLI::App& app, const std::vector<std::shared_ptr<BatchPlugin>>
   // The version, the off-screen GL backends built and the one `--gl auto` takes on this machine.
   app.set_version_flag("--version", [] { return version_text(); });
   app.require_subcommand(1);
+  // One rule for every flag of every command: given twice, the last one wins, as for the
+  // configuration flags, so that a job script can append overrides to a common command line.
+  // Subcommands copy these defaults when they are added, below.
+  app.option_defaults()->multi_option_policy(CLI::MultiOptionPolicy::TakeLast);
   // Parse errors in the same one-line form as every other input error, with the command's help.
   app.failure_message([](const CLI::App* top, const CLI::Error& e) {
     std::string command;

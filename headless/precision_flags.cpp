@@ -8,7 +8,7 @@
 
 namespace clogbox::cli {
 
-void PrecisionFlagSet::add_to(CLI::App& sub, const Help& help, bool take_last) {
+void PrecisionFlagSet::add_to(CLI::App& sub, const Help& help) {
   CLI::Option* precision = sub.add_option("--precision", precision_, help.precision);
   CLI::Option* min_runs = sub.add_option(
       "--min-runs", min_runs_,
@@ -20,9 +20,6 @@ void PrecisionFlagSet::add_to(CLI::App& sub, const Help& help, bool take_last) {
   precision->type_name("H");
   min_runs->type_name("M");
   max_runs->type_name("M");
-  if (take_last)
-    for (CLI::Option* option : {precision, min_runs, max_runs})
-      option->multi_option_policy(CLI::MultiOptionPolicy::TakeLast);
   precision_option_ = precision;
   min_runs_option_ = min_runs;
   max_runs_option_ = max_runs;

@@ -29,9 +29,7 @@ class PrecisionFlagSet {
     std::string precision;         // --precision's help: what the rule does in this command
     std::string max_runs_default;  // what --max-runs is without it ("--runs", "the preset's runs")
   };
-  // `take_last`: a repeated flag takes its last value (batch's rule for every flag, so that a
-  // job script can append to a common command line) instead of being refused.
-  void add_to(CLI::App& sub, const Help& help, bool take_last = false);
+  void add_to(CLI::App& sub, const Help& help);
   // What the command line gave; targets is left false.
   PrecisionFlags given() const;
 

@@ -134,6 +134,8 @@ void add_replay_flags(CLI::App& app, ReplayRequest& replay, ViewerOptions& optio
 ParseResult parse_options_or_throw(int argc, const char* const* argv, ViewerOptions& options) {
   CLI::App app{"clogbox-viewer: watch grains clog a 2D silo (Box2D), one avalanche at a time"};
   app.set_version_flag("--version", CLOGBOX_VERSION);
+  // As in clogbox: a flag given twice takes its last value.
+  app.option_defaults()->multi_option_policy(CLI::MultiOptionPolicy::TakeLast);
 
   // The configuration flags are clogbox's own (clogbox_flags): the engine's field table, so they
   // match clogbox's flags and config-file keys, with the same parsing and error wording.
