@@ -4,6 +4,9 @@
 //   avalanche/<shape>:  a whole discharge (open, flow, clog window) through the engine vs a bare
 //                       Box2D loop applying the same rules with the minimum of bookkeeping;
 //                       five repetitions, compared by their medians
+//   knob/<knob>/<shape>: one engine step with one of Box2D 2.1's emulated rules switched on,
+//                       vs the engine's default step on the same settled silo (what a study arm
+//                       with that knob costs; the physics differ, so this is a cost per step)
 //   batch/threads:      avalanches per second with 1 and 2 worker threads
 // Ratios are printed after the Google Benchmark table.
 #include <benchmark/benchmark.h>
@@ -61,6 +64,27 @@ void BM_StepEngine(benchmark::State& state, Shape shape) {
   const Config c = paper_config(shape);
   Simulation sim(c, 1);
   sim.load(settled(c));
+  sim.open_aperture();
+  for (auto _ : state) sim.step();
+}
+
+// The emulated rules of Box2D 2.1 that do work outside Box2D's step (a study knob each).
+struct Knob {
+  const char* name;
+  void (*apply)(Config&);
+};
+const Knob kKnobs[] = {
+    {"position-tolerance-1.5", [](Config& c) { c.position_tolerance = 1.5; }},
+    {"reference-face-hill-climb", [](Config& c) { c.reference_face = ReferenceFace::kHillClimb; }},
+    {"block-solver-limit-100", [](Config& c) { c.block_solver_limit = 100; }},
+};
+
+void BM_StepKnob(benchmark::State& state, Shape shape, const Knob* knob) {
+  Config c = paper_config(shape);
+  const Packing& p = settled(c);  // the default's packing: the same scene as step/engine
+  knob->apply(c);
+  Simulation sim(c, 1);
+  sim.load(p);
   sim.open_aperture();
   for (auto _ : state) sim.step();
 }
@@ -130,18 +154,36 @@ void print_ratio(const char* label, const std::string& num, const std::string& d
 // engine and bare Box2D repetitions, so that a slow spell of the machine falls on both).
 constexpr int kDischargeRepetitions = 5;
 
+// Every step case times the same steps, the first kSteps after the opening of the same settled
+// packing (the cost of a step changes as the silo empties and clogs), three times, by the median.
+constexpr int kSteps = 400;
+constexpr int kStepRepetitions = 3;
+void step_case(benchmark::internal::Benchmark* b) {
+  b->Unit(benchmark::kMillisecond)
+      ->Iterations(kSteps)
+      ->Repetitions(kStepRepetitions)
+      ->ReportAggregatesOnly(true);
+}
+const std::string kStepSuffix =
+    "/iterations:" + std::to_string(kSteps) + "/repeats:" + std::to_string(kStepRepetitions);
+
 }  // namespace
 
 int main(int argc, char** argv) {
   const Shape shapes[] = {Shape::kDisk, Shape::kSquare, Shape::kTriangle};
   for (Shape s : shapes) {
     const std::string n = shape_name(s);
-    benchmark::RegisterBenchmark(("step/engine/" + n).c_str(), BM_StepEngine, s)
-        ->Unit(benchmark::kMillisecond)
-        ->MinTime(2.0);
-    benchmark::RegisterBenchmark(("step/bare/" + n).c_str(), BM_StepBare, s)
-        ->Unit(benchmark::kMillisecond)
-        ->MinTime(2.0);
+    benchmark::RegisterBenchmark(("step/engine/" + n).c_str(), BM_StepEngine, s)->Apply(step_case);
+    benchmark::RegisterBenchmark(("step/bare/" + n).c_str(), BM_StepBare, s)->Apply(step_case);
+  }
+  const Shape knob_shapes[] = {Shape::kSquare, Shape::kHeptagon};
+  for (Shape s : knob_shapes) {
+    if (s == Shape::kHeptagon)  // squares' default step is registered above
+      benchmark::RegisterBenchmark("step/engine/heptagon", BM_StepEngine, s)->Apply(step_case);
+    for (const Knob& k : kKnobs)
+      benchmark::RegisterBenchmark(("knob/" + std::string(k.name) + "/" + shape_name(s)).c_str(),
+                                   BM_StepKnob, s, &k)
+          ->Apply(step_case);
   }
   for (Shape s : shapes) {
     const std::string n = shape_name(s);
@@ -168,12 +210,20 @@ int main(int argc, char** argv) {
   std::printf("\nRatios of CPU time (engine / bare Box2D; 1.00 = no overhead)\n");
   for (Shape s : shapes) {
     const std::string n = shape_name(s);
-    print_ratio(("step " + n).c_str(), "step/engine/" + n + "/min_time:2.000",
-                "step/bare/" + n + "/min_time:2.000");
+    print_ratio(("step " + n).c_str(), "step/engine/" + n + kStepSuffix,
+                "step/bare/" + n + kStepSuffix);
     const std::string repeated = "/iterations:2/repeats:" + std::to_string(kDischargeRepetitions);
     print_ratio(("avalanche " + n + " (medians)").c_str(), "avalanche/engine/" + n + repeated,
                 "avalanche/bare/" + n + repeated);
   }
+  std::printf("\nRatios of CPU time per step (engine with the knob / engine's default)\n");
+  for (Shape s : knob_shapes)
+    for (const Knob& k : kKnobs) {
+      const std::string n = shape_name(s);
+      print_ratio((std::string(k.name) + " " + n).c_str(),
+                  "knob/" + std::string(k.name) + "/" + n + kStepSuffix,
+                  "step/engine/" + n + kStepSuffix);
+    }
   if (g_seconds.count("batch/threads/1/iterations:1/real_time") &&
       g_seconds.count("batch/threads/2/iterations:1/real_time"))
     std::printf("%-34s %.3f\n", "batch throughput 2 threads / 1",
