@@ -12,7 +12,8 @@
 # array that starts at 1 (--array=1-3); an array that is not one range is refused with a message;
 # precision_sweep.sh (a --precision sweep: pilot array, merge, finish array, merge, chained by
 # dependencies) equals one unsharded precision batch; reproduce_paper.slurm on a tiny preset, merged by `clogbox plot`, equals one `clogbox
-# reproduce`. Every daemon is stopped by its pid and the directory removed, also on failure.
+# reproduce`; study.slurm on a tiny two-arm study, merged by `clogbox study --merge`, equals one
+# `clogbox study`. Every daemon is stopped by its pid and the directory removed, also on failure.
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 clogbox=$(realpath "${1:-$root/build/headless/clogbox}")
@@ -342,6 +343,33 @@ for f in figure2.png figure3.png figure1_montage.png; do
 done
 say "reproduce_paper.slurm: figure2.csv and figure3.csv equal the unsharded reproduce's; figures drawn"
 
+# ---- study.slurm on a tiny two-arm study, merged with clogbox study --merge
+cat >"$work/tiny-study.json" <<'EOF'
+{"runs": 4,
+ "set": {"grains": 150, "width": 10, "height": 25, "clog-timeout": 1},
+ "sweeps": [{"name": "mix", "shapes": "disk,square", "apertures": "3,4"}],
+ "arms": [{"name": "default"}, {"name": "bouncy", "set": {"restitution-threshold": 0}}]}
+EOF
+say "the unsharded reference: clogbox study tiny-study.json"
+"$clogbox" study "$work/tiny-study.json" --no-figure --quiet --threads 2 \
+  --out "$work/reference-study" >/dev/null 2>&1 || fail "the unsharded study failed"
+# RUNS empty: the study file's runs (the batch tests above exported RUNS=8).
+export OUT=$work/study STUDY=$work/tiny-study.json RUNS=
+array=$(submit --array=0-2 "$root/assets/cluster/study.slurm")
+merged=$(submit --dependency=afterok:"$array" --job-name=clogbox-study-merge \
+  --wrap "\"$clogbox\" study \"$STUDY\" --merge \"$OUT\"/shard-* --out \"$OUT/merged\"")
+say "submitted study array $array and merge job $merged (afterok)"
+wait_job "$merged"
+wait_job "$array"
+for arm in default bouncy; do
+  same_result "$work/reference-study/$arm/mix" "$OUT/merged/$arm/mix" "study.slurm, arm $arm"
+done
+cmp -s "$work/reference-study/study.csv" "$OUT/merged/study.csv" ||
+  fail "study.slurm: the merged study.csv differs from the unsharded study's"
+[ -s "$OUT/merged/study.png" ] || fail "study.slurm: the merge drew no study.png"
+say "study.slurm: the merged study.csv equals the unsharded study's; study.png drawn"
+check_time
+
 # ---- nothing left behind
 stop_daemons
 for f in "$work"/*.pid "$work"/munge/munged.pid; do
@@ -350,4 +378,4 @@ for f in "$work"/*.pid "$work"/munge/munged.pid; do
   ! kill -0 "$pid" 2>/dev/null || fail "a daemon (pid $pid, from ${f#"$work"/}) is still running"
 done
 say "all daemons stopped; $((SECONDS)) s in all"
-echo "cluster: 6 passed, 0 failed"
+echo "cluster: 7 passed, 0 failed"

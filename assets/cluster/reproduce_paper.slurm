@@ -20,18 +20,11 @@ OUT=${OUT:-$PWD/clogbox-paper}
 CLOGBOX=${CLOGBOX:-clogbox}
 PRESET=${PRESET:-paper}
 
-# This task's shard: its 0-based position in the array, whatever the array's first id
-# (--array=1-16 gives shards 0..15 of 16, as --array=0-15 does). Slurm's SLURM_ARRAY_TASK_COUNT is
-# the number of tasks; an array that is not one evenly stepped range (--array=0,2,5) is refused,
-# since its ids do not number the shards.
-: "${SLURM_ARRAY_TASK_ID:?submit as a job array: sbatch --array=0-(n-1)}"
-step=${SLURM_ARRAY_TASK_STEP:-1}
-if ((SLURM_ARRAY_TASK_MAX != SLURM_ARRAY_TASK_MIN + (SLURM_ARRAY_TASK_COUNT - 1) * step)); then
-  echo "reproduce_paper.slurm: --array must be one range such as 0-15 or 1-16 (got ids ${SLURM_ARRAY_TASK_MIN}..${SLURM_ARRAY_TASK_MAX} for ${SLURM_ARRAY_TASK_COUNT} tasks)" >&2
-  exit 2
-fi
-index=$(((SLURM_ARRAY_TASK_ID - SLURM_ARRAY_TASK_MIN) / step))
-SHARD="${index}/${SLURM_ARRAY_TASK_COUNT}"
+# This task's shard (array_shard.sh). Slurm runs a copy of this script from its spool directory,
+# so the helper is found from where the job was submitted (the repository's top), or CLUSTER_DIR.
+# shellcheck source=SCRIPTDIR/array_shard.sh
+. "${CLUSTER_DIR:-${SLURM_SUBMIT_DIR:-$PWD}/assets/cluster}/array_shard.sh"
+array_shard reproduce_paper.slurm
 
 mkdir -p "$OUT"
 srun "$CLOGBOX" reproduce --preset "$PRESET" --shard "$SHARD" \
