@@ -45,6 +45,33 @@ bool miter(Point p, Point n0, Point n1, float half, Point& left, Point& right) {
   return true;
 }
 
+// The offset points of a stroke at each of its vertices: where the segment before the vertex
+// ends (in_) and the one after it starts (out_), on its left and right. They coincide at a
+// mitred vertex and at an open end.
+struct StrokeJoints {
+  explicit StrokeJoints(size_t n) : in_l(n), in_r(n), out_l(n), out_r(n) {}
+  std::vector<Point> in_l, in_r, out_l, out_r;
+
+  void set(size_t i, Point left, Point right) {
+    in_l[i] = out_l[i] = left;
+    in_r[i] = out_r[i] = right;
+  }
+  // Vertex i at p, too sharp to mitre: each segment ends square on its own normal, and the
+  // wedges between the two ends are filled on both sides.
+  void bevel(size_t i, Point p, Point n0, Point n1, float half, Color c,
+             std::vector<DrawList::Vertex>& tris) {
+    in_l[i] = add(p, mul(n0, half));
+    in_r[i] = sub(p, mul(n0, half));
+    out_l[i] = add(p, mul(n1, half));
+    out_r[i] = sub(p, mul(n1, half));
+    for (const Point& v : {p, in_l[i], out_l[i], p, in_r[i], out_r[i]}) tris.push_back({v, c});
+  }
+  // The quad of the segment from vertex i to vertex j.
+  void segment(size_t i, size_t j, Color c, std::vector<DrawList::Vertex>& tris) const {
+    push_quad(tris, out_l[i], in_l[j], in_r[j], out_r[i], c);
+  }
+};
+
 }  // namespace
 
 DrawList::Batch& DrawList::current() {
@@ -163,32 +190,17 @@ void DrawList::stroke_closed(const std::vector<Point>& pts, float width, Color c
   const float half = width / 2;
   auto& tris = current().triangles;
   // Offset points at every vertex; a bevelled vertex gets separate points for its two edges.
-  std::vector<Point> in_l(n), in_r(n), out_l(n), out_r(n);
+  StrokeJoints joints(n);
   for (size_t i = 0; i < n; ++i) {
     const Point prev = pts[(i + n - 1) % n], p = pts[i], next = pts[(i + 1) % n];
     const Point n0 = unit_normal(prev, p), n1 = unit_normal(p, next);
     Point l, r;
-    if (miter(p, n0, n1, half, l, r)) {
-      in_l[i] = out_l[i] = l;
-      in_r[i] = out_r[i] = r;
-    } else {
-      in_l[i] = add(p, mul(n0, half));
-      in_r[i] = sub(p, mul(n0, half));
-      out_l[i] = add(p, mul(n1, half));
-      out_r[i] = sub(p, mul(n1, half));
-      // Bevel: fill the wedges between the two edges' ends on both sides.
-      tris.push_back({p, c});
-      tris.push_back({in_l[i], c});
-      tris.push_back({out_l[i], c});
-      tris.push_back({p, c});
-      tris.push_back({in_r[i], c});
-      tris.push_back({out_r[i], c});
-    }
+    if (miter(p, n0, n1, half, l, r))
+      joints.set(i, l, r);
+    else
+      joints.bevel(i, p, n0, n1, half, c, tris);
   }
-  for (size_t i = 0; i < n; ++i) {
-    const size_t j = (i + 1) % n;
-    push_quad(tris, out_l[i], in_l[j], in_r[j], out_r[i], c);
-  }
+  for (size_t i = 0; i < n; ++i) joints.segment(i, (i + 1) % n, c, tris);
 }
 
 void DrawList::stroke_polyline(const std::vector<Point>& pts, float width, Color c) {
@@ -197,34 +209,20 @@ void DrawList::stroke_polyline(const std::vector<Point>& pts, float width, Color
   record(ShapeKind::kPolyline, pts, c).width = width;
   const float half = width / 2;
   auto& tris = current().triangles;
-  std::vector<Point> in_l(n), in_r(n), out_l(n), out_r(n);
+  StrokeJoints joints(n);
   for (size_t i = 0; i < n; ++i) {
     const Point p = pts[i];
     const Point n0 = i > 0 ? unit_normal(pts[i - 1], p) : unit_normal(p, pts[i + 1]);
     const Point n1 = i + 1 < n ? unit_normal(p, pts[i + 1]) : n0;
     Point l, r;
-    if (i > 0 && i + 1 < n && !miter(p, n0, n1, half, l, r)) {
-      in_l[i] = add(p, mul(n0, half));
-      in_r[i] = sub(p, mul(n0, half));
-      out_l[i] = add(p, mul(n1, half));
-      out_r[i] = sub(p, mul(n1, half));
-      tris.push_back({p, c});
-      tris.push_back({in_l[i], c});
-      tris.push_back({out_l[i], c});
-      tris.push_back({p, c});
-      tris.push_back({in_r[i], c});
-      tris.push_back({out_r[i], c});
-      continue;
-    }
-    if (i == 0 || i + 1 == n) {  // butt ends
-      l = add(p, mul(n0, half));
-      r = sub(p, mul(n0, half));
-    }
-    in_l[i] = out_l[i] = l;
-    in_r[i] = out_r[i] = r;
+    if (i == 0 || i + 1 == n)  // butt ends
+      joints.set(i, add(p, mul(n0, half)), sub(p, mul(n0, half)));
+    else if (miter(p, n0, n1, half, l, r))
+      joints.set(i, l, r);
+    else
+      joints.bevel(i, p, n0, n1, half, c, tris);
   }
-  for (size_t i = 0; i + 1 < n; ++i)
-    push_quad(tris, out_l[i], in_l[i + 1], in_r[i + 1], out_r[i], c);
+  for (size_t i = 0; i + 1 < n; ++i) joints.segment(i, i + 1, c, tris);
 }
 
 void DrawList::line(Point a, Point b, float width, Color c) {
