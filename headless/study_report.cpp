@@ -14,6 +14,7 @@
 #include "clogbox/paired.h"
 #include "clogbox/render/figures.h"
 #include "clogbox/render/plot.h"
+#include "clogbox/study_shapes.h"
 #include "cmd_snapshot.h"
 #include "commands.h"
 #include "gl_flag.h"
@@ -100,6 +101,23 @@ void print_shift_differences(const std::vector<StudyShiftDifferences>& arms) {
   }
 }
 
+// Within each arm's batch over each sweep, its shapes against each other at each aperture
+// (study_shapes.h): a table and OUT/study_shapes.csv, when some sweep has two shapes.
+void report_shapes(const std::vector<ArmSweepJournal>& journals, const std::vector<int>& ns,
+                   const std::string& out) {
+  std::vector<StudyShapeDifference> differences;
+  for (const ArmSweepJournal& j : journals) {
+    const auto d =
+        study_shape_differences(j.arm->name, j.sweep->name, journal_statistics(j.records, ns), ns);
+    differences.insert(differences.end(), d.begin(), d.end());
+  }
+  if (differences.empty()) return;
+  std::printf("\n");
+  std::fputs(study_shapes_table(differences).c_str(), stdout);
+  write_file_atomically(out + "/study_shapes.csv", study_shapes_csv(differences));
+  std::printf("study: wrote %s/study_shapes.csv\n", out.c_str());
+}
+
 // J_N by arm (named on the x axis), one series per (shape, D), one panel per N.
 render::Figure study_figure(const StudyPlan& plan, const std::vector<StudyRow>& rows,
                             const std::vector<int>& ns) {
@@ -163,6 +181,7 @@ void report_study(const StudyPlan& plan, const std::string& out, const std::vect
   write_file_atomically(out + "/study.csv", study_csv(rows, ns));
   std::fputs(study_table(rows, ns).c_str(), stdout);
   std::printf("study: wrote %s/study.csv\n", out.c_str());
+  report_shapes(journals, ns, out);
   // A study of one arm has nothing to pair: no table, and no study_paired.csv written (nor one
   // removed: like study.png under --no-figure, a file left by an earlier report stays).
   if (plan.arms.size() > 1) {

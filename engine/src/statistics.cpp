@@ -32,6 +32,15 @@ Proportion wilson_interval(int64_t successes, int64_t trials, double z) {
   return p;
 }
 
+ProportionDifference newcombe_difference(const Proportion& a, const Proportion& b) {
+  ProportionDifference d;
+  if (a.trials == 0 || b.trials == 0) return d;
+  d.value = a.value - b.value;
+  d.low = d.value - std::hypot(a.value - a.low, b.high - b.value);
+  d.high = d.value + std::hypot(a.high - a.value, b.value - b.low);
+  return d;
+}
+
 Proportion jamming_probability(const std::vector<AvalancheSample>& avalanches, int n) {
   int64_t jammed = 0;
   for (const auto& a : avalanches)

@@ -1,7 +1,7 @@
 // The fidelity studies' journals committed in docs/fidelity/ report again to the committed
 // tables: `clogbox study FILE --out COPY --report` on a copy of each directory writes the same
-// study.csv, study_paired.csv and study_differences.csv byte for byte, so the numbers in
-// docs/fidelity.md can be drawn again by anyone from the repository, as it says.
+// study.csv, study_paired.csv, study_differences.csv and study_shapes.csv byte for byte, so the
+// numbers in docs/fidelity.md can be drawn again by anyone from the repository, as it says.
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -25,10 +25,17 @@ void expect_reports_again(const std::string& study, const std::string& journals,
   fs::remove(copy + "/study.csv");
   fs::remove(copy + "/study_paired.csv");
   fs::remove(copy + "/study_differences.csv");
+  fs::remove(copy + "/study_shapes.csv");
   const Output o =
       run({"study", src + "assets/studies/" + study, "--out", copy, "--report", "--no-figure"});
   ASSERT_EQ(o.code, 0) << o.err;
   EXPECT_EQ(slurp(copy + "/study.csv"), slurp(src + "docs/fidelity/" + journals + "/study.csv"));
+  // The shapes' differences exist where a sweep has two shapes, and are then committed too.
+  const std::string shapes = "docs/fidelity/" + journals + "/study_shapes.csv";
+  EXPECT_EQ(fs::exists(copy + "/study_shapes.csv"), fs::exists(src + shapes)) << shapes;
+  if (fs::exists(src + shapes)) {
+    EXPECT_EQ(slurp(copy + "/study_shapes.csv"), slurp(src + shapes));
+  }
   if (paired_committed) {
     for (const char* table : {"/study_paired.csv", "/study_differences.csv"}) {
       ASSERT_TRUE(fs::exists(copy + table)) << table;

@@ -219,3 +219,30 @@ TEST(CliStudyOneArm, WritesNoPairedFileAndPrintsNoPairedTable) {
   EXPECT_FALSE(exists(dir / "s/study_paired.csv"));
   EXPECT_EQ(o.out.find("paired"), std::string::npos) << o.out;
 }
+
+TEST_F(CliStudy, ShapesCsvComparesTheShapesOfEachSweepByTheirOwnJN) {
+  // Disks against squares within "mix" (both arms, both apertures, both N); "sq" has one shape.
+  const auto [header, rows] = read_csv(at("study_shapes.csv"));
+  EXPECT_EQ(header,
+            "arm,sweep,aperture,N,first_shape,first_runs,first_J,second_shape,second_runs,"
+            "second_J,difference,low,high");
+  ASSERT_EQ(rows.size(), 2u * 2u * 2u) << slurp(at("study_shapes.csv"));
+  // The study table's own J_N, by arm, shape, D and N.
+  std::map<std::tuple<std::string, std::string, std::string, std::string>, double> j;
+  for (const Row& r : read_csv(at("study.csv")).second)
+    for (const std::string n : {"5", "15"})
+      j[{r.at("arm"), r.at("shape"), r.at("aperture"), n}] = std::stod(r.at("J_" + n));
+  for (const Row& r : rows) {
+    EXPECT_EQ(r.at("sweep"), "mix");
+    EXPECT_EQ(r.at("first_shape"), "disk");
+    EXPECT_EQ(r.at("second_shape"), "square");
+    const double a = j.at({r.at("arm"), "disk", r.at("aperture"), r.at("N")});
+    const double b = j.at({r.at("arm"), "square", r.at("aperture"), r.at("N")});
+    EXPECT_DOUBLE_EQ(std::stod(r.at("first_J")), a);
+    EXPECT_DOUBLE_EQ(std::stod(r.at("second_J")), b);
+    EXPECT_NEAR(std::stod(r.at("difference")), a - b, 1e-12);
+    EXPECT_LE(std::stod(r.at("low")), a - b);
+    EXPECT_GE(std::stod(r.at("high")), a - b);
+  }
+  EXPECT_NE(stdout_->find("shapes against each other"), std::string::npos) << *stdout_;
+}

@@ -27,6 +27,16 @@ struct Proportion {
 // Throws std::invalid_argument unless 0 <= successes <= trials.
 Proportion wilson_interval(int64_t successes, int64_t trials, double z = 1.959963984540054);
 
+// The difference a - b of two independent proportions and its 95% interval by Newcombe's
+// hybrid score method (method 10 of R. G. Newcombe, Stat. Med. 17 (1998) 873-890), built from the
+// two Wilson intervals: [d - sqrt((a - a.low)^2 + (b.high - b)^2),
+// d + sqrt((a.high - a)^2 + (b - b.low)^2)]. It is a test at the 5% level, where two disjoint
+// Wilson intervals are a far stricter one. With no trials on either side it is [-1, 1].
+struct ProportionDifference {
+  double value = 0, low = -1, high = 1;
+};
+ProportionDifference newcombe_difference(const Proportion& a, const Proportion& b);
+
 // J_N = #(uncensored avalanches with s < N) / #(all avalanches, censored included).
 // A censored avalanche with size >= N certainly did not clog before N; a censored one with size < N
 // is counted as not clogged too (the silo emptied: it never clogged at all).
