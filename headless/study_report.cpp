@@ -182,10 +182,12 @@ void report_study(const StudyPlan& plan, const std::string& out, const std::vect
   std::fputs(study_table(rows, ns).c_str(), stdout);
   std::printf("study: wrote %s/study.csv\n", out.c_str());
   report_shapes(journals, ns, out);
-  // A study of one arm has nothing to pair: no table, and no study_paired.csv written (nor one
-  // removed: like study.png under --no-figure, a file left by an earlier report stays).
-  if (plan.arms.size() > 1) {
-    const std::vector<StudyPairing> pairings = study_pairings(plan, journals, ns);
+  // A study of one arm, or one whose other arms have no journal yet, has nothing to pair: no
+  // table, and no study_paired.csv written (nor one removed: like study.png under --no-figure, a
+  // file left by an earlier report stays).
+  const std::vector<StudyPairing> pairings =
+      plan.arms.size() > 1 ? study_pairings(plan, journals, ns) : std::vector<StudyPairing>{};
+  if (!pairings.empty()) {
     for (const StudyPairing& p : pairings) {
       // Both journals exist but share no avalanche yet (one was just started): a line saying
       // so, where a table would be a header over nothing.

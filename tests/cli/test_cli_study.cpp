@@ -220,6 +220,17 @@ TEST(CliStudyOneArm, WritesNoPairedFileAndPrintsNoPairedTable) {
   EXPECT_EQ(o.out.find("paired"), std::string::npos) << o.out;
 }
 
+TEST_F(CliStudy, AStudyWhoseOtherArmsHaveNotRunYetWritesNoPairedFile) {
+  TempDir dir("study-first-arm");
+  const Output o =
+      run({"study", *dir_ / "study.json", "--out", dir / "s", "--arms", "default", "--sweeps", "sq",
+           "--N", "5,15", "--no-figure", "--threads", "2", "--quiet"});
+  ASSERT_EQ(o.code, 0) << o.err;
+  EXPECT_TRUE(exists(dir / "s/study.csv"));
+  EXPECT_FALSE(exists(dir / "s/study_paired.csv"));
+  EXPECT_EQ(o.out.find("paired"), std::string::npos) << o.out;
+}
+
 TEST_F(CliStudy, ShapesCsvComparesTheShapesOfEachSweepByTheirOwnJN) {
   // Disks against squares within "mix" (both arms, both apertures, both N); "sq" has one shape.
   const auto [header, rows] = read_csv(at("study_shapes.csv"));
