@@ -80,27 +80,23 @@ void merge_study(const StudyMerge& merge, const std::vector<const StudyArm*>& ar
   if (ec) throw UsageError("--out: cannot create " + merge.out + ": " + ec.message());
   write_file_atomically(merge.out + "/study.json", merge.study_text);
   for (const BatchMerge& m : merges) {
-    const StudyArm* arm = m.arm;
-    const StudySweep* sweep = m.sweep;
-    {
-      MergeRequest request;
-      request.inputs = m.inputs;
-      if (request.inputs.empty()) {
-        if (!merge.quiet)
-          std::fprintf(stderr, "clogbox study: arm %s, sweep %s: in no shard yet; left out\n",
-                       arm->name.c_str(), sweep->name.c_str());
-        continue;
-      }
-      request.out = study_batch_dir(merge.out, *arm, *sweep);
-      request.ns = merge.ns;
-      request.notes = merge.quiet ? nullptr : stderr;
-      request.drawing_backend = drawing_backend;
+    if (m.inputs.empty()) {
       if (!merge.quiet)
-        std::fprintf(stderr, "clogbox study: arm %s, sweep %s: %zu shard(s) -> %s\n",
-                     arm->name.c_str(), sweep->name.c_str(), request.inputs.size(),
-                     request.out.c_str());
-      merge_batches(request);
+        std::fprintf(stderr, "clogbox study: arm %s, sweep %s: in no shard yet; left out\n",
+                     m.arm->name.c_str(), m.sweep->name.c_str());
+      continue;
     }
+    MergeRequest request;
+    request.inputs = m.inputs;
+    request.out = study_batch_dir(merge.out, *m.arm, *m.sweep);
+    request.ns = merge.ns;
+    request.notes = merge.quiet ? nullptr : stderr;
+    request.drawing_backend = drawing_backend;
+    if (!merge.quiet)
+      std::fprintf(stderr, "clogbox study: arm %s, sweep %s: %zu shard(s) -> %s\n",
+                   m.arm->name.c_str(), m.sweep->name.c_str(), request.inputs.size(),
+                   request.out.c_str());
+    merge_batches(request);
   }
 }
 
