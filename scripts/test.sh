@@ -20,8 +20,12 @@ scripts/build.sh build
 
 stage "ASan/UBSan build and tests"
 # The viewer's window and the benchmarks stay out of this build (the window is tested under
-# Xvfb above; Mesa's own allocations are not ours to check); everything else is built with -O2.
-scripts/build.sh build-asan -DCMAKE_BUILD_TYPE=Release -DCMAKE_CXX_FLAGS_RELEASE=-O2 \
+# Xvfb above; Mesa's own allocations are not ours to check). Everything else is built with -Og:
+# instrumented code costs about twice as long to optimise at -O1 or -O2 (headless/cmd_study.cpp:
+# 23.8 s at -O2, 13.9 s at -Og), while the tests' time depends little on it, the simulation's
+# inner loop being Debian's optimised Box2D (on 2 cores: this build 7 min 15 s against about
+# 12 min 50 s at -O2, its tests 4 min 42 s against 3 min 48 s).
+scripts/build.sh build-asan -DCMAKE_BUILD_TYPE=Release -DCMAKE_CXX_FLAGS_RELEASE=-Og \
   -DCLOGBOX_SANITIZE=ON -DCLOGBOX_BENCH=OFF -DCLOGBOX_VIEWER=OFF
 (cd build-asan && ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 \
   LSAN_OPTIONS="suppressions=$root/scripts/lsan.supp:print_suppressions=0" \

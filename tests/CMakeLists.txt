@@ -4,7 +4,14 @@ include(GoogleTest)
 # Test sources are compiled at -O1 whatever the build type: they are scaffolding around the
 # engine, which keeps the build's own optimisation, and GoogleTest's macros make -O3 code
 # generation the larger part of the build's time (8.6 s against 6.0 s for one test file here).
-add_compile_options(-O1)
+# Under the sanitizers -Og: instrumented, GoogleTest's macros cost twice as much to optimise at
+# -O1 (28.7 s against 14.1 s for tests/cli/test_reproduce.cpp), while without them -O1 and -Og
+# take the same time.
+if(CLOGBOX_SANITIZE)
+  add_compile_options(-Og)
+else()
+  add_compile_options(-O1)
+endif()
 
 # gtest_discover_tests (one ctest per test, each in its own process), except that each suite named
 # after SHARED_FIXTURE runs as a single ctest: those suites build an expensive input once in
