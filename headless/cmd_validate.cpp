@@ -22,7 +22,8 @@ struct ValidateOptions {
   ConfigOptions config;
   bool quick = false, resume = false, quiet = false;
   std::string apertures, out;  // apertures empty: 3.5,4.5 (the paper's small D); out empty: temp
-  int64_t runs = 0;            // 0: 100 (quick: 8)
+  std::string rule = "intervals";  // checked by the flag: intervals or difference
+  int64_t runs = 0;                // 0: 100 (quick: 8)
   int threads = 0;
   PrecisionFlagSet precision;
 };
@@ -83,9 +84,11 @@ void validate_command(const ValidateOptions& o) {
   }
   const JournalContents contents = read_journal(journal);
   if (!temp.empty()) fs::remove_all(temp);
-  const auto claims = evaluate_paper_claims(journal_statistics(contents.records, {15, 50}));
-  std::printf("\nclaims of the paper (95%% Wilson intervals; a claim holds when they separate):\n");
-  std::fputs(format_claims(claims).c_str(), stdout);
+  const VerdictRule rule =
+      o.rule == "difference" ? VerdictRule::kDifference : VerdictRule::kIntervals;
+  const auto claims = evaluate_paper_claims(journal_statistics(contents.records, {15, 50}), rule);
+  std::printf("\n%s\n", verdict_rule_heading(rule).c_str());
+  std::fputs(format_claims(claims, rule).c_str(), stdout);
   std::fflush(stdout);
   for (const auto& c : claims)
     if (c.verdict == Verdict::kFails) throw ExitStatus{1};
@@ -115,6 +118,12 @@ void add_validate_command(CLI::App& app) {
                   "keep the batch in this directory [default: a temporary one, removed]")
       ->type_name("DIR");
   sub->add_flag("--resume", o->resume, "finish or extend the batch in --out");
+  sub->add_option("--rule", o->rule,
+                  "how a comparison is judged: intervals (the two 95% Wilson intervals "
+                  "disjoint, conservative) or difference (the 95% interval of the difference "
+                  "excludes 0: the 5% test) [default: intervals]")
+      ->type_name("RULE")
+      ->check(CLI::IsMember({"intervals", "difference"}));
   sub->add_option("--threads", o->threads, "worker threads [default: all cores]")
       ->check(CLI::Range(0, 4096));
   o->precision.add_to(*sub,

@@ -4,6 +4,7 @@
 #include <cstdio>
 
 #include "clogbox/number_format.h"
+#include "clogbox/statistics.h"
 
 namespace clogbox {
 
@@ -19,8 +20,25 @@ const char* verdict_name(Verdict v) {
   return "not resolved at this sample size";
 }
 
-Verdict compare_less(const Proportion& a, const Proportion& b) {
+const char* verdict_rule_name(VerdictRule r) {
+  return r == VerdictRule::kDifference ? "difference" : "intervals";
+}
+
+std::string verdict_rule_heading(VerdictRule r) {
+  if (r == VerdictRule::kDifference)
+    return "claims of the paper (95% Newcombe interval of each difference; a comparison holds "
+           "when it excludes 0 in the paper's direction):";
+  return "claims of the paper (95% Wilson intervals; a claim holds when they separate):";
+}
+
+Verdict compare_less(const Proportion& a, const Proportion& b, VerdictRule rule) {
   if (a.trials == 0 || b.trials == 0) return Verdict::kNotResolved;
+  if (rule == VerdictRule::kDifference) {
+    const ProportionDifference d = newcombe_difference(a, b);
+    if (d.high < 0) return Verdict::kHolds;
+    if (d.low > 0) return Verdict::kFails;
+    return Verdict::kNotResolved;
+  }
   if (a.high < b.low) return Verdict::kHolds;
   if (a.low > b.high) return Verdict::kFails;
   return Verdict::kNotResolved;
@@ -36,7 +54,7 @@ const GroupStatistics* find_group(const std::vector<GroupStatistics>& groups, Sh
 }
 
 Comparison compare(const std::vector<GroupStatistics>& groups, Shape less, Shape more, double d,
-                   int n) {
+                   int n, VerdictRule rule) {
   Comparison c;
   c.less = less;
   c.more = more;
@@ -50,7 +68,8 @@ Comparison compare(const std::vector<GroupStatistics>& groups, Shape less, Shape
   };
   c.a = jam(less);
   c.b = jam(more);
-  c.verdict = compare_less(c.a, c.b);
+  if (c.a.trials > 0 && c.b.trials > 0) c.difference = newcombe_difference(c.a, c.b);
+  c.verdict = compare_less(c.a, c.b, rule);
   return c;
 }
 
@@ -65,7 +84,8 @@ Verdict combine(const std::vector<Comparison>& cs) {
 
 }  // namespace
 
-std::vector<Claim> evaluate_paper_claims(const std::vector<GroupStatistics>& groups) {
+std::vector<Claim> evaluate_paper_claims(const std::vector<GroupStatistics>& groups,
+                                         VerdictRule rule) {
   std::vector<double> apertures;
   for (const auto& g : groups) apertures.push_back(g.aperture);
   std::sort(apertures.begin(), apertures.end());
@@ -78,7 +98,7 @@ std::vector<Claim> evaluate_paper_claims(const std::vector<GroupStatistics>& gro
       "disks-vs-polygons", "disks jam less than triangles to hexagons (J_15" + at_small + ")", {}};
   // Heptagons are the paper's own exception ("similar to disks"): they have their claim below.
   for (Shape p : {Shape::kTriangle, Shape::kSquare, Shape::kPentagon, Shape::kHexagon})
-    dp.comparisons.push_back(compare(groups, Shape::kDisk, p, small, 15));
+    dp.comparisons.push_back(compare(groups, Shape::kDisk, p, small, 15, rule));
   out.push_back(dp);
 
   // The paper's words: "a marked reduction in clogging if compared to squares, pentagons and
@@ -89,11 +109,11 @@ std::vector<Claim> evaluate_paper_claims(const std::vector<GroupStatistics>& gro
   for (double d : apertures)
     for (int n : {15, 50})
       for (Shape p : {Shape::kSquare, Shape::kPentagon, Shape::kHexagon})
-        tp.comparisons.push_back(compare(groups, Shape::kTriangle, p, d, n));
+        tp.comparisons.push_back(compare(groups, Shape::kTriangle, p, d, n, rule));
   out.push_back(tp);
 
   Claim hd{"heptagons-vs-disks", "heptagons jam less than disks (J_15" + at_small + ")", {}};
-  hd.comparisons.push_back(compare(groups, Shape::kHeptagon, Shape::kDisk, small, 15));
+  hd.comparisons.push_back(compare(groups, Shape::kHeptagon, Shape::kDisk, small, 15, rule));
   out.push_back(hd);
 
   // Squares > hexagons ~ pentagons > triangles > disks > heptagons (from most to least prone).
@@ -106,14 +126,14 @@ std::vector<Claim> evaluate_paper_claims(const std::vector<GroupStatistics>& gro
       {Shape::kTriangle, Shape::kHexagon}, {Shape::kTriangle, Shape::kPentagon},
       {Shape::kDisk, Shape::kTriangle},    {Shape::kHeptagon, Shape::kDisk}};
   for (const auto& [less, more] : pairs)
-    order.comparisons.push_back(compare(groups, less, more, small, 15));
+    order.comparisons.push_back(compare(groups, less, more, small, 15, rule));
   out.push_back(order);
 
   for (Claim& c : out) c.verdict = combine(c.comparisons);
   return out;
 }
 
-std::string format_claims(const std::vector<Claim>& claims) {
+std::string format_claims(const std::vector<Claim>& claims, VerdictRule rule) {
   std::string out;
   char buf[320];
   auto interval = [](const Proportion& p) {
@@ -128,10 +148,20 @@ std::string format_claims(const std::vector<Claim>& claims) {
                   c.text.c_str());
     out += buf;
     for (const Comparison& k : c.comparisons) {
-      std::snprintf(buf, sizeof buf, "    J_%d D=%s  %-9s %-30s < %-9s %-30s %s\n", k.n,
+      std::string difference;
+      if (rule == VerdictRule::kDifference) {
+        char b[64];
+        if (k.a.trials == 0 || k.b.trials == 0)
+          std::snprintf(b, sizeof b, "%-24s  ", "no data");
+        else
+          std::snprintf(b, sizeof b, "%+.3f [%+.3f,%+.3f]  ", k.difference.value, k.difference.low,
+                        k.difference.high);
+        difference = b;
+      }
+      std::snprintf(buf, sizeof buf, "    J_%d D=%s  %-9s %-30s < %-9s %-30s %s%s\n", k.n,
                     format_double(k.aperture).c_str(), shape_name(k.less).c_str(),
                     interval(k.a).c_str(), shape_name(k.more).c_str(), interval(k.b).c_str(),
-                    verdict_name(k.verdict));
+                    difference.c_str(), verdict_name(k.verdict));
       out += buf;
     }
   }

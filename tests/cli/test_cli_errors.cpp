@@ -43,6 +43,7 @@ TEST(CliErrors, BadValuesExit2WithOneLineNamingThem) {
        "cannot read the study"},
       {{"validate", "--runs", "0"}, "--runs"},
       {{"validate", "--apertures", "3,x"}, "--apertures"},
+      {{"validate", "--rule", "diff"}, "--rule: diff not in {intervals,difference}"},
       {{"run", "--shape", "circle"}, "allowed: disk, triangle"},
       {{"run", "--aperture", "-1"}, "aperture: -1"},
       {{"run", "--aperture", "19"}, "too wide"},

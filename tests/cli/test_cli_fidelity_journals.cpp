@@ -75,44 +75,54 @@ TEST(FidelityJournals, ThePositionToleranceFollowUpReportsItsCommittedTables) {
   expect_reports_again("fidelity-position-tolerance.json", "position-tolerance", true);
 }
 
-// The lines of the README's output block under the command that names `out_dir`.
-std::vector<std::string> readme_output_of(const std::string& out_dir) {
+// The lines of the README's output block under the command line `command` (exactly).
+std::vector<std::string> readme_output_of(const std::string& command) {
   std::istringstream readme(slurp(std::string(CLOGBOX_SOURCE_DIR) + "/README.md"));
   std::vector<std::string> lines;
   bool in_block = false;
   for (std::string line; std::getline(readme, line);) {
     if (in_block && line.rfind("```", 0) == 0) break;
     if (in_block) lines.push_back(line);
-    if (line.rfind("$ clogbox validate", 0) == 0 && line.find("--out " + out_dir) != line.npos)
-      in_block = true;
+    if (line == command) in_block = true;
   }
   return lines;
 }
 
 TEST(FidelityJournals, TheCommittedValidateRunsPrintWhatTheReadmeShows) {
-  // The README's two validate runs, resumed from copies of their journals: nothing left to run,
-  // every line of the output the README shows, and exit 1 (two claims fail).
+  // The README's validate runs, resumed from copies of their journals: nothing left to run,
+  // every line of the output the README shows, and exit 1 (claims fail). The last is the
+  // mid-size journal judged by the difference rule.
   const std::string src = std::string(CLOGBOX_SOURCE_DIR) + "/";
   struct Case {
     std::string dir;
     std::vector<std::string> flags;
+    std::string readme_command;
   };
-  const std::vector<Case> cases = {{"quick-200", {"--quick", "--runs", "200"}},
-                                   {"mid-100",
-                                    {"--grains", "600", "--width", "20", "--height", "60",
-                                     "--clog-timeout", "1", "--runs", "100"}}};
+  const std::vector<std::string> mid = {"--grains",       "600", "--width", "20", "--height", "60",
+                                        "--clog-timeout", "1",   "--runs",  "100"};
+  std::vector<std::string> mid_difference = mid;
+  mid_difference.insert(mid_difference.end(), {"--rule", "difference"});
+  const std::string mid_command =
+      "$ clogbox validate --grains 600 --width 20 --height 60 --clog-timeout 1 --runs 100 --out "
+      "docs/validate/mid-100";
+  const std::vector<Case> cases = {
+      {"quick-200",
+       {"--quick", "--runs", "200"},
+       "$ clogbox validate --quick --runs 200 --out docs/validate/quick-200 --threads 2"},
+      {"mid-100", mid, mid_command + " --threads 2"},
+      {"mid-100", mid_difference, mid_command + " --resume --rule difference"}};
   for (const Case& c : cases) {
-    const std::vector<std::string> shown = readme_output_of("docs/validate/" + c.dir);
-    ASSERT_GT(shown.size(), 20u) << c.dir << ": no output block in the README";
+    const std::vector<std::string> shown = readme_output_of(c.readme_command);
+    ASSERT_GT(shown.size(), 20u) << c.readme_command << ": no output block in the README";
     TempDir tmp("validate_" + c.dir);
     const std::string copy = tmp / c.dir;
     fs::copy(src + "docs/validate/" + c.dir, copy, fs::copy_options::recursive);
     std::vector<std::string> args = {"validate", "--out", copy, "--resume", "--threads", "1"};
     args.insert(args.end(), c.flags.begin(), c.flags.end());
     const Output o = run(args);
-    EXPECT_EQ(o.code, 1) << c.dir << ": " << o.err;
+    EXPECT_EQ(o.code, 1) << c.readme_command << ": " << o.err;
     EXPECT_NE(o.err.find(" 0 of "), std::string::npos) << c.dir << ": the resume ran: " << o.err;
     for (const std::string& line : shown)
-      EXPECT_NE(o.out.find(line + "\n"), std::string::npos) << c.dir << ": " << line;
+      EXPECT_NE(o.out.find(line + "\n"), std::string::npos) << c.readme_command << ": " << line;
   }
 }

@@ -1,6 +1,8 @@
 // `validate`'s verdicts on made-up journals: the numbers decide holds / fails / not resolved.
 #include <gtest/gtest.h>
 
+#include <cstdio>
+
 #include "clogbox/claims.h"
 #include "clogbox/journal.h"
 
@@ -29,10 +31,11 @@ const Claim& find(const std::vector<Claim>& claims, const std::string& id) {
 }
 
 // J_15 per shape at D = 3.5 as fractions of 200 runs.
-std::vector<Claim> claims_for(const std::vector<std::pair<Shape, int>>& small_of_200) {
+std::vector<Claim> claims_for(const std::vector<std::pair<Shape, int>>& small_of_200,
+                              VerdictRule rule = VerdictRule::kIntervals) {
   std::vector<JournalRecord> records;
   for (const auto& [shape, k] : small_of_200) add(records, shape, 3.5, 200, k);
-  return evaluate_paper_claims(journal_statistics(records, {15, 50}));
+  return evaluate_paper_claims(journal_statistics(records, {15, 50}), rule);
 }
 
 }  // namespace
@@ -44,6 +47,55 @@ TEST(Claims, CompareLessByIntervals) {
   EXPECT_EQ(compare_less(high, low), Verdict::kFails);
   EXPECT_EQ(compare_less(low, mid), Verdict::kNotResolved);            // overlapping intervals
   EXPECT_EQ(compare_less(Proportion{}, high), Verdict::kNotResolved);  // no data
+}
+
+TEST(Claims, CompareLessByTheDifference) {
+  // 97 of 200 against 120 of 200 (heptagons' and hexagons' J_50 at D = 6 in the paper's silo):
+  // the Wilson intervals [0.417, 0.554] and [0.531, 0.665] overlap, but the difference,
+  // -0.115 [-0.210, -0.017], excludes 0.
+  const Proportion a = wilson_interval(97, 200), b = wilson_interval(120, 200);
+  ASSERT_LT(b.low, a.high);
+  EXPECT_EQ(compare_less(a, b), Verdict::kNotResolved);
+  EXPECT_EQ(compare_less(a, b, VerdictRule::kDifference), Verdict::kHolds);
+  EXPECT_EQ(compare_less(b, a, VerdictRule::kDifference), Verdict::kFails);
+  // 0.5 against 0.6 at 40 each: the difference interval straddles 0 as well.
+  EXPECT_EQ(
+      compare_less(wilson_interval(20, 40), wilson_interval(24, 40), VerdictRule::kDifference),
+      Verdict::kNotResolved);
+  EXPECT_EQ(compare_less(Proportion{}, b, VerdictRule::kDifference), Verdict::kNotResolved);
+  EXPECT_EQ(compare_less(a, Proportion{}, VerdictRule::kDifference), Verdict::kNotResolved);
+}
+
+TEST(Claims, TheDifferenceRuleResolvesWhatTheIntervalsLeaveOpen) {
+  // Squares 0.95, hexagons and pentagons 0.875: the Wilson intervals ([0.910, 0.973] and
+  // [0.822, 0.913]) touch, the difference (about -0.075 [-0.135, -0.016]) does not.
+  const std::vector<std::pair<Shape, int>> numbers = {
+      {Shape::kSquare, 190},   {Shape::kHexagon, 175}, {Shape::kPentagon, 175},
+      {Shape::kTriangle, 110}, {Shape::kDisk, 60},     {Shape::kHeptagon, 20}};
+  const auto by_intervals = claims_for(numbers);
+  const auto by_difference = claims_for(numbers, VerdictRule::kDifference);
+  EXPECT_EQ(find(by_intervals, "j15-ordering").verdict, Verdict::kNotResolved)
+      << format_claims(by_intervals);
+  EXPECT_EQ(find(by_difference, "j15-ordering").verdict, Verdict::kHolds)
+      << format_claims(by_difference, VerdictRule::kDifference);
+  for (const Comparison& c : find(by_difference, "j15-ordering").comparisons) {
+    const ProportionDifference d = newcombe_difference(c.a, c.b);
+    EXPECT_DOUBLE_EQ(c.difference.value, d.value);
+    EXPECT_DOUBLE_EQ(c.difference.low, d.low);
+    EXPECT_DOUBLE_EQ(c.difference.high, d.high);
+    EXPECT_LT(c.difference.high, 0) << shape_name(c.less) << " < " << shape_name(c.more);
+  }
+  // Only the difference rule prints the differences: hexagons' J_15 less squares'.
+  const std::string shown = format_claims(by_difference, VerdictRule::kDifference);
+  const Comparison& hs = find(by_difference, "j15-ordering").comparisons.front();
+  ASSERT_EQ(hs.less, Shape::kHexagon);
+  char expected[64];
+  std::snprintf(expected, sizeof expected, "%+.3f [%+.3f,%+.3f]  holds", hs.difference.value,
+                hs.difference.low, hs.difference.high);
+  EXPECT_NE(shown.find(expected), std::string::npos) << shown;
+  EXPECT_EQ(format_claims(by_intervals).find(expected), std::string::npos);
+  EXPECT_NE(verdict_rule_heading(VerdictRule::kDifference).find("Newcombe"), std::string::npos);
+  EXPECT_NE(verdict_rule_heading(VerdictRule::kIntervals).find("Wilson"), std::string::npos);
 }
 
 TEST(Claims, ThePapersOrderingHoldsOnThePapersNumbers) {
