@@ -23,8 +23,8 @@ stage "ASan/UBSan build and tests"
 # Xvfb above; Mesa's own allocations are not ours to check). Everything else is built with -Og:
 # instrumented code costs about twice as long to optimise at -O1 or -O2 (headless/cmd_study.cpp:
 # 23.8 s at -O2, 13.9 s at -Og), while the tests' time depends little on it, the simulation's
-# inner loop being Debian's optimised Box2D (on 2 cores: this build 7 min 15 s against about
-# 12 min 50 s at -O2, its tests 4 min 42 s against 3 min 48 s).
+# inner loop being Debian's optimised Box2D (CI on 2 cores: this build 6 min 28 s against
+# 12 min 49 s at -O2, its tests 3 min 57 s against 3 min 48 s).
 scripts/build.sh build-asan -DCMAKE_BUILD_TYPE=Release -DCMAKE_CXX_FLAGS_RELEASE=-Og \
   -DCLOGBOX_SANITIZE=ON -DCLOGBOX_BENCH=OFF -DCLOGBOX_VIEWER=OFF
 (cd build-asan && ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 \
