@@ -20,10 +20,6 @@ const char* verdict_name(Verdict v) {
   return "not resolved at this sample size";
 }
 
-const char* verdict_rule_name(VerdictRule r) {
-  return r == VerdictRule::kDifference ? "difference" : "intervals";
-}
-
 std::string verdict_rule_heading(VerdictRule r) {
   if (r == VerdictRule::kDifference)
     return "claims of the paper (95% Newcombe interval of each difference; a comparison holds "

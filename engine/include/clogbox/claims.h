@@ -24,7 +24,6 @@ const char* verdict_name(Verdict v);  // "holds", "fails", "not resolved at this
 //    fails when it lies above (a two-sided test at the 5% level for each comparison; a claim of k
 //    comparisons can then fail by chance with a probability up to about k x 2.5%).
 enum class VerdictRule { kIntervals, kDifference };
-const char* verdict_rule_name(VerdictRule r);  // "intervals", "difference"
 // The line that says what the verdicts mean, printed above the claims.
 std::string verdict_rule_heading(VerdictRule r);
 
