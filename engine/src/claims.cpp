@@ -27,17 +27,32 @@ std::string verdict_rule_heading(VerdictRule r) {
   return "claims of the paper (95% Wilson intervals; a claim holds when they separate):";
 }
 
-Verdict compare_less(const Proportion& a, const Proportion& b, VerdictRule rule) {
-  if (a.trials == 0 || b.trials == 0) return Verdict::kNotResolved;
-  if (rule == VerdictRule::kDifference) {
-    const ProportionDifference d = newcombe_difference(a, b);
-    if (d.high < 0) return Verdict::kHolds;
-    if (d.low > 0) return Verdict::kFails;
-    return Verdict::kNotResolved;
-  }
-  if (a.high < b.low) return Verdict::kHolds;
-  if (a.low > b.high) return Verdict::kFails;
+namespace {
+
+// Both rules ask whether an interval of J_N(less) - J_N(more) lies on one side of 0: Newcombe's,
+// or for disjoint Wilson intervals [a.low - b.high, a.high - b.low] (a.high < b.low exactly when
+// a.high - b.low < 0, in floating point too).
+Verdict by_sign(double low, double high) {
+  if (high < 0) return Verdict::kHolds;
+  if (low > 0) return Verdict::kFails;
   return Verdict::kNotResolved;
+}
+
+ProportionDifference difference_of(const Proportion& a, const Proportion& b) {
+  return a.trials > 0 && b.trials > 0 ? newcombe_difference(a, b) : ProportionDifference{};
+}
+
+Verdict judge(const Proportion& a, const Proportion& b, const ProportionDifference& d,
+              VerdictRule rule) {
+  if (a.trials == 0 || b.trials == 0) return Verdict::kNotResolved;
+  return rule == VerdictRule::kDifference ? by_sign(d.low, d.high)
+                                          : by_sign(a.low - b.high, a.high - b.low);
+}
+
+}  // namespace
+
+Verdict compare_less(const Proportion& a, const Proportion& b, VerdictRule rule) {
+  return judge(a, b, difference_of(a, b), rule);
 }
 
 namespace {
@@ -64,8 +79,8 @@ Comparison compare(const std::vector<GroupStatistics>& groups, Shape less, Shape
   };
   c.a = jam(less);
   c.b = jam(more);
-  if (c.a.trials > 0 && c.b.trials > 0) c.difference = newcombe_difference(c.a, c.b);
-  c.verdict = compare_less(c.a, c.b, rule);
+  c.difference = difference_of(c.a, c.b);  // computed once: judged and printed
+  c.verdict = judge(c.a, c.b, c.difference, rule);
   return c;
 }
 
