@@ -10,8 +10,10 @@
 #include "clogbox/batch_directory.h"
 #include "clogbox/journal.h"
 #include "clogbox/number_format.h"
+#include "clogbox/run_cost.h"
 #include "commands.h"
 #include "gl_flag.h"
+#include "plan_table.h"
 #include "progress.h"
 
 namespace clogbox::cli {
@@ -24,7 +26,7 @@ struct BatchOptions {
   std::string shapes, apertures, out, shard = "0/1";
   int64_t runs = 1;
   int threads = 0;
-  bool resume = false, quiet = false;
+  bool resume = false, quiet = false, plan = false;
   std::vector<int> ns = {15, 50};
   // --precision H (not given: a fixed --runs per point), --min-runs, --max-runs.
   PrecisionFlagSet precision;
@@ -147,9 +149,17 @@ BatchRequest batch_request(const BatchOptions& o, const Config& base, const Conf
   return r;
 }
 
-// Runs (or, with resume, finishes or extends to more runs) the batch in o.out.
+// Runs (or, with resume, finishes or extends to more runs) the batch in o.out; with --plan,
+// checks the same flags and prints what is left to run and its cost instead, writing nothing.
 void batch_command(const BatchOptions& o) {
-  run_batch_request(batch_request(o, resolve_config(o.config, /*check=*/false), o.config));
+  BatchRequest r = batch_request(o, resolve_config(o.config, /*check=*/false), o.config);
+  if (!o.plan) {
+    run_batch_request(std::move(r));
+    return;
+  }
+  std::vector<PlanLine> lines;
+  for (const PointCost& c : plan_batch(r)) lines.push_back({{}, c});
+  print_plan({o.out, {}, r.sweep.runs, r.precision.enabled(), o.threads}, lines);
 }
 
 // --shapes, --apertures, --runs: the sweep of a batch.
@@ -206,6 +216,11 @@ void add_batch_command(CLI::App& app, std::vector<std::shared_ptr<BatchPlugin>> 
                   "with --precision and --shard: the points' final sizes, fixed by a merge of the "
                   "shards' pilots (clogbox stats SHARD_DIRS... --out DIR; docs/cli.md)")
       ->type_name("DIR");
+  sub->add_flag("--plan", o->plan,
+                "run and write nothing: per point, the runs done and left (to --runs) and the "
+                "core-hours left, from the seconds the journal's runs took")
+      ->excludes("--shard")
+      ->excludes("--targets");
   sub->add_flag("--quiet", o->quiet, "no progress on stderr");
   add_config_flags(*sub, o->config);
   for (const auto& p : o->plugins) p->add_flags(*sub);

@@ -12,9 +12,11 @@
 #include "clogbox/batch.h"
 #include "clogbox/file_io.h"
 #include "clogbox/number_format.h"
+#include "clogbox/run_cost.h"
 #include "clogbox/study.h"
 #include "commands.h"
 #include "gl_flag.h"
+#include "plan_table.h"
 #include "study_merge.h"
 #include "study_report.h"
 
@@ -28,7 +30,7 @@ struct StudyOptions {
   std::vector<std::string> merge;  // --merge: the shards' study directories
   int64_t runs = 0;                // 0: the study file's
   int threads = 0;
-  bool resume = false, report = false, quiet = false, figure = true;
+  bool resume = false, report = false, plan = false, quiet = false, figure = true;
   std::vector<int> ns = {15, 50};
   // --precision H, --min-runs, --max-runs as for batch; --precision over the file's "precision".
   PrecisionFlagSet precision;
@@ -115,6 +117,23 @@ void run_arms(const StudyPlan& plan, const std::vector<const StudyArm*>& arms,
     }
 }
 
+// --plan: every chosen arm's batch over each sweep planned as it would run (plan_batch: checked
+// against its batch.json as a resume is), in one table; nothing runs or is written.
+void plan_arms(const StudyPlan& plan, const std::vector<const StudyArm*>& arms,
+               const std::vector<const StudySweep*>& sweeps, const StudyOptions& o,
+               const PrecisionRule& rule, int64_t runs) {
+  std::vector<PlanLine> lines;
+  for (const StudyArm* arm : arms)
+    for (const StudySweep* sweep : sweeps) {
+      if (!arm->runs_sweep(sweep->name)) continue;
+      const BatchRequest request = arm_request(plan, *arm, *sweep, o, rule, runs, {});
+      for (const PointCost& c : plan_batch(request)) lines.push_back({{arm->name, sweep->name}, c});
+    }
+  print_plan(
+      {o.out, {"arm", "sweep"}, rule.enabled() ? rule.max_runs : runs, rule.enabled(), o.threads},
+      lines);
+}
+
 // --shard, checked before anything runs. A precision rule fixes each point's size from its
 // whole pilot, which no shard holds alone: such a study runs unsharded (or its batches as
 // `batch --precision --shard --targets`, docs/cli.md).
@@ -154,6 +173,10 @@ void study_command(const StudyOptions& o) {
   const int64_t runs = o.runs > 0 ? o.runs : plan.runs;
   const PrecisionRule rule = precision_rule(flags, runs, o.ns);
   const ShardSpec shard = study_shard(o, rule);
+  if (o.plan) {  // runs and writes nothing
+    plan_arms(plan, arms, sweeps, o, rule, runs);
+    return;
+  }
   if (!o.merge.empty()) {
     const std::optional<std::string> study_text = read_file(o.file);
     if (!study_text) throw UsageError(o.file + ": cannot read the study file");
@@ -207,6 +230,11 @@ void add_study_command(CLI::App& app) {
       sub->add_flag("--report", o->report,
                     "run nothing: summarise the journals already in --out (study.csv, "
                     "study_paired.csv, study.png)");
+  sub->add_flag("--plan", o->plan,
+                "run and write nothing: per arm, sweep and point, the runs done and left (to "
+                "--runs) and the core-hours left, from the seconds the journals' runs took")
+      ->excludes(shard)
+      ->excludes(report);
   sub->add_flag("!--no-figure", o->figure, "do not render study.png");
   sub->add_option("--N", o->ns, "the N of the J_N columns")
       ->delimiter(',')
@@ -223,6 +251,7 @@ void add_study_command(CLI::App& app) {
       ->excludes(resume)
       ->excludes(shard)
       ->excludes(report)
+      ->excludes("--plan")
       ->excludes(runs);
   sub->add_flag("--quiet", o->quiet, "no progress on stderr");
   add_gl_flag(*sub);

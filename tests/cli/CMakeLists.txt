@@ -10,7 +10,7 @@ target_compile_definitions(clogbox_cli_tests PRIVATE CLOGBOX_BIN="$<TARGET_FILE:
                                                    CLOGBOX_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(clogbox_cli_tests clogbox)
 clogbox_add_gtests(clogbox_cli_tests 300 SHARED_FIXTURE CliPrecision CliBatch Reproduce Compare
-                                                CliStudy CliStudyShards)
+                                                CliStudy CliStudyShards CliStudyPlan)
 
 # State dumps read back with VTK itself (tests/cli/test_vtk_dump.py). python3-vtk9 is a package of
 # Debian's own Python, so /usr/bin/python3 comes first: another python3 earlier on PATH (pyenv's,

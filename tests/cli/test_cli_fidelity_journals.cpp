@@ -75,9 +75,10 @@ TEST(FidelityJournals, ThePositionToleranceFollowUpReportsItsCommittedTables) {
   expect_reports_again("fidelity-position-tolerance.json", "position-tolerance", true);
 }
 
-// The lines of the README's output block under the command line `command` (exactly).
-std::vector<std::string> readme_output_of(const std::string& command) {
-  std::istringstream readme(slurp(std::string(CLOGBOX_SOURCE_DIR) + "/README.md"));
+// The lines of the output block under the command line `command` (exactly) in `doc`, a path
+// from the source tree's top.
+std::vector<std::string> doc_output_of(const std::string& doc, const std::string& command) {
+  std::istringstream readme(slurp(std::string(CLOGBOX_SOURCE_DIR) + "/" + doc));
   std::vector<std::string> lines;
   bool in_block = false;
   for (std::string line; std::getline(readme, line);) {
@@ -112,7 +113,7 @@ TEST(FidelityJournals, TheCommittedValidateRunsPrintWhatTheReadmeShows) {
       {"mid-100", mid, mid_command + " --threads 2"},
       {"mid-100", mid_difference, mid_command + " --resume --rule difference"}};
   for (const Case& c : cases) {
-    const std::vector<std::string> shown = readme_output_of(c.readme_command);
+    const std::vector<std::string> shown = doc_output_of("README.md", c.readme_command);
     ASSERT_GT(shown.size(), 20u) << c.readme_command << ": no output block in the README";
     TempDir tmp("validate_" + c.dir);
     const std::string copy = tmp / c.dir;
@@ -124,5 +125,30 @@ TEST(FidelityJournals, TheCommittedValidateRunsPrintWhatTheReadmeShows) {
     EXPECT_NE(o.err.find(" 0 of "), std::string::npos) << c.dir << ": the resume ran: " << o.err;
     for (const std::string& line : shown)
       EXPECT_NE(o.out.find(line + "\n"), std::string::npos) << c.readme_command << ": " << line;
+  }
+}
+
+TEST(FidelityJournals, ThePlanOfTheConfirmationIsWhatTheDocsShow) {
+  // docs/cli.md and docs/fidelity.md show the plan of what the confirmation has left, from its
+  // committed journals; the plan reads them and writes nothing, so it runs on them in place.
+  const std::string command =
+      "$ clogbox study assets/studies/fidelity-confirm.json --out docs/fidelity/confirm --plan "
+      "--threads 2";
+  const std::string src = std::string(CLOGBOX_SOURCE_DIR) + "/";
+  const Output o = run({"study", src + "assets/studies/fidelity-confirm.json", "--out",
+                        src + "docs/fidelity/confirm", "--plan", "--threads", "2"});
+  ASSERT_EQ(o.code, 0) << o.err;
+  std::istringstream printed(o.out);
+  std::vector<std::string> lines;
+  for (std::string line; std::getline(printed, line);) lines.push_back(line);
+  ASSERT_GT(lines.size(), 3u) << o.out;
+  // The first line names the directory as given: the docs' relative path, the test's absolute.
+  const std::string first = "plan for " + src + "docs/fidelity/confirm:";
+  ASSERT_EQ(lines[0].rfind(first, 0), 0u) << lines[0];
+  for (const char* doc : {"docs/cli.md", "docs/fidelity.md"}) {
+    const std::vector<std::string> shown = doc_output_of(doc, command);
+    ASSERT_EQ(shown.size(), lines.size()) << doc << ": no or another plan block\n" << o.out;
+    EXPECT_EQ(shown[0], "plan for docs/fidelity/confirm:" + lines[0].substr(first.size())) << doc;
+    for (size_t i = 1; i < lines.size(); ++i) EXPECT_EQ(shown[i], lines[i]) << doc;
   }
 }
