@@ -23,6 +23,9 @@ std::vector<PointCost> plan_batch(const BatchRequest& r) {
                        " was started with another configuration (stored vs now): " + diffs);
   }
   if (std::filesystem::exists(paths.journal, ec)) {
+    if (!std::filesystem::exists(paths.manifest, ec))
+      throw BatchError("--out: " + paths.journal + " has no " + paths.manifest +
+                       " beside it; cannot check it belongs to this configuration");
     try {
       done = read_journal(paths.journal, &r.base).records;
     } catch (const JournalError& e) {

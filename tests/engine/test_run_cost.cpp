@@ -132,4 +132,7 @@ TEST(RunCost, APrecisionBatchIsPlannedToEachFinishedPilotsFinalSize) {
   BatchRequest other = r;
   other.base.grains = 61;
   EXPECT_THROW(plan_batch(other), BatchError);
+  // A journal without the batch.json that says what it is of is refused too.
+  std::filesystem::remove(dir / "batch.json");
+  EXPECT_THROW(plan_batch(r), BatchError);
 }
