@@ -10,9 +10,11 @@
 #include "batch_command.h"
 #include "clogbox/claims.h"
 #include "clogbox/journal.h"
+#include "clogbox/run_cost.h"
 #include "clogbox/study.h"
 #include "commands.h"
 #include "gl_flag.h"
+#include "plan_table.h"
 
 namespace clogbox::cli {
 
@@ -20,7 +22,7 @@ namespace {
 
 struct ValidateOptions {
   ConfigOptions config;
-  bool quick = false, resume = false, quiet = false;
+  bool quick = false, resume = false, quiet = false, plan = false;
   std::string apertures, out;  // apertures empty: 3.5,4.5 (the paper's small D); out empty: temp
   std::string rule = "intervals";  // checked by the flag: intervals or difference
   int64_t runs = 0;                // 0: 100 (quick: 8)
@@ -42,6 +44,10 @@ BatchRequest validate_request(const ValidateOptions& o) {
   r.precision = precision_rule(o.precision.given(), runs, ns);
   if (o.out.empty() && o.resume)
     throw UsageError("--resume: needs --out DIR (the batch to finish)");
+  if (o.out.empty() && o.plan)
+    throw UsageError(
+        "--plan: needs --out DIR (the batch to plan; run a few runs there first, "
+        "e.g. --runs 2, to measure their cost)");
   ConfigOptions config = o.config;
   if (o.quick) {  // the small silo first: the user's own flags still win
     Settings s = kQuickSilo;
@@ -68,6 +74,12 @@ void validate_command(const ValidateOptions& o) {
   BatchRequest request = validate_request(o);
   request.resume = o.resume;
   request.out = o.out;
+  if (o.plan) {  // what the batch has left and its cost; nothing runs or is written
+    std::vector<PlanLine> lines;
+    for (const PointCost& c : plan_batch(request)) lines.push_back({{}, c});
+    print_plan({o.out, {}, request.sweep.runs, request.precision.enabled(), o.threads}, lines);
+    return;
+  }
   namespace fs = std::filesystem;
   std::string temp;
   if (request.out.empty()) {
@@ -130,6 +142,9 @@ void add_validate_command(CLI::App& app) {
                       {"run each (shape, D) point until its J_N intervals are about +-H, as batch "
                        "--precision (--runs is then the most per point)",
                        "--runs"});
+  sub->add_flag("--plan", o->plan,
+                "run and write nothing: per point, the runs done in --out and left and the "
+                "core-hours left, from the seconds the journal's runs took");
   sub->add_flag("--quiet", o->quiet, "no progress on stderr");
   add_config_flags(*sub, o->config);
   sub->callback([o] { validate_command(*o); });

@@ -204,3 +204,32 @@ TEST_F(CliStudyPlan, RefusesWhatItCannotPlan) {
     EXPECT_NE(o.err.find(b.says), std::string::npos) << o.err;
   }
 }
+
+TEST(CliValidatePlan, PlansTheCommittedQuickJournalAndNeedsADirectory) {
+  // The committed `validate --quick --runs 200` journal, extended in thought to 250 runs: every
+  // one of the 12 points has 50 left, each costing what its own 200 took on average.
+  const std::string journal = std::string(CLOGBOX_SOURCE_DIR) + "/docs/validate/quick-200";
+  const Output o =
+      run({"validate", "--quick", "--runs", "250", "--out", journal, "--plan", "--threads", "2"});
+  ASSERT_EQ(o.code, 0) << o.err;
+  std::istringstream in(o.out);
+  std::string line;
+  int points = 0;
+  while (std::getline(in, line)) {
+    std::istringstream cells(line);
+    std::vector<std::string> c;
+    for (std::string cell; cells >> cell;) c.push_back(cell);
+    if (c.size() != 6 || c[0] == "shape") continue;
+    ++points;
+    EXPECT_EQ(c[2], "200") << line;
+    EXPECT_EQ(c[3], "50") << line;
+    EXPECT_NEAR(std::stod(c[5]), 50 * std::stod(c[4]) / 3600, 0.006) << line;
+  }
+  EXPECT_EQ(points, 12) << o.out;
+  EXPECT_NE(o.out.find("left: 600 runs;"), std::string::npos) << o.out;
+  EXPECT_EQ(o.out.find("not measured"), std::string::npos) << o.out;
+
+  const Output bad = run({"validate", "--quick", "--plan"});
+  EXPECT_EQ(bad.code, 2);
+  EXPECT_NE(bad.err.find("--plan: needs --out DIR"), std::string::npos) << bad.err;
+}
