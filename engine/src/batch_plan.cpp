@@ -14,7 +14,8 @@ std::vector<PointCost> plan_batch(const BatchRequest& r) {
   if (const auto stored = read_manifest(paths.manifest)) {
     BatchManifest now{CLOGBOX_VERSION, r.base, r.sweep, r.shard, r.precision, {}};
     BatchManifest compared = *stored;
-    if (compared.sweep.runs < now.sweep.runs) compared.sweep.runs = now.sweep.runs;
+    // Any number of runs plans: more would extend the batch, fewer are done already.
+    compared.sweep.runs = now.sweep.runs;
     std::string diffs;
     for (const std::string& d : manifest_differences(compared, now))
       diffs += (diffs.empty() ? "" : "; ") + d;

@@ -127,14 +127,15 @@ TEST_F(CliStudyPlan, ArmsAndSweepsAreThoseOfARunAndSoAreItsChecks) {
             (std::vector<std::string>{"2", "0", "720.0", "0.00"}));
   EXPECT_EQ(o.out.find("not measured"), std::string::npos) << o.out;
 
-  // What a resume would refuse, the plan refuses: fewer runs than the batch has, a precision
+  // Fewer runs than the batch has are done already (a resume would refuse them; a plan has
+  // nothing to refuse), and what a resume would refuse otherwise, the plan refuses: a precision
   // rule over a batch of fixed size.
   const Output fewer = plan(copy, {"--runs", "1"});
-  EXPECT_EQ(fewer.code, 2);
-  EXPECT_NE(fewer.err.find("default/mix/batch.json was started with another configuration "
-                           "(stored vs now): runs: 2 vs 1"),
-            std::string::npos)
-      << fewer.err;
+  ASSERT_EQ(fewer.code, 0) << fewer.err;
+  EXPECT_EQ(plan_rows(fewer.out).at("default mix disk 3"),
+            (std::vector<std::string>{"1", "0", "360.0", "0.00"}));
+  EXPECT_EQ(plan_rows(fewer.out).at("bouncy mix disk 3"),
+            (std::vector<std::string>{"0", "1", "-", "-"}));
   const Output rule = plan(copy, {"--precision", "0.2", "--max-runs", "6"});
   EXPECT_EQ(rule.code, 2);
   EXPECT_NE(rule.err.find("was started with another configuration"), std::string::npos) << rule.err;

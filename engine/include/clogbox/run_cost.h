@@ -34,7 +34,7 @@ std::vector<PointCost> point_costs(const std::vector<JournalRecord>& records, co
 // What `request` would still run in its directory, point by point, and what it would cost, without
 // running, writing or locking anything (a batch may be running there: its journal is read as it
 // stands). Checked as a resume is: BatchError when the directory holds a batch of another
-// configuration or shard (stored vs now; more runs only extend it), a journal without its
+// configuration or shard (stored vs now; the number of runs may differ), a journal without its
 // batch.json, or one that does not read. Under a precision rule a point whose pilot is done has
 // its final size as target, the others the rule's most runs. A directory that does not exist yet
 // has everything left.
