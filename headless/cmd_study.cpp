@@ -89,7 +89,8 @@ BatchRequest arm_request(const StudyPlan& plan, const StudyArm& arm, const Study
 
 // Creates OUT (refused if it holds a study and there is no --resume), copies the study file there,
 // then runs or resumes every chosen arm over its sweeps.
-void run_arms(const StudyPlan& plan, const std::vector<const StudyArm*>& arms,
+void run_arms(const StudyPlan& plan, const std::string& study_text,
+              const std::vector<const StudyArm*>& arms,
               const std::vector<const StudySweep*>& sweeps, const StudyOptions& o,
               const PrecisionRule& rule, int64_t runs, const ShardSpec& shard) {
   namespace fs = std::filesystem;
@@ -100,9 +101,7 @@ void run_arms(const StudyPlan& plan, const std::vector<const StudyArm*>& arms,
                      "another directory");
   fs::create_directories(o.out, ec);
   if (ec) throw UsageError("--out: cannot create " + o.out + ": " + ec.message());
-  const std::optional<std::string> study_text = read_file(o.file);
-  if (!study_text) throw UsageError(o.file + ": cannot read the study file");
-  write_file_atomically(o.out + "/study.json", *study_text);
+  write_file_atomically(o.out + "/study.json", study_text);
   const std::string runs_text = rule.enabled() ? "precision +-" + format_double(rule.halfwidth) +
                                                      ", at most " + std::to_string(rule.max_runs)
                                                : std::to_string(runs);
@@ -152,9 +151,12 @@ ShardSpec study_shard(const StudyOptions& o, const PrecisionRule& rule) {
 }
 
 void study_command(const StudyOptions& o) {
+  // Read once: the plan and the copy a study directory keeps (study.json) are of the same text.
+  const std::optional<std::string> study_text = read_file(o.file);
+  if (!study_text) throw UsageError(o.file + ": cannot read the study file");
   StudyPlan plan;
   try {
-    plan = load_study_file(o.file);
+    plan = parse_study(*study_text, o.file);
   } catch (const StudyError& e) {
     throw UsageError(e.what());
   }
@@ -178,11 +180,9 @@ void study_command(const StudyOptions& o) {
     return;
   }
   if (!o.merge.empty()) {
-    const std::optional<std::string> study_text = read_file(o.file);
-    if (!study_text) throw UsageError(o.file + ": cannot read the study file");
     merge_study({*study_text, o.merge, o.out, o.ns, o.quiet}, arms, sweeps);
   } else if (!o.report) {
-    run_arms(plan, arms, sweeps, o, rule, runs, shard);
+    run_arms(plan, *study_text, arms, sweeps, o, rule, runs, shard);
   }
   report_study(plan, o.out, o.ns, o.figure);
   if (shard.count > 1 && !o.quiet)
