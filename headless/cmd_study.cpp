@@ -117,7 +117,7 @@ void run_arms(const StudyPlan& plan, const std::string& study_text,
 }
 
 // --plan: every chosen arm's batch over each sweep planned as it would run (plan_batch: checked
-// against its batch.json as a resume is), in one table; nothing runs or is written.
+// against its batch.json), in one table; nothing runs or is written.
 void plan_arms(const StudyPlan& plan, const std::vector<const StudyArm*>& arms,
                const std::vector<const StudySweep*>& sweeps, const StudyOptions& o,
                const PrecisionRule& rule, int64_t runs) {
