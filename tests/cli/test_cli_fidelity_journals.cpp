@@ -62,9 +62,9 @@ TEST(FidelityJournals, TheBox2D21FollowUpReportsItsCommittedTables) {
   expect_reports_again("fidelity-box2d-2.1.json", "box2d-2.1", true);
 }
 
-// The confirmation has only its default arm so far: a table, nothing to pair yet.
+// The confirmation: its default arm and a pilot of the restitution arm, paired with it.
 TEST(FidelityJournals, TheConfirmationSoFarReportsItsCommittedTable) {
-  expect_reports_again("fidelity-confirm.json", "confirm", false);
+  expect_reports_again("fidelity-confirm.json", "confirm", true);
 }
 
 TEST(FidelityJournals, TheIterationsFollowUpReportsItsCommittedTables) {
