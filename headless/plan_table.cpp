@@ -53,8 +53,8 @@ void print_plan(const PlanHeading& h, const std::vector<PlanLine>& lines) {
       left_s / 3600 / threads, threads);
   if (unmeasured_points > 0)
     std::printf(
-        "not measured: %d points (%lld runs) have no finished run yet; run a few there "
-        "(--resume --runs 2) and plan again\n",
+        "not measured: %d points (%lld runs) have no finished run yet; run a pilot of a few "
+        "runs there, then plan again\n",
         unmeasured_points, static_cast<long long>(unmeasured_left));
 }
 
