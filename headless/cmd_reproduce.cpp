@@ -17,8 +17,10 @@
 #include "clogbox/config_io.h"
 #include "clogbox/dir_lock.h"
 #include "clogbox/file_io.h"
+#include "clogbox/run_cost.h"
 #include "commands.h"
 #include "gl_flag.h"
+#include "plan_table.h"
 #include "reproduce_flags.h"
 #include "reproduce_outputs.h"
 #include "reproduce_preset.h"
@@ -32,7 +34,7 @@ struct ReproduceOptions {
   std::string preset, out, shapes, apertures, shard = "0/1";
   int64_t runs = 0;  // 0: the preset's
   int threads = 0;
-  bool resume = false, quiet = false;
+  bool resume = false, quiet = false, plan = false;
   // --precision, --min-runs, --max-runs, --targets: the batch checks them (max-runs defaults to
   // the preset's runs, the batch's --runs).
   PrecisionFlagSet precision;
@@ -148,6 +150,14 @@ void reproduce_command(const ReproduceOptions& o) {
   }
   header += "changed from the paper's defaults: " + (changed.empty() ? "nothing" : changed) +
             "\nsweep: " + sweep_text(o, preset) + "\n";
+  if (o.plan) {  // what the batch has left and its cost; nothing runs, is drawn or written
+    const BatchRequest request = batch_request(o, preset, config, settings.ns);
+    std::vector<PlanLine> lines;
+    for (const PointCost& c : plan_batch(request)) lines.push_back({{}, c});
+    std::fputs(header.c_str(), stdout);
+    print_plan({o.out, {}, request.sweep.runs, request.precision.enabled(), o.threads}, lines);
+    return;
+  }
   start_gl();  // the figures' backend, decided before the batch (metadata.json names it)
 
   // DIR stays locked from the batch's start to the last figure: an existing directory from now
@@ -205,6 +215,11 @@ void add_reproduce_command(CLI::App& app) {
                   "with --precision and --shard: the points' final sizes fixed by a merge of the "
                   "shards' pilots (as for batch)")
       ->type_name("DIR");
+  sub->add_flag("--plan", o->plan,
+                "run, draw and write nothing: per point, the runs done and left and the "
+                "core-hours left, from the seconds the journal's runs took (as batch --plan)")
+      ->excludes("--shard")
+      ->excludes("--targets");
   sub->add_flag("--quiet", o->quiet, "no progress on stderr");
   o->figures.add_to(*sub);
   add_gl_flag(*sub);

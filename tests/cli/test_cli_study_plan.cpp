@@ -234,3 +234,21 @@ TEST(CliValidatePlan, PlansTheCommittedQuickJournalAndNeedsADirectory) {
   EXPECT_EQ(bad.code, 2);
   EXPECT_NE(bad.err.find("--plan: needs --out DIR"), std::string::npos) << bad.err;
 }
+
+TEST(CliReproducePlan, ListsThePresetsPointsWritesNothingAndRefusesAShard) {
+  TempDir dir("reproduce-plan");
+  const Output o = run({"reproduce", "--preset", "quick", "--out", dir / "r", "--plan"});
+  ASSERT_EQ(o.code, 0) << o.err;
+  EXPECT_EQ(o.out.find("clogbox reproduce: preset quick"), 0u) << o.out;
+  EXPECT_NE(o.out.find("\nplan for " + dir / "r" + ": "), std::string::npos) << o.out;
+  // Nothing has run there: every point of the preset is to run and none is measured.
+  EXPECT_NE(o.out.find("have no finished run yet"), std::string::npos) << o.out;
+  EXPECT_EQ(o.out.find(" 0.00 core-hours for the 0 of them"), o.out.find(" 0.00 core-hours"))
+      << o.out;
+  EXPECT_FALSE(exists(dir / "r"));
+
+  const Output bad =
+      run({"reproduce", "--preset", "quick", "--out", dir / "r", "--plan", "--shard", "0/2"});
+  EXPECT_EQ(bad.code, 2);
+  EXPECT_NE(bad.err.find("--shard excludes --plan"), std::string::npos) << bad.err;
+}
