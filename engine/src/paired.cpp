@@ -7,12 +7,11 @@
 #include <tuple>
 
 #include "clogbox/protocol.h"
+#include "clogbox/statistics.h"
 
 namespace clogbox {
 
 namespace {
-
-constexpr double kZ95 = 1.959963984540054;  // the normal quantile of a 95% interval
 
 using PointKey = std::pair<Shape, double>;
 using AvalancheKey = std::pair<int64_t, int>;  // (run, avalanche)
@@ -55,6 +54,34 @@ double mcnemar_exact_p(int64_t b, int64_t c) {
   return std::min(1.0, 2 * tail);
 }
 
+PairedInterval paired_score_interval(int64_t both, int64_t only_a, int64_t only_b,
+                                     int64_t neither) {
+  PairedInterval out;
+  const int64_t n = both + only_a + only_b + neither;
+  if (n == 0) return out;
+  // The marginals: p_a = (both + only_a) / n, p_b = (both + only_b) / n, each with its Wilson
+  // interval.
+  const Proportion a = wilson_interval(both + only_a, n), b = wilson_interval(both + only_b, n);
+  // Their correlation (the phi coefficient of the table), shrunk towards 0 by n/2 when positive
+  // as Newcombe advises; 0 when a margin is empty.
+  const double margins = double(both + only_a) * double(only_b + neither) * double(both + only_b) *
+                         double(only_a + neither);
+  double phi = 0;
+  if (margins > 0) {
+    const double cross = double(both) * double(neither) - double(only_a) * double(only_b);
+    if (cross > n / 2.0)
+      phi = (cross - n / 2.0) / std::sqrt(margins);
+    else if (cross < 0)
+      phi = cross / std::sqrt(margins);
+  }
+  const double d = a.value - b.value;
+  const double a_down = a.value - a.low, a_up = a.high - a.value;
+  const double b_down = b.value - b.low, b_up = b.high - b.value;
+  out.low = d - std::sqrt(std::max(0.0, a_down * a_down + b_up * b_up - 2 * phi * a_down * b_up));
+  out.high = d + std::sqrt(std::max(0.0, a_up * a_up + b_down * b_down - 2 * phi * a_up * b_down));
+  return out;
+}
+
 std::vector<PairedShift> paired_shifts(const std::vector<JournalRecord>& a,
                                        const std::vector<JournalRecord>& b,
                                        const std::vector<int>& ns,
@@ -76,17 +103,14 @@ std::vector<PairedShift> paired_shifts(const std::vector<JournalRecord>& a,
         const bool ja = clogged_below(*ra, n), jb = clogged_below(*rb->second, n);
         p.only_a += ja && !jb;
         p.only_b += jb && !ja;
+        p.both += ja && jb;
       }
       if (p.pairs == 0) continue;
-      const double m = double(p.pairs);
-      p.shift = (p.only_a - p.only_b) / m;
-      // The differences d_k are +1, -1 or 0: their sample variance, over m for the mean's.
-      const double mean_sq = (p.only_a + p.only_b) / m;
-      const double var = p.pairs > 1 ? (mean_sq - p.shift * p.shift) * m / (m - 1) : 0;
-      p.standard_error = std::sqrt(std::max(0.0, var) / m);
-      const double half = kZ95 * p.standard_error;
-      p.low = p.shift - half;
-      p.high = p.shift + half;
+      p.shift = double(p.only_a - p.only_b) / double(p.pairs);
+      const int64_t neither = p.pairs - p.both - p.only_a - p.only_b;
+      const PairedInterval interval = paired_score_interval(p.both, p.only_a, p.only_b, neither);
+      p.low = interval.low;
+      p.high = interval.high;
       p.p_value = mcnemar_exact_p(p.only_a, p.only_b);
       out.push_back(p);
     }
@@ -96,9 +120,8 @@ std::vector<PairedShift> paired_shifts(const std::vector<JournalRecord>& a,
 
 ShiftDifference shift_difference(const PairedShift& first, const PairedShift& second) {
   ShiftDifference d{first, second, first.shift - second.shift, 0, 0};
-  const double se = std::hypot(first.standard_error, second.standard_error);
-  d.low = d.difference - kZ95 * se;
-  d.high = d.difference + kZ95 * se;
+  d.low = d.difference - std::hypot(first.shift - first.low, second.high - second.shift);
+  d.high = d.difference + std::hypot(first.high - first.shift, second.shift - second.low);
   return d;
 }
 
@@ -117,7 +140,7 @@ std::string shift_difference_table(const std::string& arm_a, const std::string& 
                                    const std::vector<ShiftDifference>& differences) {
   // One shift is J_N(arm_a) - J_N(arm_b) at a point; the difference compares two points.
   std::string out = "difference of the shifts of J_N(" + arm_a + ") - J_N(" + arm_b +
-                    ") between two points (independent fills: variances add)\n";
+                    ") between two points (independent fills: the intervals square and add)\n";
   char line[256];
   std::snprintf(line, sizeof line, "%4s  %-16s %-16s %10s  %s\n", "N", "first", "second",
                 "difference", "95%");

@@ -312,15 +312,15 @@ std::string study_differences_csv(const std::vector<StudyShiftDifferences>& arms
 
 std::string study_paired_csv(const std::vector<StudyPairing>& pairings) {
   std::ostringstream os;
-  os << "arm,reference,sweep,shape,aperture,N,pairs,only_arm,only_reference,shift,shift_low,"
-        "shift_high,mcnemar_p\n";
+  os << "arm,reference,sweep,shape,aperture,N,pairs,only_arm,only_reference,both,shift,"
+        "shift_low,shift_high,mcnemar_p\n";
   const auto d = format_double;
   for (const StudyPairing& pairing : pairings)
     for (const PairedShift& p : pairing.shifts)
       os << pairing.arm << ',' << pairing.reference << ',' << pairing.sweep << ','
          << shape_name(p.shape) << ',' << d(p.aperture) << ',' << p.n << ',' << p.pairs << ','
-         << p.only_a << ',' << p.only_b << ',' << d(p.shift) << ',' << d(p.low) << ',' << d(p.high)
-         << ',' << d(p.p_value) << '\n';
+         << p.only_a << ',' << p.only_b << ',' << p.both << ',' << d(p.shift) << ',' << d(p.low)
+         << ',' << d(p.high) << ',' << d(p.p_value) << '\n';
   return os.str();
 }
 

@@ -92,8 +92,8 @@ std::map<AvalancheKey, Avalanche> counted_avalanches(const std::string& journal)
 TEST_F(CliStudy, PairedCsvHasOneLinePerArmPointAndN) {
   const auto [header, rows] = read_csv(at("study_paired.csv"));
   EXPECT_EQ(header,
-            "arm,reference,sweep,shape,aperture,N,pairs,only_arm,only_reference,shift,shift_low,"
-            "shift_high,mcnemar_p");
+            "arm,reference,sweep,shape,aperture,N,pairs,only_arm,only_reference,both,shift,"
+            "shift_low,shift_high,mcnemar_p");
   // bouncy against default over "mix" (4 points) at N = 5 and 15; nothing for "sq", which only
   // the first arm runs.
   ASSERT_EQ(rows.size(), 4u * 2u) << slurp(at("study_paired.csv"));
@@ -117,7 +117,7 @@ TEST_F(CliStudy, PairedCountsAgreeWithTheTwoJournals) {
   int64_t discordant = 0;
   for (const Row& r : read_csv(at("study_paired.csv")).second) {
     const int n = std::stoi(r.at("N"));
-    int64_t pairs = 0, only_arm = 0, only_reference = 0;
+    int64_t pairs = 0, only_arm = 0, only_reference = 0, both = 0;
     for (const auto& [key, a] : arm) {
       if (std::get<0>(key) != r.at("shape") || std::get<1>(key) != r.at("aperture")) continue;
       const auto b = reference.find(key);
@@ -127,14 +127,20 @@ TEST_F(CliStudy, PairedCountsAgreeWithTheTwoJournals) {
       const bool jam_b = b->second.outcome == "clogged" && b->second.s < n;
       only_arm += jam_a && !jam_b;
       only_reference += jam_b && !jam_a;
+      both += jam_a && jam_b;
     }
     const std::string where = r.at("shape") + " D = " + r.at("aperture") + " N = " + r.at("N");
     EXPECT_EQ(std::stoll(r.at("pairs")), pairs) << where;
     EXPECT_GT(pairs, 0) << where;
     EXPECT_EQ(std::stoll(r.at("only_arm")), only_arm) << where;
     EXPECT_EQ(std::stoll(r.at("only_reference")), only_reference) << where;
+    EXPECT_EQ(std::stoll(r.at("both")), both) << where;
     EXPECT_EQ(r.at("shift"), clogbox::format_double(double(only_arm - only_reference) / pairs))
         << where;
+    const clogbox::PairedInterval interval = clogbox::paired_score_interval(
+        both, only_arm, only_reference, pairs - both - only_arm - only_reference);
+    EXPECT_EQ(r.at("shift_low"), clogbox::format_double(interval.low)) << where;
+    EXPECT_EQ(r.at("shift_high"), clogbox::format_double(interval.high)) << where;
     EXPECT_EQ(r.at("mcnemar_p"),
               clogbox::format_double(clogbox::mcnemar_exact_p(only_arm, only_reference)))
         << where;

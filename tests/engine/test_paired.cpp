@@ -56,12 +56,62 @@ TEST(Paired, ShiftOfJNOverTheSharedRuns) {
   EXPECT_EQ(p.pairs, 5);   // runs 0, 1, 2, 3, 6
   EXPECT_EQ(p.only_a, 2);  // runs 0 and 3
   EXPECT_EQ(p.only_b, 1);  // run 6
+  EXPECT_EQ(p.both, 1);    // run 1
   EXPECT_NEAR(p.shift, 0.2, 1e-12);
-  // d = (1, 0, 0, 1, -1): sample variance (3 - 5 x 0.04) / 4 = 0.7, standard error sqrt(0.7 / 5).
-  const double half = 1.959963984540054 * std::sqrt(0.7 / 5);
-  EXPECT_NEAR(p.low, 0.2 - half, 1e-12);
-  EXPECT_NEAR(p.high, 0.2 + half, 1e-12);
+  // The table (both 1, a only 2, b only 1, neither 1): marginals 3/5 and 2/5, their correlation
+  // (1 x 1 - 2 x 1) / sqrt(3 x 2 x 2 x 3) = -1/6; the ends worked out from the two Wilson
+  // intervals (the same as Fagerland et al.'s Newcombe_square_and_add_CI_paired_2x2 gives).
+  EXPECT_NEAR(p.low, -0.364078, 1e-6);
+  EXPECT_NEAR(p.high, 0.631341, 1e-6);
   EXPECT_NEAR(p.p_value, 1.0, 1e-12);  // 2 against 1: 2 x (1 + 3) / 8 capped
+}
+
+TEST(Paired, ScoreIntervalMatchesThePublishedExamples) {
+  // Fagerland, Lydersen and Laake, Statistical Analysis of Contingency Tables (2017), chapter 8:
+  // the Newcombe square-and-add interval of p1+ - p+1 for two paired tables.
+  // Complete response before and after consolidation therapy (Cavo et al. 2012): 59, 6, 16, 80.
+  const PairedInterval cavo = paired_score_interval(59, 6, 16, 80);
+  EXPECT_NEAR(cavo.low, -0.1186, 5e-5);
+  EXPECT_NEAR(cavo.high, -0.0046, 5e-5);
+  // Airway hyper-responsiveness before and after transplantation (Bentur et al. 2009): 1, 1, 7, 12.
+  const PairedInterval bentur = paired_score_interval(1, 1, 7, 12);
+  EXPECT_NEAR(bentur.low, -0.5069, 5e-5);
+  EXPECT_NEAR(bentur.high, -0.0256, 5e-5);
+  // The arms swapped: the interval mirrors.
+  const PairedInterval swapped = paired_score_interval(59, 16, 6, 80);
+  EXPECT_NEAR(swapped.low, -cavo.high, 1e-12);
+  EXPECT_NEAR(swapped.high, -cavo.low, 1e-12);
+}
+
+TEST(Paired, ScoreIntervalHasAWidthWithoutDiscordantPairsAndStaysInRange) {
+  // No pair discordant: the shift is 0 but not known to be 0. Four pairs that never clog leave it
+  // within [-0.49, 0.49] (the Wilson interval of 0 of 4 is [0, 0.49]).
+  const PairedInterval none = paired_score_interval(0, 0, 0, 4);
+  EXPECT_NEAR(none.low, -0.489891, 1e-6);
+  EXPECT_NEAR(none.high, 0.489891, 1e-6);
+  // Every pair discordant one way: the shift is 1 and the interval ends there; below, the Wilson
+  // intervals of 7 of 7 and 0 of 7 ([0.646, 1] and [0, 0.354]) square and add: 1 - 0.354 sqrt 2.
+  const PairedInterval all = paired_score_interval(0, 7, 0, 0);
+  EXPECT_DOUBLE_EQ(all.high, 1.0);
+  EXPECT_NEAR(all.low, 0.498901, 1e-6);
+  // Over many tables the interval holds its estimate and stays within [-1, 1].
+  for (int64_t both = 0; both <= 6; ++both)
+    for (int64_t a = 0; a <= 6; ++a)
+      for (int64_t b = 0; b <= 6; ++b)
+        for (int64_t neither = 0; neither <= 6; ++neither) {
+          const int64_t n = both + a + b + neither;
+          if (n == 0) continue;
+          const double shift = double(a - b) / double(n);
+          const PairedInterval i = paired_score_interval(both, a, b, neither);
+          EXPECT_LE(i.low, shift + 1e-12) << both << " " << a << " " << b << " " << neither;
+          EXPECT_GE(i.high, shift - 1e-12) << both << " " << a << " " << b << " " << neither;
+          EXPECT_GE(i.low, -1 - 1e-12);
+          EXPECT_LE(i.high, 1 + 1e-12);
+          EXPECT_LT(i.low, i.high);
+        }
+  // No pairs: nothing is known.
+  EXPECT_DOUBLE_EQ(paired_score_interval(0, 0, 0, 0).low, -1.0);
+  EXPECT_DOUBLE_EQ(paired_score_interval(0, 0, 0, 0).high, 1.0);
 }
 
 TEST(Paired, UnclogPairsTheCountedAvalanchesOfEachFill) {
@@ -94,9 +144,9 @@ TEST(Paired, PointsOfOneArmOnlyAreLeftOutAndTheTableNamesTheArms) {
   EXPECT_NE(table.find("+1.000"), std::string::npos);
 }
 
-TEST(Paired, DifferenceOfTwoShiftsAddsTheirVariances) {
+TEST(Paired, DifferenceOfTwoShiftsSquaresAndAddsTheirIntervals) {
   const Outcome C = Outcome::kClogged;
-  // Heptagons: 2 of 4 pairs move (shift 0.5); squares: none of 4 (shift 0, standard error 0).
+  // Heptagons: 2 of 4 pairs move (shift 0.5); squares: none of 4 (shift 0, yet an interval).
   std::vector<JournalRecord> a, b;
   for (int k = 0; k < 4; ++k) {
     a.push_back(run(k, C, k < 2 ? 10 : 60));
@@ -113,9 +163,13 @@ TEST(Paired, DifferenceOfTwoShiftsAddsTheirVariances) {
   const ShiftDifference& d = differences[0];
   EXPECT_EQ(d.first.shape, Shape::kSquare);  // the points in key order: square (4) first
   EXPECT_NEAR(d.difference, -0.5, 1e-12);
-  // d = (1, 1, 0, 0): variance (2 - 4 x 0.25) / 3 = 1/3, standard error sqrt(1/12).
-  EXPECT_NEAR(shifts[1].standard_error, std::sqrt(1.0 / 12), 1e-12);
-  EXPECT_NEAR(d.high - d.low, 2 * 1.959963984540054 * std::sqrt(1.0 / 12), 1e-12);
+  // Squares (0, 0, 0, 4): [-0.4899, 0.4899]; heptagons (0, 2, 0, 2): [-0.1021, 0.8500]. The
+  // difference's ends: -0.5 - hypot(0.4899, 0.35) and -0.5 + hypot(0.4899, 0.6021).
+  EXPECT_NEAR(shifts[0].low, -0.489891, 1e-6);
+  EXPECT_NEAR(shifts[1].low, -0.102051, 1e-6);
+  EXPECT_NEAR(shifts[1].high, 0.849961, 1e-6);
+  EXPECT_NEAR(d.low, -1.102051, 1e-6);
+  EXPECT_NEAR(d.high, 0.276182, 1e-6);
   // Two shifts at different N, or of one point, are not compared.
   EXPECT_TRUE(shift_differences({shifts[0], paired_shifts(a, b, {15})[1]}).empty());
   EXPECT_TRUE(shift_differences({shifts[1], shifts[1]}).empty());

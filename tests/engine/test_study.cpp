@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <filesystem>
 
 #include "clogbox/study.h"
@@ -119,21 +120,22 @@ TEST(Study, TheTableWidensItsArmColumnForLongNames) {
 }
 
 TEST(Study, ShiftDifferencesAreWrittenPerArmAndN) {
-  // Arm "knob" shifts heptagons by -0.25 and squares by -0.05 at N = 15 (standard errors 0.03 and
-  // 0.04: 0.05 together), in two sweeps; arm "other" has one point only and so no difference.
-  auto shift = [](Shape shape, int n, double value, double se) {
+  // Arm "knob" shifts heptagons by -0.25 [-0.31, -0.17] and squares by -0.05 [-0.09, -0.02] at
+  // N = 15, in two sweeps; arm "other" has one point only and so no difference.
+  auto shift = [](Shape shape, int n, double value, double down, double up) {
     PairedShift p;
     p.shape = shape;
     p.aperture = 4.5;
     p.n = n;
     p.shift = value;
-    p.standard_error = se;
+    p.low = value - down;
+    p.high = value + up;
     return p;
   };
   const std::vector<StudyPairing> pairings = {
-      {"knob", "default", "hept", {shift(Shape::kHeptagon, 15, -0.25, 0.03)}},
-      {"knob", "default", "square", {shift(Shape::kSquare, 15, -0.05, 0.04)}},
-      {"other", "default", "hept", {shift(Shape::kHeptagon, 15, 0.1, 0.02)}},
+      {"knob", "default", "hept", {shift(Shape::kHeptagon, 15, -0.25, 0.06, 0.08)}},
+      {"knob", "default", "square", {shift(Shape::kSquare, 15, -0.05, 0.04, 0.03)}},
+      {"other", "default", "hept", {shift(Shape::kHeptagon, 15, 0.1, 0.02, 0.02)}},
   };
   const std::vector<StudyShiftDifferences> arms = study_shift_differences(pairings);
   ASSERT_EQ(arms.size(), 1u);
@@ -142,8 +144,9 @@ TEST(Study, ShiftDifferencesAreWrittenPerArmAndN) {
   ASSERT_EQ(arms[0].differences.size(), 1u);
   const ShiftDifference& d = arms[0].differences[0];
   EXPECT_DOUBLE_EQ(d.difference, -0.2);
-  EXPECT_NEAR(d.low, -0.2 - 1.959963984540054 * 0.05, 1e-12);
-  EXPECT_NEAR(d.high, -0.2 + 1.959963984540054 * 0.05, 1e-12);
+  // Square and add: heptagons' way down with squares' way up, and the other way round.
+  EXPECT_NEAR(d.low, -0.2 - std::hypot(0.06, 0.03), 1e-12);
+  EXPECT_NEAR(d.high, -0.2 + std::hypot(0.08, 0.04), 1e-12);
   const std::string csv = study_differences_csv(arms);
   const std::string header =
       "arm,reference,N,first_shape,first_aperture,first_shift,second_shape,second_aperture,"

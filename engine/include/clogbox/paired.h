@@ -20,12 +20,23 @@ struct PairedShift {
   int64_t pairs = 0;         // avalanches present in both arms (same run and avalanche index)
   int64_t only_a = 0;        // pairs that clogged below N in arm a only
   int64_t only_b = 0;        // ... in arm b only
+  int64_t both = 0;          // ... in both arms
   double shift = 0;          // J_N(a) - J_N(b) over the pairs: (only_a - only_b) / pairs
-  double low = 0, high = 0;  // its 95% interval (normal approximation of the paired differences)
-  double standard_error =
-      0;               // of the shift: the paired differences' sample deviation / sqrt(pairs)
-  double p_value = 1;  // McNemar's exact two-sided test of only_a against only_b
+  double low = 0, high = 0;  // its 95% interval: paired_score_interval
+  double p_value = 1;        // McNemar's exact two-sided test of only_a against only_b
 };
+
+// The 95% interval of the difference p_a - p_b of two paired proportions, from the 2 x 2 table
+// of pairs (both, a only, b only, neither): Newcombe's square-and-add of the two marginal Wilson
+// intervals, with the correlation of the marginals estimated as Newcombe advises (method 10 of
+// R. G. Newcombe, Stat. Med. 17 (1998) 2635-2650; "Newcombe square-and-add" in Fagerland,
+// Lydersen and Laake, Statistical Analysis of Contingency Tables, 2017). Unlike the normal
+// interval of the paired differences it has a width when no pair is discordant, and stays in
+// [-1, 1]. With no pairs it is [-1, 1].
+struct PairedInterval {
+  double low = -1, high = 1;
+};
+PairedInterval paired_score_interval(int64_t both, int64_t only_a, int64_t only_b, int64_t neither);
 
 // Exact two-sided McNemar p-value for b and c discordant pairs: twice the binomial(b + c, 1/2)
 // tail at min(b, c), at most 1.
@@ -42,7 +53,9 @@ std::vector<PairedShift> paired_shifts(const std::vector<JournalRecord>& a,
 
 // Does a knob move one point more than another? The difference of two shifts at the same N
 // measured on different points (other shapes or apertures: independent fills), first minus
-// second, with the standard errors added in quadrature for its 95% interval.
+// second. Its 95% interval combines the two shifts' intervals by the same square-and-add
+// (Zou and Donner's MOVER, Stat. Med. 27 (2008) 1693-1702): [d - sqrt((s1 - l1)^2 + (u2 - s2)^2),
+// d + sqrt((u1 - s1)^2 + (s2 - l2)^2)].
 struct ShiftDifference {
   PairedShift first, second;
   double difference = 0, low = 0, high = 0;

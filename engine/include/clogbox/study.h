@@ -83,8 +83,8 @@ struct StudyPairing {
   std::string arm, reference, sweep;
   std::vector<PairedShift> shifts;  // paired_shifts(arm's journal, reference's journal, ...)
 };
-// OUT/study_paired.csv: arm,reference,sweep,shape,aperture,N,pairs,only_arm,only_reference,shift,
-// shift_low,shift_high,mcnemar_p; one line per pairing, point and N, in the order given.
+// OUT/study_paired.csv: arm,reference,sweep,shape,aperture,N,pairs,only_arm,only_reference,both,
+// shift,shift_low,shift_high,mcnemar_p; one line per pairing, point and N, in the order given.
 std::string study_paired_csv(const std::vector<StudyPairing>& pairings);
 
 // Does an arm move one point more than another? Its shifts against the reference over all its
