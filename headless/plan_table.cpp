@@ -3,16 +3,14 @@
 
 #include <algorithm>
 #include <cstdio>
-#include <thread>
 
+#include "clogbox/batch.h"
 #include "clogbox/number_format.h"
 
 namespace clogbox::cli {
 
 void print_plan(const PlanHeading& h, const std::vector<PlanLine>& lines) {
-  const int threads = h.threads > 0
-                          ? h.threads
-                          : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  const int threads = resolved_threads(h.threads);
   std::vector<int> widths;
   for (size_t i = 0; i < h.labels.size(); ++i) {
     int w = static_cast<int>(h.labels[i].size());

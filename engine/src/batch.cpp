@@ -60,9 +60,14 @@ Config run_config(const Config& base, Shape shape, double aperture) {
   return c;
 }
 
+int resolved_threads(int threads) {
+  return threads > 0 ? threads
+                     : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+}
+
 int64_t run_batch(const Config& base, const std::vector<WorkUnit>& units, int threads,
                   const BatchCallbacks& callbacks) {
-  if (threads <= 0) threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  threads = resolved_threads(threads);
   threads = static_cast<int>(std::min<size_t>(static_cast<size_t>(threads), units.size()));
   std::atomic<size_t> next{0};
   std::atomic<int64_t> completed{0};

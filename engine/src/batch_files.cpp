@@ -30,6 +30,27 @@ std::optional<BatchManifest> read_manifest(const std::string& path) {
   }
 }
 
+void refuse_other_configuration(const std::string& flag, const std::string& path,
+                                const BatchManifest& stored, const BatchManifest& now,
+                                RunCountRule runs) {
+  BatchManifest compared = stored;
+  // More runs than the batch was started with only extend it (runs 0 .. stored-1 are a prefix of
+  // the new sweep, with the same seeds); a plan may count any number.
+  if (runs == RunCountRule::kAny || stored.sweep.runs < now.sweep.runs)
+    compared.sweep.runs = now.sweep.runs;
+  std::string diffs;
+  for (const std::string& d : manifest_differences(compared, now))
+    diffs += (diffs.empty() ? "" : "; ") + d;
+  if (!diffs.empty())
+    throw BatchError(flag + ": " + path +
+                     " was started with another configuration (stored vs now): " + diffs);
+}
+
+void refuse_journal_without_manifest(const std::string& flag, const BatchPaths& paths) {
+  throw BatchError(flag + ": " + paths.journal + " has no " + paths.manifest +
+                   " beside it; cannot check it belongs to this configuration");
+}
+
 namespace {
 
 std::string utc_now() {

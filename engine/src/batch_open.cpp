@@ -80,19 +80,11 @@ void read_existing(OpenedBatch& b, const BatchPaths& paths) {
     throw BatchError("--out: " + r.out +
                      " already holds a batch; add --resume to finish it, or choose another "
                      "directory");
-  if (!b.has_manifest)
-    throw BatchError(paths.journal + " has no " + paths.manifest +
-                     " beside it; cannot check it belongs to this configuration");
+  if (!b.has_manifest) refuse_journal_without_manifest("--resume", paths);
   const auto old = read_manifest(paths.manifest);
-  // More runs than the batch was started with only extends it: runs 0 .. old-1 are a prefix of
-  // the new sweep, with the same seeds. The manifest then records the new count.
-  BatchManifest compared = *old;
+  refuse_other_configuration("--resume", paths.manifest, *old, b.manifest, RunCountRule::kMayGrow);
+  // More runs than the batch was started with extend it; the manifest then records the new count.
   b.grow_runs = old->sweep.runs < b.manifest.sweep.runs;
-  if (b.grow_runs) compared.sweep.runs = b.manifest.sweep.runs;
-  const auto diffs = manifest_differences(compared, b.manifest);
-  if (!diffs.empty())
-    throw BatchError("--resume: " + paths.manifest +
-                     " was started with another configuration (stored vs now): " + joined(diffs));
   // Sizes fixed under a smaller max-runs may have been clamped by it: not kept when it grows.
   if (!b.grow_runs) b.stored_targets = old->targets;
   if (b.has_journal) {

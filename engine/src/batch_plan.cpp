@@ -11,22 +11,14 @@ std::vector<PointCost> plan_batch(const BatchRequest& r) {
   const BatchPaths paths(r.out);
   std::error_code ec;
   std::vector<JournalRecord> done;
-  if (const auto stored = read_manifest(paths.manifest)) {
-    BatchManifest now{CLOGBOX_VERSION, r.base, r.sweep, r.shard, r.precision, {}};
-    BatchManifest compared = *stored;
-    // Any number of runs plans: more would extend the batch, fewer are done already.
-    compared.sweep.runs = now.sweep.runs;
-    std::string diffs;
-    for (const std::string& d : manifest_differences(compared, now))
-      diffs += (diffs.empty() ? "" : "; ") + d;
-    if (!diffs.empty())
-      throw BatchError("--out: " + paths.manifest +
-                       " was started with another configuration (stored vs now): " + diffs);
-  }
+  // Any number of runs plans: more would extend the batch, fewer are done already.
+  if (const auto stored = read_manifest(paths.manifest))
+    refuse_other_configuration("--out", paths.manifest, *stored,
+                               {CLOGBOX_VERSION, r.base, r.sweep, r.shard, r.precision, {}},
+                               RunCountRule::kAny);
   if (std::filesystem::exists(paths.journal, ec)) {
     if (!std::filesystem::exists(paths.manifest, ec))
-      throw BatchError("--out: " + paths.journal + " has no " + paths.manifest +
-                       " beside it; cannot check it belongs to this configuration");
+      refuse_journal_without_manifest("--out", paths);
     try {
       done = read_journal(paths.journal, &r.base).records;
     } catch (const JournalError& e) {

@@ -5,7 +5,6 @@
 #include <cstdio>
 #include <filesystem>
 #include <set>
-#include <thread>
 
 #include "clogbox/batch_directory.h"
 #include "clogbox/batch_targets.h"
@@ -148,9 +147,7 @@ BatchOutcome run_batch_directory(OpenedBatch& b, const std::function<bool()>& st
   const BatchStartInfo info{r.out, r.base, r.sweep, r.shard, b.resumed};
   for (const auto& hook : r.hooks) hook->start(info);
 
-  const int threads = r.threads > 0
-                          ? r.threads
-                          : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  const int threads = resolved_threads(r.threads);
   const auto t0 = std::chrono::steady_clock::now();
   const std::function<bool()> stopped = [&stop] { return stop && stop(); };
   std::set<RunKey> written;

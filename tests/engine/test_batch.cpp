@@ -2,8 +2,10 @@
 // thread pool (same runs whatever the thread count, and the same as one-off avalanches).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <map>
 #include <mutex>
+#include <thread>
 
 #include "clogbox/batch.h"
 #include "clogbox/journal.h"
@@ -101,6 +103,14 @@ TEST(BatchPlan, SkipsFinishedRuns) {
   EXPECT_EQ(units[0].run, 0);
   EXPECT_EQ(units[0].apertures, (std::vector<double>{2, 4}));
   EXPECT_EQ(count_runs(units), 2);
+}
+
+TEST(BatchThreads, ZeroMeansEveryCoreAndAPositiveCountIsKept) {
+  EXPECT_EQ(resolved_threads(3), 3);
+  EXPECT_EQ(resolved_threads(1), 1);
+  const int cores = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  EXPECT_EQ(resolved_threads(0), cores);
+  EXPECT_EQ(resolved_threads(-2), cores);
 }
 
 TEST(BatchManifest, RoundTripAndDifferences) {

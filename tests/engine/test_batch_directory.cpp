@@ -194,6 +194,38 @@ TEST(BatchDirectory, AnotherConfigurationIsRefusedAndNothingIsWritten) {
   EXPECT_EQ(contents_of(dir / "b"), before);
 }
 
+TEST(BatchDirectory, FewerRunsAreAnotherBatchAndAJournalWithoutItsManifestIsRefused) {
+  ScratchDir dir("batchdir", "runs");
+  run(tiny_request(dir / "b"));
+  const BatchRequest started = tiny_request(dir / "b");
+  BatchRequest fewer = started;
+  fewer.resume = true;
+  fewer.sweep.runs = started.sweep.runs - 1;  // more would extend it; fewer is not this batch
+  try {
+    open_batch(fewer);
+    FAIL() << "fewer runs resumed";
+  } catch (const BatchError& e) {
+    EXPECT_NE(std::string(e.what()).find("runs: " + std::to_string(started.sweep.runs) + " vs " +
+                                         std::to_string(fewer.sweep.runs)),
+              std::string::npos)
+        << e.what();
+  }
+  fs::remove(dir / "b/batch.json");
+  const auto before = contents_of(dir / "b");
+  BatchRequest resume = started;
+  resume.resume = true;
+  try {
+    open_batch(resume);
+    FAIL() << "a journal without its batch.json resumed";
+  } catch (const BatchError& e) {
+    const std::string b = dir / "b";
+    EXPECT_EQ(std::string(e.what()), "--resume: " + b + "/runs.csv has no " + b +
+                                         "/batch.json beside it; cannot check it belongs to "
+                                         "this configuration");
+  }
+  EXPECT_EQ(contents_of(dir / "b"), before);
+}
+
 TEST(BatchDirectory, AForeignJournalLineIsRefused) {
   ScratchDir dir("batchdir", "foreign");
   BatchRequest mine = tiny_request(dir / "mine");

@@ -99,7 +99,11 @@ struct BatchCallbacks {
   std::function<std::unique_ptr<DischargeObserver>(const RunKey&, const Config&)> observe;
 };
 
-// Runs every unit, one world per thread (threads <= 0: std::thread::hardware_concurrency()).
+// The threads a batch runs on for a --threads value: itself when positive, else (0: "all") the
+// machine's cores, at least 1. The one rule for the batch, the study and their plans' hours.
+int resolved_threads(int threads);
+
+// Runs every unit, one world per thread (threads <= 0: resolved_threads).
 // Every run uses seed derive_run_seed(base.seed, shape, run). Returns the runs completed.
 int64_t run_batch(const Config& base, const std::vector<WorkUnit>& units, int threads,
                   const BatchCallbacks& callbacks);

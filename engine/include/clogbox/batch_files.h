@@ -29,6 +29,21 @@ struct BatchPaths {
 // The manifest of a batch directory, or nothing if it has none. A malformed one throws BatchError.
 std::optional<BatchManifest> read_manifest(const std::string& path);
 
+// How a request's run count may differ from the one its directory's batch was started with: a
+// resume may extend the batch (more runs; fewer are a difference), a plan may name any number.
+enum class RunCountRule { kMayGrow, kAny };
+
+// A directory's stored manifest against a request's, as --resume and --plan check it: throws
+// BatchError "FLAG: PATH was started with another configuration (stored vs now): grains: 60 vs 61;
+// ..." when they differ beyond what `runs` lets through.
+void refuse_other_configuration(const std::string& flag, const std::string& path,
+                                const BatchManifest& stored, const BatchManifest& now,
+                                RunCountRule runs);
+
+// A journal whose batch.json is missing cannot be checked against a request: throws BatchError
+// "FLAG: JOURNAL has no MANIFEST beside it; ...".
+[[noreturn]] void refuse_journal_without_manifest(const std::string& flag, const BatchPaths& paths);
+
 // The off-screen GL backend of a command that draws pictures (metadata.json's "gl"; issue 14).
 struct DrawingBackend {
   std::string backend, requested, description;  // "egl", "auto", the driver's words
