@@ -1,6 +1,6 @@
 // Two arms of a study compared run by run. The arms share seeds, so run k of a point starts from
 // the same fill in both: the effect of a knob is read from the pairs, which resolves far smaller
-// shifts than two independent intervals (docs/fidelity.md, "Reading a knob pair by pair").
+// shifts than two independent intervals (docs/cli.md, `clogbox study`: study_paired.csv).
 #pragma once
 
 #include <cstdint>

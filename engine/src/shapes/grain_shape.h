@@ -1,7 +1,7 @@
-// A grain shape as one part (docs/architecture.md, "Grain shapes"): its geometry and outline, its
-// Box2D shapes, its tests for the random fill and its stable id. A new shape is one class derived
-// from GrainShape in its own file plus one line in shape_registry.cpp (and its enumerator in
-// Shape, the id that journals, configurations and run seeds store).
+// A grain shape as one part (docs/architecture.md, "Adding things": a shape): its geometry and
+// outline, its Box2D shapes, its tests for the random fill and its stable id. A new shape is one
+// class derived from GrainShape in its own file plus one line in shape_registry.cpp (and its
+// enumerator in Shape, the id that journals, configurations and run seeds store).
 #pragma once
 
 #include <box2d/box2d.h>
