@@ -66,14 +66,16 @@ TEST(Paired, ShiftOfJNOverTheSharedRuns) {
   EXPECT_NEAR(p.p_value, 1.0, 1e-12);  // 2 against 1: 2 x (1 + 3) / 8 capped
 }
 
-TEST(Paired, ScoreIntervalMatchesThePublishedExamples) {
+TEST(Paired, ScoreIntervalMatchesThePublishedExample) {
   // Fagerland, Lydersen and Laake, Statistical Analysis of Contingency Tables (2017), chapter 8:
-  // the Newcombe square-and-add interval of p1+ - p+1 for two paired tables.
-  // Complete response before and after consolidation therapy (Cavo et al. 2012): 59, 6, 16, 80.
+  // the Newcombe square-and-add interval of p1+ - p+1 of complete response before and after
+  // consolidation therapy (Cavo et al. 2012: 59, 6, 16, 80), -0.0621 (-0.1186 to -0.0046).
   const PairedInterval cavo = paired_score_interval(59, 6, 16, 80);
   EXPECT_NEAR(cavo.low, -0.1186, 5e-5);
   EXPECT_NEAR(cavo.high, -0.0046, 5e-5);
-  // Airway hyper-responsiveness before and after transplantation (Bentur et al. 2009): 1, 1, 7, 12.
+  // The chapter's other table (Bentur et al. 2009: 1, 1, 7, 12), small, whose correlation
+  // counts as 0 (ad - bc = 5 is below n/2); its ends worked out by hand from the two Wilson
+  // intervals.
   const PairedInterval bentur = paired_score_interval(1, 1, 7, 12);
   EXPECT_NEAR(bentur.low, -0.5069, 5e-5);
   EXPECT_NEAR(bentur.high, -0.0256, 5e-5);
