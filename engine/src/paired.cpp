@@ -119,10 +119,9 @@ std::vector<PairedShift> paired_shifts(const std::vector<JournalRecord>& a,
 }
 
 ShiftDifference shift_difference(const PairedShift& first, const PairedShift& second) {
-  ShiftDifference d{first, second, first.shift - second.shift, 0, 0};
-  d.low = d.difference - std::hypot(first.shift - first.low, second.high - second.shift);
-  d.high = d.difference + std::hypot(first.high - first.shift, second.shift - second.low);
-  return d;
+  const ProportionDifference d =
+      square_and_add(first.shift, first.low, first.high, second.shift, second.low, second.high);
+  return {first, second, d.value, d.low, d.high};
 }
 
 std::vector<ShiftDifference> shift_differences(const std::vector<PairedShift>& shifts) {

@@ -32,13 +32,18 @@ Proportion wilson_interval(int64_t successes, int64_t trials, double z) {
   return p;
 }
 
-ProportionDifference newcombe_difference(const Proportion& a, const Proportion& b) {
+ProportionDifference square_and_add(double a, double a_low, double a_high, double b, double b_low,
+                                    double b_high) {
   ProportionDifference d;
-  if (a.trials == 0 || b.trials == 0) return d;
-  d.value = a.value - b.value;
-  d.low = d.value - std::hypot(a.value - a.low, b.high - b.value);
-  d.high = d.value + std::hypot(a.high - a.value, b.value - b.low);
+  d.value = a - b;
+  d.low = d.value - std::hypot(a - a_low, b_high - b);
+  d.high = d.value + std::hypot(a_high - a, b - b_low);
   return d;
+}
+
+ProportionDifference newcombe_difference(const Proportion& a, const Proportion& b) {
+  if (a.trials == 0 || b.trials == 0) return ProportionDifference{};
+  return square_and_add(a.value, a.low, a.high, b.value, b.low, b.high);
 }
 
 Proportion jamming_probability(const std::vector<AvalancheSample>& avalanches, int n) {

@@ -37,6 +37,13 @@ struct ProportionDifference {
 };
 ProportionDifference newcombe_difference(const Proportion& a, const Proportion& b);
 
+// The square-and-add (MOVER) interval of a - b from an interval of each, independent of each
+// other: [a - b - hypot(a - a_low, b_high - b), a - b + hypot(a_high - a, b - b_low)]. Newcombe's
+// interval above is it on two Wilson intervals; the difference of two paired shifts (paired.h)
+// is it on their score intervals.
+ProportionDifference square_and_add(double a, double a_low, double a_high, double b, double b_low,
+                                    double b_high);
+
 // J_N = #(uncensored avalanches with s < N) / #(all avalanches, censored included).
 // A censored avalanche with size >= N certainly did not clog before N; a censored one with size < N
 // is counted as not clogged too (the silo emptied: it never clogged at all).
