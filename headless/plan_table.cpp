@@ -19,10 +19,12 @@ void print_plan(const PlanHeading& h, const std::vector<PlanLine>& lines) {
   }
   std::printf(
       "plan for %s: %s%lld runs per point; seconds per run measured from the journals "
-      "(wall_s, one core each)\n",
+      "(one core each; clock: cpu_s, or wall_s where a journal of an earlier version has no "
+      "cpu_s)\n",
       h.out.c_str(), h.at_most ? "at most " : "", static_cast<long long>(h.runs));
   for (size_t i = 0; i < h.labels.size(); ++i) std::printf("%-*s ", widths[i], h.labels[i].c_str());
-  std::printf("%-9s %5s %6s %6s %8s %8s\n", "shape", "D", "done", "left", "s/run", "core-h");
+  std::printf("%-9s %5s %6s %6s %8s %-6s %8s\n", "shape", "D", "done", "left", "s/run", "clock",
+              "core-h");
   int64_t left = 0, unmeasured_left = 0;
   int unmeasured_points = 0;
   double left_s = 0;
@@ -34,9 +36,10 @@ void print_plan(const PlanHeading& h, const std::vector<PlanLine>& lines) {
                 format_double(c.aperture).c_str(), static_cast<long long>(c.done),
                 static_cast<long long>(c.left()));
     if (c.measured > 0)
-      std::printf(" %8.1f %8.2f\n", c.mean_run_s, c.left_s() / 3600);
+      std::printf(" %8.1f %-6s %8.2f\n", c.mean_run_s, c.measured_cpu ? "cpu_s" : "wall_s",
+                  c.left_s() / 3600);
     else
-      std::printf(" %8s %8s\n", "-", "-");
+      std::printf(" %8s %-6s %8s\n", "-", "-", "-");
     left += c.left();
     left_s += c.left_s();
     if (c.measured == 0 && c.left() > 0) {

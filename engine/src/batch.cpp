@@ -2,9 +2,12 @@
 // (one packing, every aperture) from a shared counter.
 #include "clogbox/batch.h"
 
+#include <time.h>
+
 #include <algorithm>
 #include <atomic>
 #include <chrono>
+#include <cmath>
 #include <exception>
 #include <mutex>
 #include <thread>
@@ -16,6 +19,29 @@ double sequence_wall(const std::vector<RunResult>& sequence) {
   double s = 0;
   for (const RunResult& r : sequence) s += r.wall_s;
   return s;
+}
+
+// CPU seconds this thread has run: a run's cost that another process on the same cores does not
+// inflate (its real seconds do). A worker runs a packing and its discharges on one thread, so the
+// difference of two readings is what they cost.
+double thread_cpu_seconds() {
+  timespec t{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
+}
+
+// To the microsecond: the digits below it are the order the clocks were read in, and the journal
+// stays readable (0.282616, not 0.28261576400000005).
+double to_microseconds(double seconds) { return std::round(seconds * 1e6) / 1e6; }
+
+// Charges a sequence's CPU seconds to its avalanches in proportion to their real seconds (the
+// simulation times each avalanche; the CPU clock is read around the whole sequence), so that
+// they add up to the CPU seconds the sequence took. One avalanche (refill, tap) gets all of it.
+void charge_cpu(std::vector<RunResult>& sequence, double cpu_s) {
+  const double wall = sequence_wall(sequence);
+  for (RunResult& r : sequence)
+    r.cpu_s = to_microseconds(wall > 0 ? cpu_s * (r.wall_s / wall)
+                                       : cpu_s / static_cast<double>(sequence.size()));
 }
 }  // namespace
 
@@ -88,14 +114,17 @@ int64_t run_batch(const Config& base, const std::vector<WorkUnit>& units, int th
         // The packing does not depend on D (the aperture is closed while settling), so it is
         // settled once at the first aperture and every discharge starts from it.
         auto t0 = std::chrono::steady_clock::now();
+        double cpu0 = thread_cpu_seconds();
         const Packing packing =
             settle_packing(run_config(base, unit.shape, unit.apertures.front()), seed);
-        double settle_wall =
+        const double settle_wall =
             std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+        const double settle_cpu = thread_cpu_seconds() - cpu0;
         for (size_t a = 0; a < unit.apertures.size(); ++a) {
           if (a > 0 && stop()) break;
           const Config config = run_config(base, unit.shape, unit.apertures[a]);
           t0 = std::chrono::steady_clock::now();
+          cpu0 = thread_cpu_seconds();
           std::unique_ptr<DischargeObserver> observer;
           if (callbacks.observe)
             observer = callbacks.observe({unit.shape, unit.apertures[a], unit.run}, config);
@@ -106,6 +135,7 @@ int64_t run_batch(const Config& base, const std::vector<WorkUnit>& units, int th
           sequence.front().wall_s +=
               std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() -
               sequence_wall(sequence) + (a == 0 ? settle_wall : 0);
+          charge_cpu(sequence, thread_cpu_seconds() - cpu0 + (a == 0 ? settle_cpu : 0));
           for (size_t k = 0; k < sequence.size(); ++k) {
             const FinishedRun finished{
                 {unit.shape, unit.apertures[a], unit.run, int(k)}, config, packing, sequence[k]};

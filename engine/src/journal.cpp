@@ -45,8 +45,8 @@ const std::vector<std::string>& journal_columns() {
   return v;
 }
 
-const std::vector<std::string>& journal_wall_clock_columns() {
-  static const std::vector<std::string> v = {"wall_s"};
+const std::vector<std::string>& journal_timing_columns() {
+  static const std::vector<std::string> v = {"wall_s", "cpu_s"};
   return v;
 }
 

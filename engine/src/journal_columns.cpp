@@ -70,7 +70,8 @@ void check_value(const char*, Range, const T&) {}  // shapes, outcomes, flags, h
 
 template <typename T>
 void check_value(const char* column, Range range, const std::optional<T>& v) {
-  if (v) check_value(column, range, static_cast<int64_t>(*v));  // unknown: nothing to check
+  using Checked = std::conditional_t<std::is_integral_v<T>, int64_t, double>;
+  if (v) check_value(column, range, static_cast<Checked>(*v));  // unknown: nothing to check
 }
 
 // Codecs: how a member's type is written and read, and what the docs call it.
@@ -142,6 +143,22 @@ struct Codec<std::optional<int>> {
   }
 };
 
+// A measure that journals of an earlier version do not have: empty when unknown.
+template <>
+struct Codec<std::optional<double>> {
+  static constexpr const char* kType = "number or empty";
+  static void write(const std::optional<double>& v, std::string& out) {
+    if (v) out += format_double(*v);
+  }
+  static std::optional<double> read(FieldReader& in) {
+    if (in.peek().empty()) {
+      in.text();
+      return std::nullopt;
+    }
+    return in.real();
+  }
+};
+
 // The state hash is written in hex, so that it reads as the hash it is (and sorts by digits).
 struct Hex64 {
   static constexpr const char* kType = "16 hex digits";
@@ -161,6 +178,12 @@ constexpr bool kUnknowable = false;
 template <typename T>
 constexpr bool kUnknowable<std::optional<T>> = true;
 
+// Whether a member's values are integers (an unknowable one's known values).
+template <typename T>
+constexpr bool kIntegral = std::is_integral_v<T>;
+template <typename T>
+constexpr bool kIntegral<std::optional<T>> = std::is_integral_v<T>;
+
 // One row: column<&JournalRecord::member>(name, range, doc, where the value comes from).
 template <auto M, typename C = Codec<MemberType<M>>>
 JournalColumn column(const char* name, Range range, const char* doc,
@@ -169,8 +192,10 @@ JournalColumn column(const char* name, Range range, const char* doc,
   c.name = name;
   c.type = C::kType;
   c.may_be_unknown = kUnknowable<MemberType<M>>;
-  c.allowed = c.may_be_unknown ? "integers >= 0, or empty: unknown"
-                               : allowed_text(range, std::is_integral_v<MemberType<M>>);
+  // One string per column (this function is instantiated once per member): the docs' text.
+  static const std::string allowed = std::string(allowed_text(range, kIntegral<MemberType<M>>)) +
+                                     (c.may_be_unknown ? ", or empty: unknown" : "");
+  c.allowed = allowed.c_str();
   c.doc = doc;
   c.format = [](const JournalRecord& r, std::string& out) { C::write(r.*M, out); };
   c.parse = [](FieldReader& in, JournalRecord& r) { r.*M = C::read(in); };
@@ -257,11 +282,13 @@ std::vector<JournalColumn> make_table() {
         [](K, R r) { return r.awake_distance; }),
     column<&J::state_hash, Hex64>("state_hash", kAny, "FNV-1a of the final grain transforms and the end step: equal hashes, equal runs",
         [](K, R r) { return r.state_hash; }),
-    column<&J::wall_s>("wall_s", kZero, "real seconds (a packing's first discharge includes its settling): the only column that differs between identical runs",
+    column<&J::wall_s>("wall_s", kZero, "real seconds (a packing's first discharge includes its settling); with `cpu_s`, the only columns that differ between identical runs",
         [](K, R r) { return r.wall_s; }),
     // Appended: a journal of an earlier version ends before these and reads them as unknown.
     column<&J::transient_arches>("transient_arches", kZero, "arches that formed and broke before the clog was declared, found every 10 steps (docs/physics.md, \"Transient arches\"); empty: unknown (a journal of an earlier version)",
         [](K, R r) { return std::optional<int>(r.transient_arches); }),
+    column<&J::cpu_s>("cpu_s", kZero, "CPU seconds of the thread that ran it (the first discharge of a packing includes its settling; under unclog a fill's seconds are shared out in proportion to its avalanches' real seconds): what `--plan` costs runs at, as another process on the same cores does not inflate it; empty: unknown (a journal of an earlier version)",
+        [](K, R r) { return std::optional<double>(r.cpu_s); }),
   };
   // clang-format on
 }

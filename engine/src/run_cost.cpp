@@ -9,13 +9,17 @@ std::vector<PointCost> point_costs(const std::vector<JournalRecord>& records, co
   using Point = std::pair<Shape, double>;
   // Per (point, run): its avalanches' seconds so far, and whether its last one is in.
   struct RunTally {
-    double seconds = 0;
+    double wall_s = 0;
+    double cpu_s = 0;
+    bool cpu_known = true;  // every avalanche of the run has its CPU seconds
     bool finished = false;
   };
   std::map<Point, std::map<int64_t, RunTally>> runs;
   for (const JournalRecord& r : records) {
     RunTally& t = runs[{r.shape, r.aperture}][r.run];
-    t.seconds += r.wall_s;
+    t.wall_s += r.wall_s;
+    t.cpu_s += r.cpu_s.value_or(0);
+    t.cpu_known = t.cpu_known && r.cpu_s.has_value();
     t.finished = t.finished || r.sequence_end;
   }
   std::vector<PointCost> out;
@@ -25,13 +29,21 @@ std::vector<PointCost> point_costs(const std::vector<JournalRecord>& records, co
       c.shape = shape;
       c.aperture = aperture;
       c.target = sweep.runs;
-      double total = 0;
-      if (const auto it = runs.find({shape, aperture}); it != runs.end())
+      const auto it = runs.find({shape, aperture});
+      if (it != runs.end())
         for (const auto& [run, tally] : it->second) {
           if (!tally.finished) continue;
-          ++c.measured;
-          total += tally.seconds;
           if (run < sweep.runs) ++c.done;
+          c.measured_cpu = c.measured_cpu || tally.cpu_known;
+        }
+      // The mean is over the runs measured on the clock the point has: CPU seconds where any
+      // finished run has them (a journal of an earlier version lacks them), else real seconds.
+      double total = 0;
+      if (it != runs.end())
+        for (const auto& [run, tally] : it->second) {
+          if (!tally.finished || (c.measured_cpu && !tally.cpu_known)) continue;
+          ++c.measured;
+          total += c.measured_cpu ? tally.cpu_s : tally.wall_s;
         }
       c.mean_run_s = c.measured > 0 ? total / static_cast<double>(c.measured) : 0;
       out.push_back(c);

@@ -104,14 +104,14 @@ std::vector<std::vector<std::string>> csv_rows(const std::string& path) {
 }
 
 std::vector<std::string> comparable_runs(const std::string& journal_path) {
-  // Text, not parsed records: the lines themselves must agree, minus the wall-clock columns.
+  // Text, not parsed records: the lines themselves must agree, minus the timing columns.
   std::istringstream in(slurp(journal_path));
   std::string header, line;
   std::getline(in, header);
   const auto names = split_csv_line(header);
   std::vector<bool> keep(names.size(), true);
   for (size_t i = 0; i < names.size(); ++i)
-    for (const auto& wall : clogbox::journal_wall_clock_columns())
+    for (const auto& wall : clogbox::journal_timing_columns())
       if (names[i] == wall) keep[i] = false;
   std::vector<std::string> out;
   while (std::getline(in, line)) {

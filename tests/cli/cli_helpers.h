@@ -37,7 +37,7 @@ std::vector<std::vector<std::string>> csv_rows(const std::string& path);
 int count_lines(const std::string& path);
 bool exists(const std::string& path);
 
-// The journal's run lines without the wall-clock columns, sorted: what identical batches share.
+// The journal's run lines without the timing columns, sorted: what identical batches share.
 std::vector<std::string> comparable_runs(const std::string& journal_path);
 
 // The flags of a silo small enough for a CLI test to take seconds.

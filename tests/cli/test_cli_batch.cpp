@@ -60,7 +60,7 @@ TEST_F(CliBatch, WritesTheDocumentedFiles) {
             "flow_rate,fill_height,settle_time_s,settle_steps,packing_fraction,"
             "packing_fraction_before_tap,window_ended_asleep,window_ended_quiescent,"
             "discharge_steps,arch_side_share,packing_order,awake_grains,awake_height,"
-            "awake_distance,state_hash,wall_s,transient_arches");
+            "awake_distance,state_hash,wall_s,transient_arches,cpu_s");
   EXPECT_EQ(count_lines(ref("runs.csv")), 1 + 12);
   EXPECT_EQ(first_line(ref("summary.csv")),
             "shape,aperture,runs,clogs,censored,unsettled,timeouts,mean_s,median_s,J_15,J_15_low,"

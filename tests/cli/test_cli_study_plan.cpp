@@ -24,15 +24,21 @@ const char* kStudy = R"({"runs": 2,
   "arms": [{"name": "default"},
            {"name": "bouncy", "set": {"restitution-threshold": 0}}]})";
 
-// Every wall_s of a journal set to `seconds`.
-void set_wall_seconds(const std::string& journal, const std::string& seconds) {
+// A journal with every value of `column` set to `seconds` ("" leaves them unknown), or, with
+// `drop`, without that column: as a journal of an earlier version has it.
+void set_column(const std::string& journal, const std::string& name, const std::string& seconds,
+                bool drop = false) {
   const auto rows = csv_rows(journal);
   size_t column = 0;
-  while (rows[0][column] != "wall_s") ++column;
+  while (rows[0][column] != name) ++column;
   std::ostringstream out;
   for (size_t i = 0; i < rows.size(); ++i) {
-    for (size_t c = 0; c < rows[i].size(); ++c)
-      out << (c ? "," : "") << (i > 0 && c == column ? seconds : rows[i][c]);
+    bool first = true;
+    for (size_t c = 0; c < rows[i].size(); ++c) {
+      if (drop && c == column) continue;
+      out << (first ? "" : ",") << (i > 0 && c == column ? seconds : rows[i][c]);
+      first = false;
+    }
     out << "\n";
   }
   std::ofstream(journal) << out.str();
@@ -57,7 +63,7 @@ std::map<std::string, std::vector<std::string>> plan_rows(const std::string& out
     std::istringstream cells(line);
     std::vector<std::string> c;
     for (std::string cell; cells >> cell;) c.push_back(cell);
-    if (c.size() != 8) continue;
+    if (c.size() != 9) continue;
     rows[c[0] + " " + c[1] + " " + c[2] + " " + c[3]] = {c.begin() + 4, c.end()};
   }
   return rows;
@@ -74,12 +80,16 @@ class CliStudyPlan : public ::testing::Test {
     ASSERT_EQ(o.code, 0) << o.err;
   }
   static void TearDownTestSuite() { delete dir_; }
-  // A copy of the study whose default arm took 360 s a discharge over "mix", 720 over "sq".
+  // A copy of the study whose default arm took 360 CPU seconds a discharge over "mix", 720 over
+  // "sq", and 5000 real seconds (a machine shared with something else): the plan costs CPU.
   static std::string timed_copy(const std::string& name) {
     const std::string copy = *dir_ / name;
     fs::copy(*dir_ / "s", copy, fs::copy_options::recursive);
-    set_wall_seconds(copy + "/default/mix/runs.csv", "360");
-    set_wall_seconds(copy + "/default/sq/runs.csv", "720");
+    for (const char* sweep : {"mix", "sq"}) {
+      set_column(copy + "/default/" + sweep + "/runs.csv", "cpu_s",
+                 sweep == std::string("mix") ? "360" : "720");
+      set_column(copy + "/default/" + sweep + "/runs.csv", "wall_s", "5000");
+    }
     return copy;
   }
   static Output plan(const std::string& out, std::vector<std::string> more) {
@@ -101,17 +111,35 @@ TEST_F(CliStudyPlan, RunsLeftCostTheSecondsTheirPointsRunsTook) {
   using Cells = std::vector<std::string>;
   for (const char* point : {"mix disk 2.5", "mix disk 3", "mix square 2.5", "mix square 3"}) {
     // 2 runs done of 10, each run 360 s at this aperture: 8 x 360 s = 0.80 core-hours.
-    EXPECT_EQ(rows.at(std::string("default ") + point), (Cells{"2", "8", "360.0", "0.80"}));
-    EXPECT_EQ(rows.at(std::string("bouncy ") + point), (Cells{"0", "10", "-", "-"}));
+    EXPECT_EQ(rows.at(std::string("default ") + point),
+              (Cells{"2", "8", "360.0", "cpu_s", "0.80"}));
+    EXPECT_EQ(rows.at(std::string("bouncy ") + point), (Cells{"0", "10", "-", "-", "-"}));
   }
-  EXPECT_EQ(rows.at("default sq square 3.5"), (Cells{"2", "8", "720.0", "1.60"}));
-  EXPECT_EQ(rows.at("bouncy sq square 3.5"), (Cells{"0", "10", "-", "-"}));
+  EXPECT_EQ(rows.at("default sq square 3.5"), (Cells{"2", "8", "720.0", "cpu_s", "1.60"}));
+  EXPECT_EQ(rows.at("bouncy sq square 3.5"), (Cells{"0", "10", "-", "-", "-"}));
   // 4 x 0.80 + 1.60 = 4.80 core-hours for the default arm's 40 runs; 50 of bouncy unmeasured.
   EXPECT_NE(o.out.find("left: 90 runs; 4.80 core-hours for the 40 of them at measured points, "
                        "about 1.20 hours on 4 threads\n"),
             std::string::npos)
       << o.out;
   EXPECT_NE(o.out.find("not measured: 5 points (50 runs) have no finished run yet"),
+            std::string::npos)
+      << o.out;
+}
+
+TEST_F(CliStudyPlan, AJournalWithoutCpuSecondsIsCostedAtItsRealSecondsAndSaysSo) {
+  // "mix" as a clogbox before cpu_s wrote it (no such column): its points cost their 5000 real
+  // seconds a run, 8 x 5000 s = 11.11 core-hours each; "sq" keeps its CPU seconds.
+  const std::string copy = timed_copy("old");
+  set_column(copy + "/default/mix/runs.csv", "cpu_s", "", /*drop=*/true);
+  const Output o = plan(copy, {"--runs", "10", "--arms", "default"});
+  ASSERT_EQ(o.code, 0) << o.err;
+  const auto rows = plan_rows(o.out);
+  using Cells = std::vector<std::string>;
+  EXPECT_EQ(rows.at("default mix disk 3"), (Cells{"2", "8", "5000.0", "wall_s", "11.11"})) << o.out;
+  EXPECT_EQ(rows.at("default sq square 3.5"), (Cells{"2", "8", "720.0", "cpu_s", "1.60"}));
+  EXPECT_NE(o.out.find("(one core each; clock: cpu_s, or wall_s where a journal of an earlier "
+                       "version has no cpu_s)\n"),
             std::string::npos)
       << o.out;
 }
@@ -124,7 +152,7 @@ TEST_F(CliStudyPlan, ArmsAndSweepsAreThoseOfARunAndSoAreItsChecks) {
   ASSERT_EQ(rows.size(), 1u) << o.out;
   // The file's 2 runs are done: nothing is left, the measured mean still stands.
   EXPECT_EQ(rows.at("default sq square 3.5"),
-            (std::vector<std::string>{"2", "0", "720.0", "0.00"}));
+            (std::vector<std::string>{"2", "0", "720.0", "cpu_s", "0.00"}));
   EXPECT_EQ(o.out.find("not measured"), std::string::npos) << o.out;
 
   // Fewer runs than the batch has are done already (a resume would refuse them; a plan has
@@ -133,9 +161,9 @@ TEST_F(CliStudyPlan, ArmsAndSweepsAreThoseOfARunAndSoAreItsChecks) {
   const Output fewer = plan(copy, {"--runs", "1"});
   ASSERT_EQ(fewer.code, 0) << fewer.err;
   EXPECT_EQ(plan_rows(fewer.out).at("default mix disk 3"),
-            (std::vector<std::string>{"1", "0", "360.0", "0.00"}));
+            (std::vector<std::string>{"1", "0", "360.0", "cpu_s", "0.00"}));
   EXPECT_EQ(plan_rows(fewer.out).at("bouncy mix disk 3"),
-            (std::vector<std::string>{"0", "1", "-", "-"}));
+            (std::vector<std::string>{"0", "1", "-", "-", "-"}));
   const Output rule = plan(copy, {"--precision", "0.2", "--max-runs", "6"});
   EXPECT_EQ(rule.code, 2);
   EXPECT_NE(rule.err.find("was started with another configuration"), std::string::npos) << rule.err;
@@ -150,9 +178,11 @@ TEST_F(CliStudyPlan, ABatchPlansAsItsStudyDoesAndRefusesAnotherConfiguration) {
       "10",      "--threads", "4",           "--plan",      "--out"};
   const Output o = run(concat(batch, {copy + "/default/mix"}));
   ASSERT_EQ(o.code, 0) << o.err;
-  EXPECT_NE(o.out.find("\nshape         D   done   left    s/run   core-h\n"), std::string::npos)
+  EXPECT_NE(o.out.find("\nshape         D   done   left    s/run clock    core-h\n"),
+            std::string::npos)
       << o.out;
-  EXPECT_NE(o.out.find("\nsquare        3      2      8    360.0     0.80\n"), std::string::npos)
+  EXPECT_NE(o.out.find("\nsquare        3      2      8    360.0 cpu_s      0.80\n"),
+            std::string::npos)
       << o.out;
   EXPECT_NE(o.out.find("left: 32 runs; 3.20 core-hours for the 32 of them at measured points, "
                        "about 0.80 hours on 4 threads\n"),
@@ -169,7 +199,7 @@ TEST_F(CliStudyPlan, ABatchPlansAsItsStudyDoesAndRefusesAnotherConfiguration) {
                             "--max-runs", "6", "--plan", "--out", *dir_ / "fresh"});
   ASSERT_EQ(fresh.code, 0) << fresh.err;
   EXPECT_NE(fresh.out.find(": at most 6 runs per point"), std::string::npos) << fresh.out;
-  EXPECT_NE(fresh.out.find("\nsquare        3      0      6        -        -\n"),
+  EXPECT_NE(fresh.out.find("\nsquare        3      0      6        - -             -\n"),
             std::string::npos)
       << fresh.out;
   EXPECT_FALSE(exists(*dir_ / "fresh"));
@@ -186,7 +216,7 @@ TEST_F(CliStudyPlan, WritesNothingAndCreatesNoDirectory) {
   ASSERT_EQ(o.code, 0) << o.err;
   EXPECT_FALSE(exists(*dir_ / "none"));
   for (const auto& [point, cells] : plan_rows(o.out))
-    EXPECT_EQ(cells, (std::vector<std::string>{"0", "2", "-", "-"})) << point;
+    EXPECT_EQ(cells, (std::vector<std::string>{"0", "2", "-", "-", "-"})) << point;
   EXPECT_NE(o.out.find("left: 20 runs; 0.00 core-hours for the 0 of them"), std::string::npos)
       << o.out;
 }
@@ -220,11 +250,12 @@ TEST(CliValidatePlan, PlansTheCommittedQuickJournalAndNeedsADirectory) {
     std::istringstream cells(line);
     std::vector<std::string> c;
     for (std::string cell; cells >> cell;) c.push_back(cell);
-    if (c.size() != 6 || c[0] == "shape") continue;
+    if (c.size() != 7 || c[0] == "shape") continue;
     ++points;
     EXPECT_EQ(c[2], "200") << line;
     EXPECT_EQ(c[3], "50") << line;
-    EXPECT_NEAR(std::stod(c[5]), 50 * std::stod(c[4]) / 3600, 0.006) << line;
+    EXPECT_EQ(c[5], "wall_s") << line;  // its journal is of the version before cpu_s
+    EXPECT_NEAR(std::stod(c[6]), 50 * std::stod(c[4]) / 3600, 0.006) << line;
   }
   EXPECT_EQ(points, 12) << o.out;
   EXPECT_NE(o.out.find("left: 600 runs;"), std::string::npos) << o.out;

@@ -18,7 +18,7 @@ namespace {
 
 Config tiny() { return tiny_silo(0.5, 11); }
 
-// The journal line of every run of a batch, minus wall-clock time, by key.
+// The journal line of every run of a batch, minus the time it took (real and CPU), by key.
 std::map<RunKey, std::string> run_lines(const Config& base, const Sweep& sweep, int threads) {
   std::map<RunKey, std::string> out;
   std::mutex m;
@@ -26,6 +26,7 @@ std::map<RunKey, std::string> run_lines(const Config& base, const Sweep& sweep, 
   cb.on_run = [&](const FinishedRun& run) {
     JournalRecord r = make_journal_record(run.key, run.result);
     r.wall_s = 0;
+    r.cpu_s.reset();
     std::lock_guard<std::mutex> lock(m);
     EXPECT_TRUE(out.emplace(run.key, format_journal_record(r)).second);
   };
@@ -148,7 +149,33 @@ TEST(BatchRun, SameRunsWhateverTheThreadCountAndAsOneOffAvalanches) {
                                     derive_run_seed(base.seed, key.shape, key.run));
     JournalRecord r = make_journal_record(key, fresh);
     r.wall_s = 0;
+    r.cpu_s.reset();
     EXPECT_EQ(one.at(key), format_journal_record(r));
+  }
+}
+
+// What --plan costs runs at: every avalanche carries the CPU seconds of the thread that ran it,
+// which cannot exceed the real seconds it took (one thread runs a packing and its discharges).
+TEST(BatchRun, EveryAvalancheHasItsCpuSecondsAndNoMoreThanItsRealSeconds) {
+  for (const Protocol protocol : {Protocol::kRefill, Protocol::kUnclog}) {
+    Config base = small_silo(Shape::kDisk, 1.8);
+    base.protocol = protocol;
+    base.avalanches = 3;
+    std::mutex m;
+    std::vector<RunResult> results;
+    BatchCallbacks cb;
+    cb.on_run = [&](const FinishedRun& run) {
+      std::lock_guard<std::mutex> lock(m);
+      results.push_back(run.result);
+    };
+    const auto units = plan_work({{Shape::kDisk, Shape::kSquare}, {1.8, 2.2}, 2}, {0, 1});
+    ASSERT_EQ(run_batch(base, units, 2, cb), count_runs(units));
+    ASSERT_GE(results.size(), 8u);
+    for (const RunResult& r : results) {
+      EXPECT_GT(r.cpu_s, 0) << protocol_name(protocol);
+      // The CPU clock is read just after the real one: allow a millisecond of reading order.
+      EXPECT_LE(r.cpu_s, r.wall_s + 1e-3) << protocol_name(protocol);
+    }
   }
 }
 

@@ -36,12 +36,13 @@ BatchOutcome run(BatchRequest request, const std::function<bool()>& stop = {}) {
   return run_batch_directory(batch, stop);
 }
 
-// The journal's lines by key, without the wall-clock column: what must not depend on threads,
+// The journal's lines by key, without the timing columns: what must not depend on threads,
 // shards or interruptions.
 std::map<RunKey, std::string> journal_lines(const std::string& dir) {
   std::map<RunKey, std::string> out;
   for (JournalRecord r : read_journal(BatchPaths(dir).journal).records) {
     r.wall_s = 0;
+    r.cpu_s.reset();
     EXPECT_TRUE(out.emplace(r.key(), format_journal_record(r)).second);
   }
   return out;

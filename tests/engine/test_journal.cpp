@@ -6,6 +6,8 @@
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
+#include <limits>
+#include <optional>
 #include <sstream>
 #include <thread>
 
@@ -30,6 +32,7 @@ JournalRecord record(Shape shape, double d, int64_t run, Outcome outcome, int s,
   r.duration_s = 0.1 + 0.2;  // not exactly representable
   r.state_hash = 0x0123456789abcdefull;
   r.wall_s = 1.5;
+  r.cpu_s = 1.25;
   return r;
 }
 
@@ -69,7 +72,7 @@ TEST(Journal, HeaderHasTheDocumentedColumns) {
             0u);
   for (const char* col :
        {"arch_span", "arch_height", "duration_s", "flow_time_s", "flow_rate", "fill_height",
-        "settle_time_s", "window_ended_asleep", "discharge_steps", "state_hash", "wall_s"})
+        "settle_time_s", "window_ended_asleep", "discharge_steps", "state_hash", "wall_s", "cpu_s"})
     EXPECT_NE(h.find(col), std::string::npos) << col;
   EXPECT_EQ(journal_columns().size(), static_cast<size_t>(std::count(h.begin(), h.end(), ',') + 1));
 }
@@ -263,33 +266,49 @@ TEST(JournalStatistics, SummaryDoesNotDependOnTheJournalsLineOrder) {
   EXPECT_EQ(permutations, 720);
 }
 
-// transient_arches was appended after the first journals: a line knows it or leaves it empty.
-TEST(Journal, TransientArchesRoundTripsAndMayBeUnknown) {
+// transient_arches and cpu_s were appended after the first journals: a line knows them or leaves
+// them empty.
+TEST(Journal, AppendedColumnsRoundTripAndMayBeUnknown) {
   JournalRecord r = record(Shape::kSquare, 3, 4, Outcome::kClogged, 9, 5);
   r.transient_arches = 3;
+  r.cpu_s = 0.1 + 0.2;  // not exactly representable: written in its shortest exact form
   std::string line = format_journal_record(r);
-  EXPECT_EQ(line.substr(line.size() - 3), ",3\n");
-  EXPECT_EQ(parse_journal_record(line.substr(0, line.size() - 1)).transient_arches, 3);
+  const std::string tail = ",3,0.30000000000000004\n";
+  EXPECT_EQ(line.substr(line.size() - tail.size()), tail);
+  JournalRecord back = parse_journal_record(line.substr(0, line.size() - 1));
+  EXPECT_EQ(back.transient_arches, 3);
+  EXPECT_EQ(back.cpu_s, 0.1 + 0.2);
   r.transient_arches.reset();
+  r.cpu_s.reset();
   line = format_journal_record(r);
-  EXPECT_EQ(line.substr(line.size() - 2), ",\n");  // unknown: empty
-  EXPECT_FALSE(parse_journal_record(line.substr(0, line.size() - 1)).transient_arches);
-  r.transient_arches = -1;
-  line = format_journal_record(r);
-  EXPECT_THROW(parse_journal_record(line.substr(0, line.size() - 1)), JournalError);
+  EXPECT_EQ(line.substr(line.size() - 3), ",,\n");  // unknown: empty
+  back = parse_journal_record(line.substr(0, line.size() - 1));
+  EXPECT_FALSE(back.transient_arches);
+  EXPECT_FALSE(back.cpu_s);
+  for (const auto& [arches, cpu] : {std::pair<std::optional<int>, std::optional<double>>{-1, 1},
+                                    {1, -0.5},
+                                    {1, std::numeric_limits<double>::infinity()}}) {
+    r.transient_arches = arches;
+    r.cpu_s = cpu;
+    line = format_journal_record(r);
+    EXPECT_THROW(parse_journal_record(line.substr(0, line.size() - 1)), JournalError) << line;
+  }
 }
 
 namespace {
-// The journal at `path` as an earlier version wrote it: without its last column.
-void drop_last_column(const std::string& path) {
+// The journal at `path` as an earlier version wrote it: without its last `n` columns.
+void drop_last_columns(const std::string& path, int n) {
   std::istringstream in(slurp(path));
   std::string text;
-  for (std::string line; std::getline(in, line);) text += line.substr(0, line.rfind(',')) + "\n";
+  for (std::string line; std::getline(in, line);) {
+    for (int i = 0; i < n; ++i) line = line.substr(0, line.rfind(','));
+    text += line + "\n";
+  }
   std::ofstream(path, std::ios::binary | std::ios::trunc) << text;
 }
 }  // namespace
 
-TEST(Journal, AJournalOfAnEarlierVersionIsReadWithTheNewColumnUnknown) {
+TEST(Journal, AJournalOfAnEarlierVersionIsReadWithTheNewColumnsUnknown) {
   const std::string dir = temp_dir("old_header");
   const std::string path = dir + "/runs.csv";
   {
@@ -300,14 +319,18 @@ TEST(Journal, AJournalOfAnEarlierVersionIsReadWithTheNewColumnUnknown) {
       w.append(r);
     }
   }
-  drop_last_column(path);
+  drop_last_columns(path, 2);  // a journal from before transient_arches and cpu_s
   ASSERT_EQ(slurp(path).substr(0, slurp(path).find('\n') + 1).find("transient_arches"),
             std::string::npos);
   JournalContents c = read_journal(path);
-  EXPECT_EQ(c.columns, journal_columns().size() - 1);
+  EXPECT_EQ(c.columns, journal_columns().size() - 2);
   ASSERT_EQ(c.records.size(), 3u);
   EXPECT_EQ(c.records[2].s, 7);
-  for (const auto& r : c.records) EXPECT_FALSE(r.transient_arches);
+  for (const auto& r : c.records) {
+    EXPECT_FALSE(r.transient_arches);
+    EXPECT_FALSE(r.cpu_s);
+    EXPECT_EQ(r.wall_s, 1.5);
+  }
   // Statistics leave the unknown counts out: with one known count of 4 the mean is 4, not 4/4.
   std::vector<JournalRecord> mixed = c.records;
   JournalRecord known = record(Shape::kDisk, 3, 3, Outcome::kClogged, 6, 4);
@@ -334,7 +357,27 @@ TEST(Journal, AJournalOfAnEarlierVersionIsReadWithTheNewColumnUnknown) {
   EXPECT_EQ(c.columns, journal_columns().size());
   ASSERT_EQ(c.records.size(), 4u);
   EXPECT_FALSE(c.records[0].transient_arches);
+  EXPECT_FALSE(c.records[0].cpu_s);
   EXPECT_EQ(c.records[3].transient_arches, 4);
+  EXPECT_EQ(c.records[3].cpu_s, 1.25);
+  std::filesystem::remove_all(dir);
+}
+
+TEST(Journal, AJournalWithTransientArchesButNoCpuSecondsIsTheVersionBefore) {
+  const std::string dir = temp_dir("no_cpu");
+  const std::string path = dir + "/runs.csv";
+  {
+    JournalWriter w(path, /*create=*/true);
+    JournalRecord r = record(Shape::kHeptagon, 3.5, 0, Outcome::kClogged, 5, 4);
+    r.transient_arches = 2;
+    w.append(r);
+  }
+  drop_last_columns(path, 1);
+  const JournalContents c = read_journal(path);
+  EXPECT_EQ(c.columns, journal_columns().size() - 1);
+  ASSERT_EQ(c.records.size(), 1u);
+  EXPECT_EQ(c.records[0].transient_arches, 2);
+  EXPECT_FALSE(c.records[0].cpu_s);
   std::filesystem::remove_all(dir);
 }
 
@@ -345,8 +388,7 @@ TEST(Journal, AHeaderMissingAColumnOlderJournalsHadIsRefused) {
     JournalWriter w(path, /*create=*/true);
     w.append(record(Shape::kDisk, 3, 0, Outcome::kClogged, 5, 4));
   }
-  drop_last_column(path);
-  drop_last_column(path);  // no wall_s either: no clogbox wrote this
+  drop_last_columns(path, 3);  // no wall_s either: no clogbox wrote this
   EXPECT_THROW(read_journal(path), JournalError);
   std::filesystem::remove_all(dir);
 }

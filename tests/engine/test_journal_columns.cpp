@@ -43,6 +43,7 @@ RunResult distinct_result() {
   r.sequence_end = false;
   r.perturbation_tries = 2;
   r.wall_s = 0.5;
+  r.cpu_s = 0.375;
   r.transient_arches = 7;
   return r;
 }
@@ -82,6 +83,7 @@ TEST(JournalColumns, EveryColumnComesFromItsOwnQuantity) {
   EXPECT_FALSE(j.sequence_end);
   EXPECT_EQ(j.perturbation_tries, 2);
   EXPECT_EQ(j.wall_s, 0.5);
+  EXPECT_EQ(j.cpu_s, 0.375);
   EXPECT_EQ(j.transient_arches, 7);
   // And the line written from it reads back to the same record.
   const std::string line = format_journal_record(j);

@@ -46,6 +46,42 @@ TEST(RunCost, MeanOfFinishedRunsTimesRunsLeft) {
   EXPECT_DOUBLE_EQ(c[0].left_s(), 140);
 }
 
+TEST(RunCost, CpuSecondsAreCostedWhereTheJournalHasThem) {
+  // Squares at D = 4: runs 0 and 1 took 10 and 30 CPU seconds (100 and 300 real: the machine was
+  // shared); run 2, from a clogbox before cpu_s, took 20 real seconds. The mean is of the CPU
+  // seconds, over the two runs that have them. Disks have real seconds only and are costed so.
+  std::vector<JournalRecord> j = {line(Shape::kSquare, 4, 0, 100), line(Shape::kSquare, 4, 1, 300),
+                                  line(Shape::kSquare, 4, 2, 20), line(Shape::kDisk, 4, 0, 8)};
+  j[0].cpu_s = 10;
+  j[1].cpu_s = 30;
+  const auto c = point_costs(j, sweep_of({Shape::kSquare, Shape::kDisk}, {4}, 10));
+  ASSERT_EQ(c.size(), 2u);
+  EXPECT_TRUE(c[0].measured_cpu);
+  EXPECT_EQ(c[0].done, 3);
+  EXPECT_EQ(c[0].measured, 2);
+  EXPECT_DOUBLE_EQ(c[0].mean_run_s, 20);
+  EXPECT_DOUBLE_EQ(c[0].left_s(), 7 * 20);
+  EXPECT_FALSE(c[1].measured_cpu);
+  EXPECT_EQ(c[1].measured, 1);
+  EXPECT_DOUBLE_EQ(c[1].mean_run_s, 8);
+}
+
+TEST(RunCost, AnUnclogRunHasCpuSecondsOnlyWhenEachOfItsAvalanchesHasThem) {
+  // Run 0: 1 + 2 CPU seconds over its two avalanches. Run 1: its first avalanche was journaled
+  // before cpu_s (an upgraded journal, then resumed), so only its real seconds are whole.
+  std::vector<JournalRecord> j = {
+      line(Shape::kHexagon, 4, 0, 5, 0, false), line(Shape::kHexagon, 4, 0, 5, 1, true),
+      line(Shape::kHexagon, 4, 1, 5, 0, false), line(Shape::kHexagon, 4, 1, 5, 1, true)};
+  j[0].cpu_s = 1;
+  j[1].cpu_s = 2;
+  j[3].cpu_s = 4;
+  const auto c = point_costs(j, sweep_of({Shape::kHexagon}, {4}, 3));
+  EXPECT_TRUE(c[0].measured_cpu);
+  EXPECT_EQ(c[0].done, 2);
+  EXPECT_EQ(c[0].measured, 1);
+  EXPECT_DOUBLE_EQ(c[0].mean_run_s, 3);
+}
+
 TEST(RunCost, PointsInSweepOrderAndUnmeasuredPointsCostNothingKnown) {
   // The journal holds only disks at D = 3; heptagons and D = 5 have no line yet.
   const std::vector<JournalRecord> j = {line(Shape::kDisk, 3, 0, 8)};

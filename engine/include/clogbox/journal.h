@@ -55,9 +55,10 @@ struct JournalRecord {
   double awake_height = 0;     // their mean height above the base, d
   double awake_distance = 0;   // their mean distance from the aperture's centre, d
   uint64_t state_hash = 0;
-  double wall_s = 0;  // real seconds: the only column that differs between identical runs
+  double wall_s = 0;  // real seconds: with cpu_s, the only columns identical runs do not share
   // Columns appended later: unknown (empty in the file) in a journal of an earlier version.
   std::optional<int> transient_arches;  // arches that formed and broke before the clog
+  std::optional<double> cpu_s;          // CPU seconds of the thread that ran it
 
   RunKey key() const { return {shape, aperture, run, avalanche}; }
 };
@@ -66,8 +67,9 @@ JournalRecord make_journal_record(const RunKey& key, const RunResult& result);
 
 // Column names, in file order.
 const std::vector<std::string>& journal_columns();
-// Columns measuring real time, which identical runs do not share (tests compare the rest).
-const std::vector<std::string>& journal_wall_clock_columns();
+// Columns measuring the time a run took (real or CPU), which identical runs do not share (tests
+// compare the rest).
+const std::vector<std::string>& journal_timing_columns();
 std::string journal_header();  // column names joined by ',', with '\n'
 // The column reference as a Markdown table (column, type, allowed values, meaning): docs/cli.md
 // holds exactly this text, and a test keeps the two equal.

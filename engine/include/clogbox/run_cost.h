@@ -1,8 +1,11 @@
 // What a batch still has to run, and what that costs, read from its journal before running it:
 // the figures a user needs to book a cluster allocation or to decide whether a study fits the
-// night. The cost of a point's run is measured, not modelled: the real seconds its journal lines
-// took (wall_s, summed over the run's avalanches; a packing's settling is in its first discharge,
-// so a sweep's points add up to what its runs really cost).
+// night. The cost of a point's run is measured, not modelled: the CPU seconds its journal lines
+// took (cpu_s, summed over the run's avalanches; a packing's settling is in its first discharge,
+// so a sweep's points add up to what its runs really cost). CPU seconds, because real seconds
+// (wall_s) grow with whatever else shares the cores (a run at the lowest priority beside a build
+// takes several times its CPU seconds). A journal of an earlier version has real seconds
+// only, and its points are costed at those.
 #pragma once
 
 #include <cstdint>
@@ -20,9 +23,12 @@ struct PointCost {
   int64_t done = 0;       // finished runs with an index below the target (a sequence counts once)
   int64_t target = 0;     // runs per point asked for
   int64_t measured = 0;   // finished runs of the journal the mean is taken over (any index)
-  double mean_run_s = 0;  // mean real seconds of one of them; 0 when none is measured
+  double mean_run_s = 0;  // mean seconds of one of them on one core; 0 when none is measured
+  // The clock of mean_run_s: CPU seconds (cpu_s) when any finished run of the point has them, and
+  // then the mean is over those runs only; otherwise real seconds (wall_s).
+  bool measured_cpu = false;
   int64_t left() const { return target > done ? target - done : 0; }
-  // Real seconds the runs left would take on one core; 0 when nothing is measured.
+  // Seconds the runs left would take on one core; 0 when nothing is measured.
   double left_s() const { return mean_run_s * static_cast<double>(left()); }
 };
 
