@@ -10,7 +10,7 @@
 
 #include "clogbox/memory.h"
 #include "clogbox/simulation.h"
-#include "thread_cpu_time.h"
+#include "clogbox/thread_cpu_time.h"
 
 using namespace clogbox;
 

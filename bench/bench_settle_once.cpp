@@ -31,7 +31,7 @@
 
 #include "clogbox/batch.h"
 #include "clogbox/simulation.h"
-#include "thread_cpu_time.h"
+#include "clogbox/thread_cpu_time.h"
 
 using namespace clogbox;
 

@@ -2,8 +2,6 @@
 // (one packing, every aperture) from a shared counter.
 #include "clogbox/batch.h"
 
-#include <time.h>
-
 #include <algorithm>
 #include <atomic>
 #include <chrono>
@@ -11,6 +9,8 @@
 #include <exception>
 #include <mutex>
 #include <thread>
+
+#include "clogbox/thread_cpu_time.h"
 
 namespace clogbox {
 
@@ -21,17 +21,8 @@ double sequence_wall(const std::vector<RunResult>& sequence) {
   return s;
 }
 
-// CPU seconds this thread has run: a run's cost that another process on the same cores does not
-// inflate (its real seconds do). A worker runs a packing and its discharges on one thread, so the
-// difference of two readings is what they cost.
-double thread_cpu_seconds() {
-  timespec t{};
-  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
-  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
-}
-
-// To the microsecond: the digits below it are the order the clocks were read in, and the journal
-// stays readable (0.282616, not 0.28261576400000005).
+// A thread's CPU seconds to the microsecond: the digits below it are the order the clocks were read
+// in, and the journal stays readable (0.282616, not 0.28261576400000005).
 double to_microseconds(double seconds) { return std::round(seconds * 1e6) / 1e6; }
 
 // Charges a sequence's CPU seconds to its avalanches in proportion to their real seconds (the
