@@ -191,15 +191,16 @@ wait_job() {
   fi
 }
 
-# A journal without its wall-clock column (the only one that differs between identical runs):
-# the header, then the lines sorted.
+# A journal without its timing columns, real and CPU seconds (the only ones that differ between
+# identical runs): the header, then the lines sorted.
 journal_key() {
-  awk -F, 'NR == 1 { for (i = 1; i <= NF; i++) if ($i == "wall_s") w = i }
-           { line = ""; for (i = 1; i <= NF; i++) if (i != w) line = line (line == "" ? "" : ",") $i
+  awk -F, 'NR == 1 { for (i = 1; i <= NF; i++) if ($i == "wall_s" || $i == "cpu_s") t[i] = 1 }
+           { line = ""; for (i = 1; i <= NF; i++) if (!(i in t)) line = line (line == "" ? "" : ",") $i
              print (NR == 1 ? "0 " : "1 ") line }' "$1" | LC_ALL=C sort
 }
 
-# Merged directory $2 equals the unsharded run $1: summaries byte for byte, journals but wall_s.
+# Merged directory $2 equals the unsharded run $1: summaries byte for byte, journals but their
+# timing columns.
 same_result() {
   local ref=$1 got=$2 what=$3 f
   for f in summary.csv distribution.csv; do
