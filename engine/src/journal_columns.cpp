@@ -287,7 +287,7 @@ std::vector<JournalColumn> make_table() {
     // Appended: a journal of an earlier version ends before these and reads them as unknown.
     column<&J::transient_arches>("transient_arches", kZero, "arches that formed and broke before the clog was declared, found every 10 steps (docs/physics.md, \"Transient arches\"); empty: unknown (a journal of an earlier version)",
         [](K, R r) { return std::optional<int>(r.transient_arches); }),
-    column<&J::cpu_s>("cpu_s", kZero, "CPU seconds of the thread that ran it (the first discharge of a packing includes its settling; under unclog a fill's seconds are shared out in proportion to its avalanches' real seconds): what `--plan` costs runs at, as another process on the same cores does not inflate it; empty: unknown (a journal of an earlier version)",
+    column<&J::cpu_s>("cpu_s", kZero, "CPU seconds of the thread that ran it (the first discharge of a packing includes its settling; under unclog a fill's seconds are shared out in proportion to its avalanches' real seconds): what `--plan` costs runs at, as other processes on the same cores inflate it far less than `wall_s`; empty: unknown (a journal of an earlier version)",
         [](K, R r) { return std::optional<double>(r.cpu_s); }),
   };
   // clang-format on

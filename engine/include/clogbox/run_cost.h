@@ -4,7 +4,8 @@
 // took (cpu_s, summed over the run's avalanches; a packing's settling is in its first discharge,
 // so a sweep's points add up to what its runs really cost). CPU seconds, because real seconds
 // (wall_s) grow with whatever else shares the cores (a run at the lowest priority beside a build
-// takes several times its CPU seconds). A journal of an earlier version has real seconds
+// takes several times its CPU seconds; its CPU seconds grow too, far less, with the caches and
+// cores it shares). A journal of an earlier version has real seconds
 // only, and its points are costed at those.
 #pragma once
 

@@ -69,8 +69,8 @@ struct RunResult {
   bool sequence_end = true;  // the last avalanche of its fill (always, but for unclog)
   int perturbation_tries = 0;
   double wall_s = 0;  // real time spent, informative only (never hashed)
-  // CPU seconds of the thread that ran it (a batch's runs only; 0 elsewhere): unlike wall_s, not
-  // inflated when the machine is shared, so the cost a plan should use. Never hashed.
+  // CPU seconds of the thread that ran it (a batch's runs only; 0 elsewhere): far less inflated
+  // than wall_s when the machine is shared, so the cost a plan should use. Never hashed.
   double cpu_s = 0;
 };
 
