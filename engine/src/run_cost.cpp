@@ -29,22 +29,25 @@ std::vector<PointCost> point_costs(const std::vector<JournalRecord>& records, co
       c.shape = shape;
       c.aperture = aperture;
       c.target = sweep.runs;
-      const auto it = runs.find({shape, aperture});
-      if (it != runs.end())
+      // One pass: both clocks' totals, then the mean on the clock the point has: CPU seconds
+      // where any finished run has them (a journal of an earlier version lacks them), over those
+      // runs only; else real seconds over every finished run.
+      double cpu_total = 0, wall_total = 0;
+      int64_t cpu_runs = 0, wall_runs = 0;
+      if (const auto it = runs.find({shape, aperture}); it != runs.end())
         for (const auto& [run, tally] : it->second) {
           if (!tally.finished) continue;
           if (run < sweep.runs) ++c.done;
-          c.measured_cpu = c.measured_cpu || tally.cpu_known;
+          ++wall_runs;
+          wall_total += tally.wall_s;
+          if (tally.cpu_known) {
+            ++cpu_runs;
+            cpu_total += tally.cpu_s;
+          }
         }
-      // The mean is over the runs measured on the clock the point has: CPU seconds where any
-      // finished run has them (a journal of an earlier version lacks them), else real seconds.
-      double total = 0;
-      if (it != runs.end())
-        for (const auto& [run, tally] : it->second) {
-          if (!tally.finished || (c.measured_cpu && !tally.cpu_known)) continue;
-          ++c.measured;
-          total += c.measured_cpu ? tally.cpu_s : tally.wall_s;
-        }
+      c.measured_cpu = cpu_runs > 0;
+      c.measured = c.measured_cpu ? cpu_runs : wall_runs;
+      const double total = c.measured_cpu ? cpu_total : wall_total;
       c.mean_run_s = c.measured > 0 ? total / static_cast<double>(c.measured) : 0;
       out.push_back(c);
     }
