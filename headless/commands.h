@@ -8,7 +8,6 @@
 #include <algorithm>
 #include <cstdint>
 #include <memory>
-#include <stdexcept>
 #include <string>
 #include <string_view>
 #include <utility>
@@ -16,21 +15,9 @@
 
 #include "clogbox/config.h"
 #include "clogbox/flags/config_flags.h"
+#include "usage_error.h"  // UsageError, ExitStatus, kUsageExitCode
 
 namespace clogbox::cli {
-
-// Exit code of every error in the user's input (flags, config file, journals given to --resume).
-inline constexpr int kUsageExitCode = 2;
-
-struct UsageError : std::runtime_error {
-  using std::runtime_error::runtime_error;
-};
-
-// Thrown by a command that has already said what happened and wants a given exit code (a batch
-// stopped by SIGTERM exits 143, as the signal's default would).
-struct ExitStatus {
-  int code = 0;
-};
 
 // --config FILE plus one flag per Config field, shared with the viewer (clogbox_flags).
 using flags::add_config_flags;

@@ -1,5 +1,6 @@
 #include "gl_flag.h"
 
+#include <CLI/CLI.hpp>
 #include <stdexcept>
 
 #include "offscreen/offscreen_context.h"

@@ -2,11 +2,14 @@
 // figure1, compare, plot, reproduce, batch --snapshots), and what `--version` says about it.
 #pragma once
 
-#include <CLI/CLI.hpp>
 #include <optional>
 #include <string>
 
 #include "clogbox/batch_files.h"
+
+namespace CLI {
+class App;  // <CLI/CLI.hpp>: only gl_flag.cpp and the commands that add the flag need all of it
+}
 
 namespace clogbox::cli {
 

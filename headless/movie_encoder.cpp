@@ -15,7 +15,7 @@
 #include <vector>
 
 #include "cmd_snapshot.h"
-#include "commands.h"
+#include "usage_error.h"
 
 extern char** environ;
 
@@ -83,9 +83,11 @@ namespace {
 
 std::string temporary_name(const std::string& path, const std::string& suffix) {
   const fs::path p(path);
-  return (p.parent_path() /
-          ("." + p.filename().string() + ".tmp-" + std::to_string(getpid()) + suffix))
-      .string();
+  // Appended piece by piece: GCC 12's -Wrestrict misfires on "." + std::string at -O3.
+  std::string name = ".";
+  name += p.filename().string();
+  name += ".tmp-" + std::to_string(getpid()) + suffix;
+  return (p.parent_path() / name).string();
 }
 
 // The ffmpeg command for raw RGB frames on stdin: H.264 in MP4 (yuv420p, what every player

@@ -5,8 +5,8 @@
 #include "clogbox/batch_files.h"
 #include "clogbox/file_io.h"
 #include "clogbox/journal.h"
-#include "commands.h"
 #include "reproduce_window.h"
+#include "usage_error.h"
 
 namespace clogbox::cli {
 

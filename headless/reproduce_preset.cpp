@@ -7,7 +7,7 @@
 
 #include "clogbox/config_io.h"
 #include "clogbox/file_io.h"
-#include "commands.h"
+#include "usage_error.h"
 
 namespace clogbox::cli {
 

@@ -7,8 +7,8 @@
 
 #include "clogbox/batch_directory.h"
 #include "clogbox/file_io.h"
-#include "commands.h"
 #include "gl_flag.h"
+#include "usage_error.h"
 
 namespace clogbox::cli {
 

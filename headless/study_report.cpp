@@ -16,9 +16,9 @@
 #include "clogbox/render/plot.h"
 #include "clogbox/study_shapes.h"
 #include "cmd_snapshot.h"
-#include "commands.h"
 #include "gl_flag.h"
 #include "offscreen/offscreen_render.h"
+#include "usage_error.h"
 
 namespace clogbox::cli {
 

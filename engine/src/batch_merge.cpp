@@ -18,9 +18,7 @@ namespace {
 // Journal lines equal but for the timing columns and unknown values: the same run computed
 // twice.
 bool same_run(const JournalRecord& a, const JournalRecord& b) {
-  JournalRecord x = a, y = b;
-  x.wall_s = y.wall_s = 0;
-  x.cpu_s = y.cpu_s = {};
+  JournalRecord x = without_timing(a), y = without_timing(b);
   // A journal of an earlier version does not know the later columns: they cannot differ.
   if (!x.transient_arches || !y.transient_arches) x.transient_arches = y.transient_arches = {};
   return format_journal_record(x) == format_journal_record(y);

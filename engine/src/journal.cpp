@@ -50,6 +50,12 @@ const std::vector<std::string>& journal_timing_columns() {
   return v;
 }
 
+JournalRecord without_timing(JournalRecord record) {
+  record.wall_s = 0;
+  record.cpu_s.reset();
+  return record;
+}
+
 std::string journal_header() {
   std::string out;
   for (const JournalColumn& c : journal_table()) {

@@ -24,9 +24,7 @@ std::map<RunKey, std::string> run_lines(const Config& base, const Sweep& sweep, 
   std::mutex m;
   BatchCallbacks cb;
   cb.on_run = [&](const FinishedRun& run) {
-    JournalRecord r = make_journal_record(run.key, run.result);
-    r.wall_s = 0;
-    r.cpu_s.reset();
+    const JournalRecord r = without_timing(make_journal_record(run.key, run.result));
     std::lock_guard<std::mutex> lock(m);
     EXPECT_TRUE(out.emplace(run.key, format_journal_record(r)).second);
   };
@@ -147,10 +145,7 @@ TEST(BatchRun, SameRunsWhateverTheThreadCountAndAsOneOffAvalanches) {
   for (const RunKey key : {RunKey{Shape::kSquare, 3, 1}, RunKey{Shape::kDisk, 2.5, 0}}) {
     RunResult fresh = run_avalanche(run_config(base, key.shape, key.aperture),
                                     derive_run_seed(base.seed, key.shape, key.run));
-    JournalRecord r = make_journal_record(key, fresh);
-    r.wall_s = 0;
-    r.cpu_s.reset();
-    EXPECT_EQ(one.at(key), format_journal_record(r));
+    EXPECT_EQ(one.at(key), format_journal_record(without_timing(make_journal_record(key, fresh))));
   }
 }
 

@@ -40,10 +40,8 @@ BatchOutcome run(BatchRequest request, const std::function<bool()>& stop = {}) {
 // shards or interruptions.
 std::map<RunKey, std::string> journal_lines(const std::string& dir) {
   std::map<RunKey, std::string> out;
-  for (JournalRecord r : read_journal(BatchPaths(dir).journal).records) {
-    r.wall_s = 0;
-    r.cpu_s.reset();
-    EXPECT_TRUE(out.emplace(r.key(), format_journal_record(r)).second);
+  for (const JournalRecord& r : read_journal(BatchPaths(dir).journal).records) {
+    EXPECT_TRUE(out.emplace(r.key(), format_journal_record(without_timing(r))).second);
   }
   return out;
 }

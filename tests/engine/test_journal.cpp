@@ -9,7 +9,9 @@
 #include <limits>
 #include <optional>
 #include <sstream>
+#include <string>
 #include <thread>
+#include <vector>
 
 #include "clogbox/journal.h"
 #include "test_helpers.h"
@@ -75,6 +77,38 @@ TEST(Journal, HeaderHasTheDocumentedColumns) {
         "settle_time_s", "window_ended_asleep", "discharge_steps", "state_hash", "wall_s", "cpu_s"})
     EXPECT_NE(h.find(col), std::string::npos) << col;
   EXPECT_EQ(journal_columns().size(), static_cast<size_t>(std::count(h.begin(), h.end(), ',') + 1));
+}
+
+// Comparing runs across threads, shards and merges clears exactly the columns named as timing:
+// every other field of the line survives, and those two are cleared.
+TEST(Journal, WithoutTimingClearsExactlyTheTimingColumns) {
+  const JournalRecord r = record(Shape::kHeptagon, 3.5, 7, Outcome::kClogged, 12, 5);
+  const auto fields = [](const JournalRecord& x) {
+    std::string line = format_journal_record(x);
+    line.pop_back();
+    std::vector<std::string> out(1);  // every field, the empty last one (cpu_s unknown) too
+    for (const char c : line) {
+      if (c == ',')
+        out.emplace_back();
+      else
+        out.back().push_back(c);
+    }
+    return out;
+  };
+  const std::vector<std::string> before = fields(r), after = fields(without_timing(r));
+  const std::vector<std::string>& names = journal_columns();
+  ASSERT_EQ(before.size(), names.size());
+  ASSERT_EQ(after.size(), names.size());
+  const auto& timing = journal_timing_columns();
+  for (size_t i = 0; i < names.size(); ++i) {
+    const bool is_timing = std::find(timing.begin(), timing.end(), names[i]) != timing.end();
+    if (is_timing)
+      EXPECT_NE(before[i], after[i]) << names[i];
+    else
+      EXPECT_EQ(before[i], after[i]) << names[i];
+  }
+  EXPECT_EQ(without_timing(r).wall_s, 0);
+  EXPECT_FALSE(without_timing(r).cpu_s.has_value());
 }
 
 TEST(Journal, ParseErrorsNameTheColumn) {

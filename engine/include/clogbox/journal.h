@@ -70,6 +70,9 @@ const std::vector<std::string>& journal_columns();
 // Columns measuring the time a run took (real or CPU), which identical runs do not share (tests
 // compare the rest).
 const std::vector<std::string>& journal_timing_columns();
+// The record with those columns cleared (wall_s 0, cpu_s unknown): what two computations of the
+// same run must share, bit for bit.
+JournalRecord without_timing(JournalRecord record);
 std::string journal_header();  // column names joined by ',', with '\n'
 // The column reference as a Markdown table (column, type, allowed values, meaning): docs/cli.md
 // holds exactly this text, and a test keeps the two equal.
