@@ -1,9 +1,11 @@
 // The fidelity studies' journals committed in docs/fidelity/ report again to the committed
 // tables: `clogbox study FILE --out COPY --report` on a copy of each directory writes the same
 // study.csv, study_paired.csv, study_differences.csv and study_shapes.csv byte for byte, so the
-// numbers in docs/fidelity.md can be drawn again by anyone from the repository, as it says.
+// numbers in docs/fidelity.md can be drawn again by anyone from the repository, as it says; and
+// the report and plan blocks the docs show are what the program prints on those journals.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <sstream>
 #include <string>
@@ -150,5 +152,52 @@ TEST(FidelityJournals, ThePlanOfTheConfirmationIsWhatTheDocsShow) {
     ASSERT_EQ(shown.size(), lines.size()) << doc << ": no or another plan block\n" << o.out;
     EXPECT_EQ(shown[0], "plan for docs/fidelity/confirm:" + lines[0].substr(first.size())) << doc;
     for (size_t i = 1; i < lines.size(); ++i) EXPECT_EQ(shown[i], lines[i]) << doc;
+  }
+}
+
+// Every report block of docs/fidelity.md (a `$ clogbox study ... --report` line and the output
+// under it) is what the program prints on the committed journals, table for table: the command is
+// run as shown on a copy of its directory, whose path the output then names. A block cut with a
+// last line `...` is compared up to the cut. scripts/refresh-doc-blocks.py rewrites them.
+TEST(FidelityJournals, EveryReportBlockOfTheFidelityPageIsWhatTheProgramPrints) {
+  const std::string src = std::string(CLOGBOX_SOURCE_DIR) + "/";
+  std::istringstream page(slurp(src + "docs/fidelity.md"));
+  std::vector<std::string> commands;
+  for (std::string line; std::getline(page, line);)
+    if (line.rfind("$ clogbox study ", 0) == 0 && line.find(" --report") != std::string::npos)
+      commands.push_back(line);
+  ASSERT_GE(commands.size(), 7u) << "the page has a report block for each of its studies";
+  for (const std::string& command : commands) {
+    std::istringstream in(command.substr(std::string("$ clogbox ").size()));
+    std::vector<std::string> args;
+    for (std::string word; in >> word;) args.push_back(word);
+    const auto out = std::find(args.begin(), args.end(), "--out");
+    ASSERT_NE(out, args.end()) << command;
+    ASSERT_NE(out + 1, args.end()) << command;
+    const std::string dir = *(out + 1);
+    TempDir tmp("fidelity_block");
+    const std::string copy = tmp / "journals";
+    fs::copy(src + dir, copy, fs::copy_options::recursive);
+    *(out + 1) = copy;
+    args[1] = src + args[1];  // the study file
+    const Output o = run(args);
+    ASSERT_EQ(o.code, 0) << command << ": " << o.err;
+    std::vector<std::string> printed;
+    std::istringstream lines(o.out);
+    for (std::string line; std::getline(lines, line);) {
+      for (size_t at; (at = line.find(copy)) != std::string::npos;)
+        line.replace(at, copy.size(), dir);
+      printed.push_back(line);
+    }
+    std::vector<std::string> shown = doc_output_of("docs/fidelity.md", command);
+    ASSERT_GT(shown.size(), 3u) << command << ": no output block";
+    if (shown.back() == "...") {
+      shown.pop_back();
+      ASSERT_GE(printed.size(), shown.size()) << command << "\n" << o.out;
+      printed.resize(shown.size());
+    }
+    EXPECT_EQ(printed.size(), shown.size()) << command << "\n" << o.out;
+    for (size_t i = 0; i < std::min(printed.size(), shown.size()); ++i)
+      EXPECT_EQ(shown[i], printed[i]) << command << ", line " << i + 1 << " of its block";
   }
 }
