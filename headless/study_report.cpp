@@ -149,8 +149,11 @@ render::Figure study_figure(const StudyPlan& plan, const std::vector<StudyRow>& 
     for (const auto& [shape, d] : points) {
       render::Series s;
       s.label = shape_name(shape) + ", D = " + format_double(d);
-      s.color = render::shape_color(shape);
-      s.marker = render::shape_marker(shape);
+      // One shape at several apertures (heptagons at D = 3.5, 4.5 and 6) in tints and hollow
+      // markers, so the legend tells them apart.
+      int rank = 0;
+      for (const auto& [other, other_d] : points) rank += other == shape && other_d < d;
+      render::style_shape_at_aperture(s, shape, rank);
       // A little sideways per point so bars at one arm do not hide each other.
       const double offset = points.size() > 1 ? 0.25 * (double(k) / (points.size() - 1) - 0.5) : 0;
       for (const auto& r : rows) {

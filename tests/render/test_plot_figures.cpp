@@ -5,6 +5,8 @@
 #include <cmath>
 #include <random>
 #include <set>
+#include <tuple>
+#include <utility>
 
 #include "clogbox/render/figures.h"
 // The font module is private to clogbox_render; its header needs nothing beyond the standard
@@ -27,6 +29,36 @@ std::vector<AvalancheSample> avalanches(double scale, int count, uint64_t seed, 
 }
 
 bool same(Color a, Color b) { return a.r == b.r && a.g == b.g && a.b == b.b && a.a == b.a; }
+
+// A study's figure shows one shape at several apertures side by side: each of six looks
+// different (colour or fill), keeps the shape's marker, and the smallest is the shape's own look.
+TEST(PlotFigures, OneShapeAtSixAperturesGivesSixDifferentLooks) {
+  for (Shape shape : all_shapes()) {
+    std::set<std::tuple<float, float, float, bool>> looks;
+    for (int rank = 0; rank < 6; ++rank) {
+      Series s;
+      style_shape_at_aperture(s, shape, rank);
+      EXPECT_EQ(s.marker.vertices, shape_marker(shape).vertices) << shape_name(shape);
+      EXPECT_TRUE(s.marker.visible);
+      EXPECT_FLOAT_EQ(s.color.a, 1.0f);
+      looks.insert({s.color.r, s.color.g, s.color.b, s.marker.filled});
+      if (rank == 0) {
+        EXPECT_TRUE(same(s.color, shape_color(shape))) << shape_name(shape);
+        EXPECT_TRUE(s.marker.filled);
+      }
+      // Never more than 60% of the way to white (visible on the white plot), and the same way
+      // for every channel (the hue stays the shape's).
+      const Color c = shape_color(shape);
+      const float tr = c.r < 1 ? (s.color.r - c.r) / (1 - c.r) : -1;
+      for (const auto& [mine, own] : {std::pair{s.color.g, c.g}, std::pair{s.color.b, c.b}})
+        if (own < 1 && tr >= 0) {
+          EXPECT_NEAR((mine - own) / (1 - own), tr, 1e-5f);
+        }
+      EXPECT_LE(tr, 0.6f + 1e-5f);
+    }
+    EXPECT_EQ(looks.size(), 6u) << shape_name(shape);
+  }
+}
 
 TEST(PlotFigures, ShapePaletteIsDistinctAndMarkersAreTheShapes) {
   std::set<std::tuple<float, float, float>> colours;

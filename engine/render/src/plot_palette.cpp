@@ -47,4 +47,16 @@ Marker shape_marker(Shape shape) {
   return m;
 }
 
+void style_shape_at_aperture(Series& series, Shape shape, int aperture_rank) {
+  const int rank = aperture_rank < 0 ? 0 : aperture_rank;
+  // Towards white: 0, 35% and 60% of the way. The darkest shape (disks, black) stays well apart
+  // from white at 60%, and each tint keeps its hue, so the legend still says which shape.
+  static constexpr float kTint[] = {0.0f, 0.35f, 0.6f};
+  const float t = kTint[rank / 2 < 2 ? rank / 2 : 2];
+  const Color c = shape_color(shape);
+  series.color = {c.r + (1 - c.r) * t, c.g + (1 - c.g) * t, c.b + (1 - c.b) * t, c.a};
+  series.marker = shape_marker(shape);
+  series.marker.filled = rank % 2 == 0;
+}
+
 }  // namespace clogbox::render

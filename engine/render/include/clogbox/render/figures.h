@@ -21,6 +21,12 @@ Color shape_color(Shape shape);
 // The shape itself as the marker (a circle for disks, the n-gon otherwise), so the figures stay
 // readable in grey scale too.
 Marker shape_marker(Shape shape);
+// Colour and marker of one shape at the rank-th of the apertures a figure shows it at (0 the
+// smallest), for figures whose x axis is not D (a study's arms): rank 0 is the shape's own colour
+// and marker, filled; rank 1 the same hollow; ranks 2 and 3 a lighter tint, filled then hollow;
+// ranks 4 and 5 a lighter one still. Six apertures of one shape look different; beyond that the
+// last tint repeats.
+void style_shape_at_aperture(Series& series, Shape shape, int aperture_rank);
 
 // One shape's avalanche size distribution at one aperture, ready to plot.
 struct ShapeDistribution {
