@@ -146,13 +146,15 @@ render::Figure study_figure(const StudyPlan& plan, const std::vector<StudyRow>& 
     // (in both panels, so that their arms stay one above the other).
     p.legend = render::LegendPosition::kOutsideRight;
     size_t k = 0;
+    int rank = 0;  // of d among this shape's apertures: `points` is ordered by shape, then D
+    std::optional<Shape> previous;
     for (const auto& [shape, d] : points) {
+      rank = previous == shape ? rank + 1 : 0;
+      previous = shape;
       render::Series s;
       s.label = shape_name(shape) + ", D = " + format_double(d);
       // One shape at several apertures (heptagons at D = 3.5, 4.5 and 6) in tints and hollow
       // markers, so the legend tells them apart.
-      int rank = 0;
-      for (const auto& [other, other_d] : points) rank += other == shape && other_d < d;
       render::style_shape_at_aperture(s, shape, rank);
       // A little sideways per point so bars at one arm do not hide each other.
       const double offset = points.size() > 1 ? 0.25 * (double(k) / (points.size() - 1) - 0.5) : 0;

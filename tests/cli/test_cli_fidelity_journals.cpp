@@ -77,6 +77,14 @@ TEST(FidelityJournals, ThePositionToleranceFollowUpReportsItsCommittedTables) {
   expect_reports_again("fidelity-position-tolerance.json", "position-tolerance", true);
 }
 
+// `text` cut into its lines (without their '\n').
+std::vector<std::string> lines_of(const std::string& text) {
+  std::istringstream in(text);
+  std::vector<std::string> lines;
+  for (std::string line; std::getline(in, line);) lines.push_back(line);
+  return lines;
+}
+
 // The lines of the output block under the command line `command` (exactly) in `doc`, a path
 // from the source tree's top.
 std::vector<std::string> doc_output_of(const std::string& doc, const std::string& command) {
@@ -140,9 +148,7 @@ TEST(FidelityJournals, ThePlanOfTheConfirmationIsWhatTheDocsShow) {
   const Output o = run({"study", src + "assets/studies/fidelity-confirm.json", "--out",
                         src + "docs/fidelity/confirm", "--plan", "--threads", "2"});
   ASSERT_EQ(o.code, 0) << o.err;
-  std::istringstream printed(o.out);
-  std::vector<std::string> lines;
-  for (std::string line; std::getline(printed, line);) lines.push_back(line);
+  const std::vector<std::string> lines = lines_of(o.out);
   ASSERT_GT(lines.size(), 3u) << o.out;
   // The first line names the directory as given: the docs' relative path, the test's absolute.
   const std::string first = "plan for " + src + "docs/fidelity/confirm:";
@@ -182,13 +188,10 @@ TEST(FidelityJournals, EveryReportBlockOfTheFidelityPageIsWhatTheProgramPrints) 
     args[1] = src + args[1];  // the study file
     const Output o = run(args);
     ASSERT_EQ(o.code, 0) << command << ": " << o.err;
-    std::vector<std::string> printed;
-    std::istringstream lines(o.out);
-    for (std::string line; std::getline(lines, line);) {
+    std::vector<std::string> printed = lines_of(o.out);
+    for (std::string& line : printed)
       for (size_t at; (at = line.find(copy)) != std::string::npos;)
         line.replace(at, copy.size(), dir);
-      printed.push_back(line);
-    }
     std::vector<std::string> shown = doc_output_of("docs/fidelity.md", command);
     ASSERT_GT(shown.size(), 3u) << command << ": no output block";
     if (shown.back() == "...") {
