@@ -9,12 +9,15 @@
 #include <utility>
 
 #include "clogbox/render/figures.h"
+#include "draw_list_checks.h"
 // The font module is private to clogbox_render; its header needs nothing beyond the standard
 // library, so the glyph-coverage test below reads it from the source tree.
 #include "../../engine/render/src/font.h"
 
 namespace clogbox::render {
 namespace {
+
+using test::same;
 
 // Geometric sizes with decay length `scale`, a few censored at `cap` (the silo emptied).
 std::vector<AvalancheSample> avalanches(double scale, int count, uint64_t seed, int cap = 2000) {
@@ -27,8 +30,6 @@ std::vector<AvalancheSample> avalanches(double scale, int count, uint64_t seed, 
   }
   return out;
 }
-
-bool same(Color a, Color b) { return a.r == b.r && a.g == b.g && a.b == b.b && a.a == b.a; }
 
 // A study's figure shows one shape at several apertures side by side: each of six looks
 // different (colour or fill), keeps the shape's marker, and the smallest is the shape's own look.

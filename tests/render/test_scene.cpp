@@ -4,20 +4,14 @@
 #include <algorithm>
 
 #include "clogbox/render/scene.h"
+#include "draw_list_checks.h"
 #include "frames.h"
 
 namespace clogbox::render {
 namespace {
 
-bool same(Color a, Color b) { return a.r == b.r && a.g == b.g && a.b == b.b && a.a == b.a; }
-
-long vertices_of(const DrawList& list, Color c) {
-  long n = 0;
-  for (const auto& b : list.batches())
-    n += std::count_if(b.triangles.begin(), b.triangles.end(),
-                       [&](const DrawList::Vertex& v) { return same(v.c, c); });
-  return n;
-}
+using test::same;
+using test::vertices_of;
 
 TEST(Scene, EveryVisibleGrainIsDrawnWithAnOutline) {
   const Frame f = test::clogged_silo();
