@@ -185,7 +185,8 @@ void report_study(const StudyPlan& plan, const std::string& out, const std::vect
   if (rows.empty()) throw UsageError(out + ": no journal of this study's arms and sweeps yet");
   write_file_atomically(out + "/study.csv", study_csv(rows, ns));
   std::fputs(study_table(rows, ns).c_str(), stdout);
-  std::printf("study: wrote %s/study.csv\n", out.c_str());
+  std::printf("study: wrote %s/study.csv\n\n", out.c_str());
+  std::fputs(study_diagnostics_table(rows).c_str(), stdout);
   report_shapes(journals, ns, out);
   // A study of one arm, or one whose other arms have no journal yet, has nothing to pair: no
   // table, and no study_paired.csv written (nor one removed: like study.png under --no-figure, a

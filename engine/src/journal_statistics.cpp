@@ -31,14 +31,14 @@ std::vector<GroupStatistics> journal_statistics(const std::vector<JournalRecord>
     bool unclog = protocol && protocol_info(*protocol).avalanche_sequence;
     if (!protocol)
       for (const JournalRecord* r : rs) unclog = unclog || !r->first_of_fill;
-    double fraction_sum = 0, before_sum = 0, order_sum = 0, side_sum = 0, awake_sum = 0;
-    int64_t packings = 0, transient_sum = 0;
+    std::vector<double> fractions, orders, side_shares, awake;
+    double before_sum = 0;
+    int64_t transient_sum = 0, clogs_asleep = 0;
     for (const JournalRecord* r : rs) {
       if (r->first_of_fill && r->outcome != Outcome::kUnsettled) {  // one per packing
-        fraction_sum += r->packing_fraction;
+        fractions.push_back(r->packing_fraction);
         before_sum += r->packing_fraction_before_tap;
-        order_sum += r->packing_order;
-        ++packings;
+        orders.push_back(r->packing_order);
       }
       if (unclog && r->first_of_fill && r->outcome != Outcome::kUnsettled) {
         ++g.dropped_first_of_fill;
@@ -54,9 +54,12 @@ std::vector<GroupStatistics> journal_statistics(const std::vector<JournalRecord>
       // up at max-discharge-time) gives a lower bound.
       const bool censored = r->outcome != Outcome::kClogged;
       in.avalanches.push_back({r->s, censored});
-      if (r->outcome == Outcome::kClogged) in.arch_sizes.push_back(r->arch_size);
-      if (r->outcome == Outcome::kClogged) side_sum += r->arch_side_share;
-      awake_sum += r->awake_grains;
+      if (r->outcome == Outcome::kClogged) {
+        in.arch_sizes.push_back(r->arch_size);
+        side_shares.push_back(r->arch_side_share);
+        clogs_asleep += r->window_ended_asleep;
+      }
+      awake.push_back(r->awake_grains);
       if (r->transient_arches) {  // unknown (a journal of an earlier version): left out
         transient_sum += *r->transient_arches;
         ++g.transient_arches_known;
@@ -64,13 +67,13 @@ std::vector<GroupStatistics> journal_statistics(const std::vector<JournalRecord>
       if (r->s > 0) in.flow_rates.push_back(r->flow_rate);
     }
     g.avalanches = static_cast<int64_t>(in.avalanches.size());
-    if (packings > 0) {
-      g.mean_packing_fraction = fraction_sum / double(packings);
-      g.mean_packing_fraction_before_tap = before_sum / double(packings);
-      g.mean_packing_order = order_sum / double(packings);
-    }
-    if (!in.arch_sizes.empty()) g.mean_arch_side_share = side_sum / double(in.arch_sizes.size());
-    if (!in.avalanches.empty()) g.mean_awake_grains = awake_sum / double(in.avalanches.size());
+    g.packing_fraction = mean_interval(fractions);
+    g.packing_order = mean_interval(orders);
+    if (!fractions.empty())
+      g.mean_packing_fraction_before_tap = before_sum / double(fractions.size());
+    g.arch_side_share = mean_interval(side_shares);
+    g.awake_grains = mean_interval(awake);
+    g.window_asleep = wilson_interval(clogs_asleep, static_cast<int64_t>(side_shares.size()));
     if (g.transient_arches_known > 0)
       g.mean_transient_arches = double(transient_sum) / double(g.transient_arches_known);
     g.size_counts = size_counts(in.avalanches);
@@ -118,10 +121,10 @@ std::string summary_csv(const std::vector<GroupStatistics>& groups, const std::v
     }
     os << ',' << num(s.mean_arch) << ',' << num(s.mean_flow_rate) << ',' << s.tail.s_min << ','
        << (s.tail.ok ? num(s.tail.scale) : "") << ',' << (s.tail.ok ? num(s.tail.scale_error) : "")
-       << ',' << num(g.mean_packing_fraction) << ',' << num(g.mean_packing_fraction_before_tap)
+       << ',' << num(g.packing_fraction.value) << ',' << num(g.mean_packing_fraction_before_tap)
        << ',' << g.dropped_first_of_fill << ',' << protocol_name(protocol) << ','
-       << num(g.mean_packing_order) << ',' << num(g.mean_arch_side_share) << ','
-       << num(g.mean_awake_grains) << ','
+       << num(g.packing_order.value) << ',' << num(g.arch_side_share.value) << ','
+       << num(g.awake_grains.value) << ','
        << (g.runs_target > 0 ? std::to_string(g.runs_target) : "");
     for (int n : ns) os << ',' << num(half_width(s.jamming.at(n)));
     os << ',' << (g.transient_arches_known > 0 ? num(g.mean_transient_arches) : "") << ','

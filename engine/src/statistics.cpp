@@ -158,6 +158,34 @@ double mean(const std::vector<double>& v) {
   return sum / static_cast<double>(v.size());
 }
 
+double student_t_975(int64_t df) {
+  static constexpr double kSmall[] = {12.706204736, 4.302652730, 3.182446305,
+                                      2.776445105,  2.570581836, 2.446911851,
+                                      2.364624252,  2.306004135, 2.262157163};
+  if (df <= 9) return kSmall[std::max<int64_t>(df, 1) - 1];
+  // Cornish-Fisher expansion of t's quantile in powers of 1/df about the normal's z (Abramowitz
+  // and Stegun 26.7.5): within 1e-5 of the exact value from df = 10 on.
+  const double z = 1.959963984540054, v = static_cast<double>(df);
+  const double z2 = z * z, z3 = z2 * z, z5 = z3 * z2, z7 = z5 * z2, z9 = z7 * z2;
+  return z + (z3 + z) / (4 * v) + (5 * z5 + 16 * z3 + 3 * z) / (96 * v * v) +
+         (3 * z7 + 19 * z5 + 17 * z3 - 15 * z) / (384 * v * v * v) +
+         (79 * z9 + 776 * z7 + 1482 * z5 - 1920 * z3 - 945 * z) / (92160 * v * v * v * v);
+}
+
+MeanInterval mean_interval(const std::vector<double>& v) {
+  MeanInterval m;
+  m.n = static_cast<int64_t>(v.size());
+  m.value = mean(v);
+  if (m.n < 2) return m;
+  double squares = 0;
+  for (double x : v) squares += (x - m.value) * (x - m.value);
+  const double sd = std::sqrt(squares / static_cast<double>(m.n - 1));
+  const double half = student_t_975(m.n - 1) * sd / std::sqrt(static_cast<double>(m.n));
+  m.low = m.value - half;
+  m.high = m.value + half;
+  return m;
+}
+
 double median(std::vector<double> v) {
   if (v.empty()) return 0;
   const size_t mid = v.size() / 2;

@@ -1,6 +1,7 @@
 #include "clogbox/study.h"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <nlohmann/json.hpp>
 #include <set>
@@ -220,7 +221,10 @@ std::string study_csv(const std::vector<StudyRow>& rows, const std::vector<int>&
   std::ostringstream os;
   os << "arm,shape,aperture,runs,avalanches,unsettled";
   for (int n : ns) os << ",J_" << n << ",J_" << n << "_low,J_" << n << "_high";
-  os << ",mean_s,median_s,mean_arch,arch_side_share,packing_fraction,packing_order,awake_grains\n";
+  os << ",mean_s,median_s,mean_arch,arch_side_share,packing_fraction,packing_order,awake_grains"
+        ",clogs,arch_side_share_low,arch_side_share_high,windows_asleep,windows_asleep_low,"
+        "windows_asleep_high,packings,packing_fraction_low,packing_fraction_high,"
+        "packing_order_low,packing_order_high,awake_grains_low,awake_grains_high\n";
   const auto d = format_double;
   for (const StudyRow& r : rows) {
     const GroupStatistics& g = r.stats;
@@ -232,19 +236,36 @@ std::string study_csv(const std::vector<StudyRow>& rows, const std::vector<int>&
       os << ',' << d(j.value) << ',' << d(j.low) << ',' << d(j.high);
     }
     os << ',' << d(s.mean_s) << ',' << d(s.median_s) << ',' << d(s.mean_arch) << ','
-       << d(g.mean_arch_side_share) << ',' << d(g.mean_packing_fraction) << ','
-       << d(g.mean_packing_order) << ',' << d(g.mean_awake_grains) << '\n';
+       << d(g.arch_side_share.value) << ',' << d(g.packing_fraction.value) << ','
+       << d(g.packing_order.value) << ',' << d(g.awake_grains.value);
+    // The diagnostics' intervals, after the columns earlier versions wrote (an interval that is
+    // not known, with fewer than two values, is left empty).
+    const auto bound = [&](double x) { return std::isnan(x) ? std::string() : d(x); };
+    const auto interval = [&](const MeanInterval& m) { return bound(m.low) + ',' + bound(m.high); };
+    os << ',' << g.arch_side_share.n << ',' << interval(g.arch_side_share) << ','
+       << d(g.window_asleep.value) << ',' << d(g.window_asleep.low) << ','
+       << d(g.window_asleep.high) << ',' << g.packing_fraction.n << ','
+       << interval(g.packing_fraction) << ',' << interval(g.packing_order) << ','
+       << interval(g.awake_grains) << '\n';
   }
   return os.str();
 }
 
+namespace {
+
+// The arm column is 16 wide, or as wide as the longest arm's name: the columns stay aligned.
+int arm_column_width(const std::vector<StudyRow>& rows) {
+  int width = 16;
+  for (const StudyRow& r : rows) width = std::max(width, static_cast<int>(r.arm.size()));
+  return std::min(width, 200);  // the line buffer's bound; names are never this long
+}
+
+}  // namespace
+
 std::string study_table(const std::vector<StudyRow>& rows, const std::vector<int>& ns) {
   std::string out;
   char buf[512];
-  // The arm column is 16 wide, or as wide as the longest arm's name: the columns stay aligned.
-  int arm_width = 16;
-  for (const StudyRow& r : rows) arm_width = std::max(arm_width, static_cast<int>(r.arm.size()));
-  arm_width = std::min(arm_width, 200);  // the line buffer's bound; names are never this long
+  const int arm_width = arm_column_width(rows);
   std::snprintf(buf, sizeof buf, "%-*s %-9s %5s %5s %5s", arm_width, "arm", "shape", "D", "aval",
                 "unset");
   out += buf;
@@ -266,8 +287,54 @@ std::string study_table(const std::vector<StudyRow>& rows, const std::vector<int
       out += buf;
     }
     std::snprintf(buf, sizeof buf, " %7.1f %5.2f %5.2f %6.3f %6.3f %6.1f\n", s.mean_s, s.mean_arch,
-                  g.mean_arch_side_share, g.mean_packing_order, g.mean_packing_fraction,
-                  g.mean_awake_grains);
+                  g.arch_side_share.value, g.packing_order.value, g.packing_fraction.value,
+                  g.awake_grains.value);
+    out += buf;
+  }
+  return out;
+}
+
+namespace {
+
+// "0.452 [0.431,0.473]" at `decimals`, the bounds as "-" where not known (fewer than two values).
+std::string with_interval(double value, double low, double high, int decimals) {
+  char buf[96];
+  if (std::isnan(low) || std::isnan(high))
+    std::snprintf(buf, sizeof buf, "%.*f [-,-]", decimals, value);
+  else
+    std::snprintf(buf, sizeof buf, "%.*f [%.*f,%.*f]", decimals, value, decimals, low, decimals,
+                  high);
+  return buf;
+}
+
+}  // namespace
+
+std::string study_diagnostics_table(const std::vector<StudyRow>& rows) {
+  std::string out =
+      "diagnostics with 95% intervals: the arch's side-to-side share and the windows that ended "
+      "asleep over the clogs, packing fraction and order over the fills, grains awake at the "
+      "window's end over the avalanches\n";
+  char buf[512];
+  const int arm_width = arm_column_width(rows);
+  std::snprintf(buf, sizeof buf, "%-*s %-9s %5s %5s %19s %19s %5s %19s %19s %5s %22s\n", arm_width,
+                "arm", "shape", "D", "clogs", "side [95%]", "asleep [95%]", "fills", "phi [95%]",
+                "order [95%]", "aval", "awake [95%]");
+  out += buf;
+  for (const StudyRow& r : rows) {
+    const GroupStatistics& g = r.stats;
+    const auto& side = g.arch_side_share;
+    const auto& phi = g.packing_fraction;
+    const auto& order = g.packing_order;
+    const auto& awake = g.awake_grains;
+    std::snprintf(
+        buf, sizeof buf, "%-*s %-9s %5s %5lld %19s %19s %5lld %19s %19s %5lld %22s\n", arm_width,
+        r.arm.c_str(), shape_name(g.shape).c_str(), format_double(g.aperture).c_str(),
+        static_cast<long long>(side.n), with_interval(side.value, side.low, side.high, 3).c_str(),
+        with_interval(g.window_asleep.value, g.window_asleep.low, g.window_asleep.high, 3).c_str(),
+        static_cast<long long>(phi.n), with_interval(phi.value, phi.low, phi.high, 3).c_str(),
+        with_interval(order.value, order.low, order.high, 3).c_str(),
+        static_cast<long long>(awake.n),
+        with_interval(awake.value, awake.low, awake.high, 1).c_str());
     out += buf;
   }
   return out;

@@ -4,6 +4,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <limits>
@@ -14,6 +15,7 @@
 #include <vector>
 
 #include "clogbox/journal.h"
+#include "clogbox/study.h"
 #include "test_helpers.h"
 
 using namespace clogbox;
@@ -269,6 +271,60 @@ TEST(JournalStatistics, GroupsCountsAndJamming) {
   const std::string table = summary_table(groups, {15});
   EXPECT_NE(table.find("J_15"), std::string::npos);
   EXPECT_NE(table.find("0.500"), std::string::npos);
+}
+
+// The diagnostics over their own samples: the arch's side share and the windows that ended asleep
+// over the clogs only, the packing over the fills (first avalanche of each), the grains awake over
+// every avalanche; each with its 95% interval, and study.csv writes them after the means.
+TEST(JournalStatistics, DiagnosticsHaveTheirSampleSizesAndIntervals) {
+  std::vector<JournalRecord> rs;
+  const double shares[] = {0.2, 0.4, 0.6, 0.8};
+  for (int run = 0; run < 4; ++run) {
+    JournalRecord r = record(Shape::kHeptagon, 4.5, run, Outcome::kClogged, 5, 6);
+    r.first_of_fill = true;
+    r.arch_side_share = shares[run];
+    r.window_ended_asleep = run < 3;
+    r.packing_fraction = 0.75 + 0.01 * run;
+    r.awake_grains = run < 3 ? 0 : 1200;
+    rs.push_back(r);
+  }
+  // A silo that emptied: no arch, its window never closed on a clog; asleep is not counted.
+  JournalRecord emptied = record(Shape::kHeptagon, 4.5, 4, Outcome::kDischarged, 900);
+  emptied.first_of_fill = true;
+  emptied.window_ended_asleep = true;
+  emptied.arch_side_share = 0.99;
+  emptied.packing_fraction = 0.79;
+  emptied.awake_grains = 40;
+  rs.push_back(emptied);
+  const GroupStatistics g = journal_statistics(rs, {15}).at(0);
+  EXPECT_EQ(g.arch_side_share.n, 4);
+  EXPECT_DOUBLE_EQ(g.arch_side_share.value, 0.5);
+  // sd of {0.2, 0.4, 0.6, 0.8} is sqrt(0.2 / 3); t(3) = 3.182446.
+  const double half = 3.182446305 * std::sqrt(0.2 / 3) / 2;
+  EXPECT_NEAR(g.arch_side_share.low, 0.5 - half, 1e-9);
+  EXPECT_NEAR(g.arch_side_share.high, 0.5 + half, 1e-9);
+  EXPECT_EQ(g.window_asleep.trials, 4);
+  EXPECT_EQ(g.window_asleep.successes, 3);
+  EXPECT_DOUBLE_EQ(g.window_asleep.value, 0.75);
+  EXPECT_EQ(g.packing_fraction.n, 5);
+  EXPECT_NEAR(g.packing_fraction.value, (0.75 + 0.76 + 0.77 + 0.78 + 0.79) / 5, 1e-12);
+  EXPECT_EQ(g.awake_grains.n, 5);
+  EXPECT_DOUBLE_EQ(g.awake_grains.value, (1200.0 + 40) / 5);
+
+  StudyRow row{"default", g};
+  const std::string csv = study_csv({row}, {15});
+  const std::string header = csv.substr(0, csv.find('\n'));
+  EXPECT_NE(header.find(",awake_grains,clogs,arch_side_share_low,arch_side_share_high,"
+                        "windows_asleep,windows_asleep_low,windows_asleep_high,packings,"),
+            std::string::npos)
+      << header;
+  EXPECT_NE(csv.find(",6,0.5,"), std::string::npos) << csv;  // mean arch, side share
+  EXPECT_NE(csv.find(",248,4,"), std::string::npos) << csv;  // awake grains, clogs
+  EXPECT_NE(csv.find(",0.75,"), std::string::npos) << csv;
+  const std::string table = study_diagnostics_table({row});
+  EXPECT_NE(table.find("0.500 ["), std::string::npos) << table;
+  EXPECT_NE(table.find("0.750 ["), std::string::npos) << table;
+  EXPECT_NE(table.find("248.0 ["), std::string::npos) << table;
 }
 
 // A journal's lines are in the order the workers finished. The means must not depend on it:

@@ -295,6 +295,34 @@ TEST(Statistics, MeanAndMedian) {
   EXPECT_DOUBLE_EQ(median({3}), 3.0);
 }
 
+// Student's t quantiles against the tables (R's qt(0.975, df)), and the interval of a mean on a
+// sample worked by hand: {1, 2, 3, 4, 5} has mean 3 and sd sqrt(2.5), so the 95% interval is
+// 3 +- 2.776445 * sqrt(2.5) / sqrt(5) = 3 +- 1.963243.
+TEST(Statistics, MeanIntervalIsStudentsOnAHandWorkedSample) {
+  const std::pair<int, double> quantiles[] = {{1, 12.706205}, {2, 4.302653},   {5, 2.570582},
+                                              {9, 2.262157},  {10, 2.228139},  {11, 2.200985},
+                                              {30, 2.042272}, {100, 1.983972}, {100000, 1.959988}};
+  for (const auto& [df, t] : quantiles) EXPECT_NEAR(student_t_975(df), t, 1e-5) << "df " << df;
+  const MeanInterval m = mean_interval({1, 2, 3, 4, 5});
+  EXPECT_EQ(m.n, 5);
+  EXPECT_DOUBLE_EQ(m.value, 3.0);
+  EXPECT_NEAR(m.low, 3 - 1.963243, 1e-6);
+  EXPECT_NEAR(m.high, 3 + 1.963243, 1e-6);
+  // A constant sample has no spread; one value or none says nothing of it (NaN bounds).
+  const MeanInterval flat = mean_interval({0.4, 0.4, 0.4});
+  EXPECT_DOUBLE_EQ(flat.low, 0.4);
+  EXPECT_DOUBLE_EQ(flat.high, 0.4);
+  const MeanInterval one = mean_interval({7}), none = mean_interval({});
+  EXPECT_DOUBLE_EQ(one.value, 7.0);
+  EXPECT_TRUE(std::isnan(one.low) && std::isnan(one.high));
+  EXPECT_EQ(none.n, 0);
+  EXPECT_DOUBLE_EQ(none.value, 0.0);
+  EXPECT_TRUE(std::isnan(none.low));
+  // The mean is mean() to the bit (the summary's means keep their digits).
+  const std::vector<double> v = {0.1, 0.7761, 1e-17, 0.3};
+  EXPECT_EQ(mean_interval(v).value, mean(v));
+}
+
 TEST(Statistics, SummarizeCountsAndAverages) {
   SummaryInput in;
   in.runs = 9;

@@ -153,14 +153,20 @@ struct GroupStatistics {
   double aperture = 0;
   int64_t timeouts = 0;  // outcome timeout (censored, counted among `censored` too)
   Summary summary;
-  std::map<int, int64_t> size_counts;           // n_s of the uncensored avalanches
-  int64_t avalanches = 0;                       // runs that discharged (not unsettled)
-  int64_t dropped_first_of_fill = 0;            // unclog: first avalanches of a fill, left out
-  double mean_packing_fraction = 0;             // of the packings as discharged
+  std::map<int, int64_t> size_counts;  // n_s of the uncensored avalanches
+  int64_t avalanches = 0;              // runs that discharged (not unsettled)
+  int64_t dropped_first_of_fill = 0;   // unclog: first avalanches of a fill, left out
+  // The diagnostics (fidelity.md), each a mean with its 95% interval and sample size: packing
+  // over the packings (one per fill), the arch's side-to-side share over the clogs, the grains
+  // awake at the window's end over the avalanches.
+  MeanInterval packing_fraction;                // of the packings as discharged
   double mean_packing_fraction_before_tap = 0;  // tap protocol (0 otherwise)
-  double mean_packing_order = 0;                // bond-orientational order of the packings
-  double mean_arch_side_share = 0;              // over the clogs: side-to-side arch contacts
-  double mean_awake_grains = 0;                 // over the avalanches: awake at the window's end
+  MeanInterval packing_order;                   // bond-orientational order of the packings
+  MeanInterval arch_side_share;                 // over the clogs: side-to-side arch contacts
+  MeanInterval awake_grains;                    // over the avalanches: awake at the window's end
+  // Over the clogs: the clog windows that ended early with every grain asleep (the rest ran their
+  // full length with part of the pile awake), with its Wilson interval.
+  Proportion window_asleep;
   // Over the avalanches whose count is known (journals of an earlier version lack it): a
   // diagnostic, so an unknown count is left out, never taken as 0.
   double mean_transient_arches = 0;

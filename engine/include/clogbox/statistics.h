@@ -4,6 +4,7 @@
 #pragma once
 
 #include <cstdint>
+#include <limits>
 #include <map>
 #include <vector>
 
@@ -129,6 +130,21 @@ Summary summarize(const SummaryInput& input, const std::vector<int>& ns);
 
 // 0 for an empty list (the summary's "no data" value).
 double mean(const std::vector<double>& v);
+
+// A sample's mean with its 95% interval, mean +- t * sd / sqrt(n), Student's t with n - 1 degrees
+// of freedom: the interval of the diagnostics' means (arch side share, packing, awake grains).
+// The values are summed in the order given, so the mean is mean(v) to the bit. With fewer than two
+// values nothing is known of the spread: low and high are NaN (and value 0 for none, as mean()).
+struct MeanInterval {
+  int64_t n = 0;
+  double value = 0;
+  double low = std::numeric_limits<double>::quiet_NaN();
+  double high = std::numeric_limits<double>::quiet_NaN();
+};
+MeanInterval mean_interval(const std::vector<double>& v);
+// The 0.975 quantile of Student's t with `df` >= 1 degrees of freedom (12.706 at 1, 1.960 as df
+// grows): from a table up to 9, a Cornish-Fisher expansion beyond (within 1e-5).
+double student_t_975(int64_t df);
 // Middle value, or the mean of the two middle values; 0 for an empty list.
 double median(std::vector<double> v);
 

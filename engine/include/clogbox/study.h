@@ -72,11 +72,19 @@ struct StudyRow {
   std::string arm;
   GroupStatistics stats;
 };
-// OUT/study.csv: arm,shape,aperture,runs,avalanches,unsettled,J_<N>,low,high...,mean_s,mean_arch,
-// arch_side_share,packing_fraction,packing_order,awake_grains.
+// OUT/study.csv: arm,shape,aperture,runs,avalanches,unsettled,J_<N>,low,high...,mean_s,median_s,
+// mean_arch,arch_side_share,packing_fraction,packing_order,awake_grains (means), then the
+// diagnostics' sample sizes and 95% intervals: clogs,arch_side_share_low/high,windows_asleep
+// (share of the clog windows that ended asleep) and its low/high,packings,packing_fraction_low/
+// high,packing_order_low/high,awake_grains_low/high (a bound not known is empty).
 std::string study_csv(const std::vector<StudyRow>& rows, const std::vector<int>& ns);
 // The same as an aligned table for a terminal.
 std::string study_table(const std::vector<StudyRow>& rows, const std::vector<int>& ns);
+// The diagnostics of each row with their 95% intervals and sample sizes, as a terminal table: the
+// arch's side-to-side share and the share of clog windows that ended asleep (over the clogs),
+// the packing fraction and order (over the fills), the grains awake at the window's end (over
+// the avalanches). The first table's columns are these intervals' means.
+std::string study_diagnostics_table(const std::vector<StudyRow>& rows);
 
 // An arm read run by run against the reference arm (the study's first) over one sweep both ran.
 struct StudyPairing {
