@@ -311,9 +311,9 @@ std::string with_interval(double value, double low, double high, int decimals) {
 
 std::string study_diagnostics_table(const std::vector<StudyRow>& rows) {
   std::string out =
-      "diagnostics with 95% intervals: the arch's side-to-side share and the windows that ended "
-      "asleep over the clogs, packing fraction and order over the fills, grains awake at the "
-      "window's end over the avalanches\n";
+      "diagnostics, 95% intervals: arch side-to-side share and windows ended asleep over the "
+      "clogs, "
+      "packing over the fills, grains awake at the end over the avalanches\n";
   char buf[512];
   const int arm_width = arm_column_width(rows);
   std::snprintf(buf, sizeof buf, "%-*s %-9s %5s %5s %19s %19s %5s %19s %19s %5s %22s\n", arm_width,
