@@ -260,6 +260,17 @@ int arm_column_width(const std::vector<StudyRow>& rows) {
   return std::min(width, 200);  // the line buffer's bound; names are never this long
 }
 
+// "0.452 [0.431,0.473]" at `decimals`, the bounds as "-" where not known (fewer than two values).
+std::string with_interval(double value, double low, double high, int decimals) {
+  char buf[96];
+  if (std::isnan(low) || std::isnan(high))
+    std::snprintf(buf, sizeof buf, "%.*f [-,-]", decimals, value);
+  else
+    std::snprintf(buf, sizeof buf, "%.*f [%.*f,%.*f]", decimals, value, decimals, low, decimals,
+                  high);
+  return buf;
+}
+
 }  // namespace
 
 std::string study_table(const std::vector<StudyRow>& rows, const std::vector<int>& ns) {
@@ -293,21 +304,6 @@ std::string study_table(const std::vector<StudyRow>& rows, const std::vector<int
   }
   return out;
 }
-
-namespace {
-
-// "0.452 [0.431,0.473]" at `decimals`, the bounds as "-" where not known (fewer than two values).
-std::string with_interval(double value, double low, double high, int decimals) {
-  char buf[96];
-  if (std::isnan(low) || std::isnan(high))
-    std::snprintf(buf, sizeof buf, "%.*f [-,-]", decimals, value);
-  else
-    std::snprintf(buf, sizeof buf, "%.*f [%.*f,%.*f]", decimals, value, decimals, low, decimals,
-                  high);
-  return buf;
-}
-
-}  // namespace
 
 std::string study_diagnostics_table(const std::vector<StudyRow>& rows) {
   std::string out =

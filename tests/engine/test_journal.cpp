@@ -325,6 +325,15 @@ TEST(JournalStatistics, DiagnosticsHaveTheirSampleSizesAndIntervals) {
   EXPECT_NE(table.find("0.500 ["), std::string::npos) << table;
   EXPECT_NE(table.find("0.750 ["), std::string::npos) << table;
   EXPECT_NE(table.find("248.0 ["), std::string::npos) << table;
+
+  // One run says nothing of the spread: its bounds are empty in the CSV and "-" in the table.
+  StudyRow single{"default", journal_statistics({rs[0]}, {15}).at(0)};
+  EXPECT_EQ(single.stats.arch_side_share.n, 1);
+  EXPECT_TRUE(std::isnan(single.stats.arch_side_share.low));
+  EXPECT_NE(study_csv({single}, {15}).find(",1,,,1,"), std::string::npos)  // clogs, no bounds
+      << study_csv({single}, {15});
+  EXPECT_NE(study_diagnostics_table({single}).find("0.200 [-,-]"), std::string::npos)
+      << study_diagnostics_table({single});
 }
 
 // A journal's lines are in the order the workers finished. The means must not depend on it:
