@@ -308,8 +308,7 @@ std::string study_table(const std::vector<StudyRow>& rows, const std::vector<int
 std::string study_diagnostics_table(const std::vector<StudyRow>& rows) {
   std::string out =
       "diagnostics, 95% intervals: arch side-to-side share and windows ended asleep over the "
-      "clogs, "
-      "packing over the fills, grains awake at the end over the avalanches\n";
+      "clogs, packing over the fills, grains awake at the end over the avalanches\n";
   char buf[512];
   const int arm_width = arm_column_width(rows);
   std::snprintf(buf, sizeof buf, "%-*s %-9s %5s %5s %19s %19s %5s %19s %19s %5s %22s\n", arm_width,
