@@ -1,6 +1,7 @@
 // Statistics of journal records, per (shape, D): the numbers of summary.csv, distribution.csv and
 // the table `clogbox batch` and `clogbox stats` print.
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <map>
 #include <sstream>
@@ -100,6 +101,21 @@ double half_width(const Proportion& p) { return (p.high - p.low) / 2; }
 
 }  // namespace
 
+std::string diagnostics_interval_header() {
+  return "arch_side_share_low,arch_side_share_high,windows_asleep,windows_asleep_low,"
+         "windows_asleep_high,packings,packing_fraction_low,packing_fraction_high,"
+         "packing_order_low,packing_order_high,awake_grains_low,awake_grains_high";
+}
+
+std::string diagnostics_interval_values(const GroupStatistics& g) {
+  const auto bound = [](double x) { return std::isnan(x) ? std::string() : num(x); };
+  const auto interval = [&](const MeanInterval& m) { return bound(m.low) + ',' + bound(m.high); };
+  return interval(g.arch_side_share) + ',' + num(g.window_asleep.value) + ',' +
+         num(g.window_asleep.low) + ',' + num(g.window_asleep.high) + ',' +
+         std::to_string(g.packing_fraction.n) + ',' + interval(g.packing_fraction) + ',' +
+         interval(g.packing_order) + ',' + interval(g.awake_grains);
+}
+
 std::string summary_csv(const std::vector<GroupStatistics>& groups, const std::vector<int>& ns,
                         Protocol protocol) {
   std::ostringstream os;
@@ -109,7 +125,7 @@ std::string summary_csv(const std::vector<GroupStatistics>& groups, const std::v
         "packing_fraction_before_tap,dropped_first_of_fill,protocol,packing_order,"
         "arch_side_share,awake_grains,runs_target";
   for (int n : ns) os << ",halfwidth_J_" << n;
-  os << ",transient_arches,transient_arches_known\n";
+  os << ",transient_arches,transient_arches_known," << diagnostics_interval_header() << '\n';
   for (const auto& g : groups) {
     const Summary& s = g.summary;
     os << shape_name(g.shape) << ',' << num(g.aperture) << ',' << s.runs << ',' << s.clogs << ','
@@ -128,7 +144,7 @@ std::string summary_csv(const std::vector<GroupStatistics>& groups, const std::v
        << (g.runs_target > 0 ? std::to_string(g.runs_target) : "");
     for (int n : ns) os << ',' << num(half_width(s.jamming.at(n)));
     os << ',' << (g.transient_arches_known > 0 ? num(g.mean_transient_arches) : "") << ','
-       << g.transient_arches_known << '\n';
+       << g.transient_arches_known << ',' << diagnostics_interval_values(g) << '\n';
   }
   return os.str();
 }

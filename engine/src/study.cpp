@@ -222,9 +222,8 @@ std::string study_csv(const std::vector<StudyRow>& rows, const std::vector<int>&
   os << "arm,shape,aperture,runs,avalanches,unsettled";
   for (int n : ns) os << ",J_" << n << ",J_" << n << "_low,J_" << n << "_high";
   os << ",mean_s,median_s,mean_arch,arch_side_share,packing_fraction,packing_order,awake_grains"
-        ",clogs,arch_side_share_low,arch_side_share_high,windows_asleep,windows_asleep_low,"
-        "windows_asleep_high,packings,packing_fraction_low,packing_fraction_high,"
-        "packing_order_low,packing_order_high,awake_grains_low,awake_grains_high\n";
+        ",clogs,"
+     << diagnostics_interval_header() << '\n';
   const auto d = format_double;
   for (const StudyRow& r : rows) {
     const GroupStatistics& g = r.stats;
@@ -238,15 +237,8 @@ std::string study_csv(const std::vector<StudyRow>& rows, const std::vector<int>&
     os << ',' << d(s.mean_s) << ',' << d(s.median_s) << ',' << d(s.mean_arch) << ','
        << d(g.arch_side_share.value) << ',' << d(g.packing_fraction.value) << ','
        << d(g.packing_order.value) << ',' << d(g.awake_grains.value);
-    // The diagnostics' intervals, after the columns earlier versions wrote (an interval that is
-    // not known, with fewer than two values, is left empty).
-    const auto bound = [&](double x) { return std::isnan(x) ? std::string() : d(x); };
-    const auto interval = [&](const MeanInterval& m) { return bound(m.low) + ',' + bound(m.high); };
-    os << ',' << g.arch_side_share.n << ',' << interval(g.arch_side_share) << ','
-       << d(g.window_asleep.value) << ',' << d(g.window_asleep.low) << ','
-       << d(g.window_asleep.high) << ',' << g.packing_fraction.n << ','
-       << interval(g.packing_fraction) << ',' << interval(g.packing_order) << ','
-       << interval(g.awake_grains) << '\n';
+    // The diagnostics' intervals, after the columns earlier versions wrote.
+    os << ',' << g.arch_side_share.n << ',' << diagnostics_interval_values(g) << '\n';
   }
   return os.str();
 }

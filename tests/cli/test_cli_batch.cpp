@@ -67,7 +67,10 @@ TEST_F(CliBatch, WritesTheDocumentedFiles) {
             "J_15_high,J_50,J_50_low,J_50_high,mean_arch,mean_flow_rate,tail_s_min,tail_scale,"
             "tail_scale_error,packing_fraction,packing_fraction_before_tap,dropped_first_of_fill,"
             "protocol,packing_order,arch_side_share,awake_grains,runs_target,halfwidth_J_15,"
-            "halfwidth_J_50,transient_arches,transient_arches_known");
+            "halfwidth_J_50,transient_arches,transient_arches_known,arch_side_share_low,"
+            "arch_side_share_high,windows_asleep,windows_asleep_low,windows_asleep_high,packings,"
+            "packing_fraction_low,packing_fraction_high,packing_order_low,packing_order_high,"
+            "awake_grains_low,awake_grains_high");
   EXPECT_EQ(count_lines(ref("summary.csv")), 1 + 4);  // one line per (shape, D)
   const std::string summary = slurp(ref("summary.csv"));
   EXPECT_NE(summary.find("\ndisk,2.5,3,"), std::string::npos) << summary;

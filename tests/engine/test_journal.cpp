@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "clogbox/journal.h"
+#include "clogbox/number_format.h"
 #include "clogbox/study.h"
 #include "test_helpers.h"
 
@@ -261,7 +262,10 @@ TEST(JournalStatistics, GroupsCountsAndJamming) {
             "J_15_high,J_50,J_50_low,J_50_high,mean_arch,mean_flow_rate,tail_s_min,tail_scale,"
             "tail_scale_error,packing_fraction,packing_fraction_before_tap,dropped_first_of_fill,"
             "protocol,packing_order,arch_side_share,awake_grains,runs_target,halfwidth_J_15,"
-            "halfwidth_J_50,transient_arches,transient_arches_known");
+            "halfwidth_J_50,transient_arches,transient_arches_known,arch_side_share_low,"
+            "arch_side_share_high,windows_asleep,windows_asleep_low,windows_asleep_high,packings,"
+            "packing_fraction_low,packing_fraction_high,packing_order_low,packing_order_high,"
+            "awake_grains_low,awake_grains_high");
   EXPECT_NE(summary.find("\nsquare,3,5,3,1,1,0,"), std::string::npos) << summary;
 
   const std::string dist = distribution_csv(groups);
@@ -321,6 +325,18 @@ TEST(JournalStatistics, DiagnosticsHaveTheirSampleSizesAndIntervals) {
   EXPECT_NE(csv.find(",6,0.5,"), std::string::npos) << csv;  // mean arch, side share
   EXPECT_NE(csv.find(",248,4,"), std::string::npos) << csv;  // awake grains, clogs
   EXPECT_NE(csv.find(",0.75,"), std::string::npos) << csv;
+  // summary.csv ends with the same columns: the side share's bounds first (its n is `clogs`),
+  // then asleep 3 of 4 with its Wilson interval, 5 packings.
+  const std::string summary = summary_csv({g}, {15});
+  const std::string last = summary.substr(summary.find('\n') + 1);
+  const std::string tail = diagnostics_interval_values(g);
+  EXPECT_EQ(last.substr(last.size() - tail.size() - 1), tail + "\n");
+  EXPECT_EQ(tail.substr(0, tail.find(",0.75,")),
+            format_double(g.arch_side_share.low) + ',' + format_double(g.arch_side_share.high));
+  EXPECT_NE(tail.find(",0.75," + format_double(g.window_asleep.low) + ',' +
+                      format_double(g.window_asleep.high) + ",5,"),
+            std::string::npos)
+      << tail;
   const std::string table = study_diagnostics_table({row});
   EXPECT_NE(table.find("0.500 ["), std::string::npos) << table;
   EXPECT_NE(table.find("0.750 ["), std::string::npos) << table;
@@ -334,6 +350,8 @@ TEST(JournalStatistics, DiagnosticsHaveTheirSampleSizesAndIntervals) {
       << study_csv({single}, {15});
   EXPECT_NE(study_diagnostics_table({single}).find("0.200 [-,-]"), std::string::npos)
       << study_diagnostics_table({single});
+  const std::string one = summary_csv({single.stats}, {15});
+  EXPECT_EQ(one.substr(one.size() - 9), ",1,,,,,,\n") << one;  // 1 packing, no bounds
 }
 
 // A journal's lines are in the order the workers finished. The means must not depend on it:
@@ -440,8 +458,11 @@ TEST(Journal, AJournalOfAnEarlierVersionIsReadWithTheNewColumnsUnknown) {
   EXPECT_EQ(g[0].transient_arches_known, 1);
   EXPECT_DOUBLE_EQ(g[0].mean_transient_arches, 4.0);
   const std::string summary = summary_csv(g, {15});
-  EXPECT_NE(summary.find(",4,1\n"), std::string::npos) << summary;
-  EXPECT_NE(summary_csv(journal_statistics(c.records, {15}), {15}).find(",,0\n"),
+  // transient_arches and transient_arches_known, before the diagnostics' intervals.
+  EXPECT_NE(summary.find(",4,1," + diagnostics_interval_values(g[0]) + "\n"), std::string::npos)
+      << summary;
+  const auto none = journal_statistics(c.records, {15});
+  EXPECT_NE(summary_csv(none, {15}).find(",,0," + diagnostics_interval_values(none[0]) + "\n"),
             std::string::npos);  // none known: empty, not 0
 
   // Upgrading rewrites it with the current header, the unknown values empty; appending goes on.

@@ -196,9 +196,19 @@ std::vector<GroupStatistics> journal_statistics(const std::vector<JournalRecord>
 // then packing_order, arch_side_share and awake_grains (means: the diagnostics of fidelity.md),
 // then runs_target (empty when 0) and halfwidth_J_<N> for each N (half the width of J_N's
 // Wilson interval, what --precision asks to bring down to H), then transient_arches (their mean
-// over the avalanches that know it; empty when none does) and transient_arches_known.
+// over the avalanches that know it; empty when none does) and transient_arches_known, then the
+// diagnostics' intervals (diagnostics_interval_header()).
 std::string summary_csv(const std::vector<GroupStatistics>& groups, const std::vector<int>& ns,
                         Protocol protocol = Protocol::kRefill);
+// The diagnostics' 95% intervals and the sizes of their samples, the columns that summary.csv and
+// study.csv write after their older ones (so a reader by position of an earlier version still
+// reads what it read): arch_side_share_low/_high (over the clogs, whose count is the file's
+// `clogs`), windows_asleep with its Wilson interval (the clog windows that ended with every grain
+// asleep), packings (how many), packing_fraction_low/_high, packing_order_low/_high (over the
+// packings) and awake_grains_low/_high (over the avalanches). A bound that is not known (fewer
+// than two values) is left empty. No leading comma.
+std::string diagnostics_interval_header();
+std::string diagnostics_interval_values(const GroupStatistics& g);
 // DIR/distribution.csv: shape,aperture,s,count,fraction (fraction = count / avalanches, censored
 // included in the denominator, as n_s is normalised in the README's physics section).
 std::string distribution_csv(const std::vector<GroupStatistics>& groups);
