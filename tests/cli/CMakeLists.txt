@@ -23,3 +23,12 @@ if(CLOGBOX_DEBIAN_PYTHON)
                    $<TARGET_FILE:clogbox> ${CMAKE_CURRENT_BINARY_DIR}/vtk_dump_test)
   set_tests_properties(cli_vtk_dump PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)
 endif()
+
+# docs/fidelity.md's and the README's sentences on the confirmation's restitution arm quote its
+# committed tables (runs so far, J_N, paired shifts, what is resolved); the script's --check fails,
+# naming the passage, when one of them no longer says what the tables give.
+find_program(CLOGBOX_PYTHON3 python3)
+if(CLOGBOX_PYTHON3)
+  add_test(NAME FidelityProse.TheRestitutionArmSentencesQuoteTheCommittedTables
+           COMMAND ${CLOGBOX_PYTHON3} ${PROJECT_SOURCE_DIR}/scripts/refresh-fidelity-prose.py --check)
+endif()
