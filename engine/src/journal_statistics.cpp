@@ -33,6 +33,7 @@ std::vector<GroupStatistics> journal_statistics(const std::vector<JournalRecord>
     if (!protocol)
       for (const JournalRecord* r : rs) unclog = unclog || !r->first_of_fill;
     std::vector<double> fractions, orders, side_shares, awake;
+    std::vector<double> awake_shares, awake_heights, awake_distances;  // full-length clog windows
     double before_sum = 0;
     int64_t transient_sum = 0, clogs_asleep = 0;
     for (const JournalRecord* r : rs) {
@@ -59,6 +60,11 @@ std::vector<GroupStatistics> journal_statistics(const std::vector<JournalRecord>
         in.arch_sizes.push_back(r->arch_size);
         side_shares.push_back(r->arch_side_share);
         clogs_asleep += r->window_ended_asleep;
+        if (r->awake_grains > 0 && r->remaining > 0) {
+          awake_shares.push_back(double(r->awake_grains) / double(r->remaining));
+          awake_heights.push_back(r->awake_height);
+          awake_distances.push_back(r->awake_distance);
+        }
       }
       awake.push_back(r->awake_grains);
       if (r->transient_arches) {  // unknown (a journal of an earlier version): left out
@@ -75,6 +81,10 @@ std::vector<GroupStatistics> journal_statistics(const std::vector<JournalRecord>
     g.arch_side_share = mean_interval(side_shares);
     g.awake_grains = mean_interval(awake);
     g.window_asleep = wilson_interval(clogs_asleep, static_cast<int64_t>(side_shares.size()));
+    g.awake_windows = static_cast<int64_t>(awake_shares.size());
+    g.awake_share = mean_interval(awake_shares);
+    g.awake_height = mean_interval(awake_heights);
+    g.awake_distance = mean_interval(awake_distances);
     if (g.transient_arches_known > 0)
       g.mean_transient_arches = double(transient_sum) / double(g.transient_arches_known);
     g.size_counts = size_counts(in.avalanches);
@@ -104,16 +114,24 @@ double half_width(const Proportion& p) { return (p.high - p.low) / 2; }
 std::string diagnostics_interval_header() {
   return "arch_side_share_low,arch_side_share_high,windows_asleep,windows_asleep_low,"
          "windows_asleep_high,packings,packing_fraction_low,packing_fraction_high,"
-         "packing_order_low,packing_order_high,awake_grains_low,awake_grains_high";
+         "packing_order_low,packing_order_high,awake_grains_low,awake_grains_high,awake_windows,"
+         "awake_share,awake_share_low,awake_share_high,awake_height,awake_height_low,"
+         "awake_height_high,awake_distance,awake_distance_low,awake_distance_high";
 }
 
 std::string diagnostics_interval_values(const GroupStatistics& g) {
   const auto bound = [](double x) { return std::isnan(x) ? std::string() : num(x); };
   const auto interval = [&](const MeanInterval& m) { return bound(m.low) + ',' + bound(m.high); };
+  // A mean over no value is not 0 here: no window ran its full length, nothing was awake.
+  const auto where = [&](const MeanInterval& m) {
+    return (m.n > 0 ? num(m.value) : std::string()) + ',' + interval(m);
+  };
   return interval(g.arch_side_share) + ',' + num(g.window_asleep.value) + ',' +
          num(g.window_asleep.low) + ',' + num(g.window_asleep.high) + ',' +
          std::to_string(g.packing_fraction.n) + ',' + interval(g.packing_fraction) + ',' +
-         interval(g.packing_order) + ',' + interval(g.awake_grains);
+         interval(g.packing_order) + ',' + interval(g.awake_grains) + ',' +
+         std::to_string(g.awake_windows) + ',' + where(g.awake_share) + ',' +
+         where(g.awake_height) + ',' + where(g.awake_distance);
 }
 
 std::string summary_csv(const std::vector<GroupStatistics>& groups, const std::vector<int>& ns,

@@ -70,7 +70,9 @@ TEST_F(CliBatch, WritesTheDocumentedFiles) {
             "halfwidth_J_50,transient_arches,transient_arches_known,arch_side_share_low,"
             "arch_side_share_high,windows_asleep,windows_asleep_low,windows_asleep_high,packings,"
             "packing_fraction_low,packing_fraction_high,packing_order_low,packing_order_high,"
-            "awake_grains_low,awake_grains_high");
+            "awake_grains_low,awake_grains_high,awake_windows,awake_share,awake_share_low,"
+            "awake_share_high,awake_height,awake_height_low,awake_height_high,awake_distance,"
+            "awake_distance_low,awake_distance_high");
   EXPECT_EQ(count_lines(ref("summary.csv")), 1 + 4);  // one line per (shape, D)
   const std::string summary = slurp(ref("summary.csv"));
   EXPECT_NE(summary.find("\ndisk,2.5,3,"), std::string::npos) << summary;

@@ -265,7 +265,9 @@ TEST(JournalStatistics, GroupsCountsAndJamming) {
             "halfwidth_J_50,transient_arches,transient_arches_known,arch_side_share_low,"
             "arch_side_share_high,windows_asleep,windows_asleep_low,windows_asleep_high,packings,"
             "packing_fraction_low,packing_fraction_high,packing_order_low,packing_order_high,"
-            "awake_grains_low,awake_grains_high");
+            "awake_grains_low,awake_grains_high,awake_windows,awake_share,awake_share_low,"
+            "awake_share_high,awake_height,awake_height_low,awake_height_high,awake_distance,"
+            "awake_distance_low,awake_distance_high");
   EXPECT_NE(summary.find("\nsquare,3,5,3,1,1,0,"), std::string::npos) << summary;
 
   const std::string dist = distribution_csv(groups);
@@ -290,8 +292,18 @@ TEST(JournalStatistics, DiagnosticsHaveTheirSampleSizesAndIntervals) {
     r.window_ended_asleep = run < 3;
     r.packing_fraction = 0.75 + 0.01 * run;
     r.awake_grains = run < 3 ? 0 : 1200;
+    r.remaining = 1995;
+    r.awake_height = run < 3 ? 0 : 48.5;
+    r.awake_distance = run < 3 ? 0 : 49.0;
     rs.push_back(r);
   }
+  // A second window that ran its full length, with two grains awake of the 1995 left.
+  JournalRecord rolling = record(Shape::kHeptagon, 4.5, 5, Outcome::kClogged, 5, 6);
+  rolling.arch_side_share = 0.5;
+  rolling.remaining = 1995;
+  rolling.awake_grains = 2;
+  rolling.awake_height = 0.5;
+  rolling.awake_distance = 9.0;
   // A silo that emptied: no arch, its window never closed on a clog; asleep is not counted.
   JournalRecord emptied = record(Shape::kHeptagon, 4.5, 4, Outcome::kDischarged, 900);
   emptied.first_of_fill = true;
@@ -300,9 +312,24 @@ TEST(JournalStatistics, DiagnosticsHaveTheirSampleSizesAndIntervals) {
   emptied.packing_fraction = 0.79;
   emptied.awake_grains = 40;
   rs.push_back(emptied);
+  std::vector<JournalRecord> with_rolling = rs;
+  with_rolling.push_back(rolling);
   const GroupStatistics g = journal_statistics(rs, {15}).at(0);
   EXPECT_EQ(g.arch_side_share.n, 4);
   EXPECT_DOUBLE_EQ(g.arch_side_share.value, 0.5);
+  // Where the awake grains were, over the clog windows that ran their full length only (not the
+  // emptied silo's, nor the three that ended asleep): one here, two with the rolling grains.
+  EXPECT_EQ(g.awake_windows, 1);
+  EXPECT_DOUBLE_EQ(g.awake_share.value, 1200.0 / 1995);
+  EXPECT_DOUBLE_EQ(g.awake_height.value, 48.5);
+  EXPECT_TRUE(std::isnan(g.awake_height.low));  // one window: no spread known
+  const GroupStatistics h = journal_statistics(with_rolling, {15}).at(0);
+  EXPECT_EQ(h.awake_windows, 2);
+  EXPECT_DOUBLE_EQ(h.awake_share.value, (1200.0 + 2) / 1995 / 2);
+  EXPECT_DOUBLE_EQ(h.awake_height.value, (48.5 + 0.5) / 2);
+  EXPECT_DOUBLE_EQ(h.awake_distance.value, (49.0 + 9.0) / 2);
+  // sd of {49, 9} is 20 sqrt(2); t(1) = 12.706205.
+  EXPECT_NEAR(h.awake_distance.high - h.awake_distance.value, 12.706205 * 20, 1e-4);
   // sd of {0.2, 0.4, 0.6, 0.8} is sqrt(0.2 / 3); t(3) = 3.182446.
   const double half = 3.182446305 * std::sqrt(0.2 / 3) / 2;
   EXPECT_NEAR(g.arch_side_share.low, 0.5 - half, 1e-9);
@@ -351,7 +378,8 @@ TEST(JournalStatistics, DiagnosticsHaveTheirSampleSizesAndIntervals) {
   EXPECT_NE(study_diagnostics_table({single}).find("0.200 [-,-]"), std::string::npos)
       << study_diagnostics_table({single});
   const std::string one = summary_csv({single.stats}, {15});
-  EXPECT_EQ(one.substr(one.size() - 9), ",1,,,,,,\n") << one;  // 1 packing, no bounds
+  // 1 packing and no bounds; no window ran its full length: 0 of them and no mean of where.
+  EXPECT_EQ(one.substr(one.size() - 20), ",1,,,,,,,0,,,,,,,,,\n") << one;
 }
 
 // A journal's lines are in the order the workers finished. The means must not depend on it:

@@ -167,6 +167,15 @@ struct GroupStatistics {
   // Over the clogs: the clog windows that ended early with every grain asleep (the rest ran their
   // full length with part of the pile awake), with its Wilson interval.
   Proportion window_asleep;
+  // Over the clog windows that ran their full length (some grain still awake at the end): how
+  // many there were, and what kept the pile awake: the awake grains' share of the grains left in
+  // the silo (Box2D sleeps a touching island of grains as a whole, so a share near 1 is the whole
+  // pile, a small one a few grains apart), their mean height above the base and distance from the
+  // aperture's centre, in d.
+  int64_t awake_windows = 0;
+  MeanInterval awake_share;
+  MeanInterval awake_height;
+  MeanInterval awake_distance;
   // Over the avalanches whose count is known (journals of an earlier version lack it): a
   // diagnostic, so an unknown count is left out, never taken as 0.
   double mean_transient_arches = 0;
@@ -205,8 +214,10 @@ std::string summary_csv(const std::vector<GroupStatistics>& groups, const std::v
 // reads what it read): arch_side_share_low/_high (over the clogs, whose count is the file's
 // `clogs`), windows_asleep with its Wilson interval (the clog windows that ended with every grain
 // asleep), packings (how many), packing_fraction_low/_high, packing_order_low/_high (over the
-// packings) and awake_grains_low/_high (over the avalanches). A bound that is not known (fewer
-// than two values) is left empty. No leading comma.
+// packings) and awake_grains_low/_high (over the avalanches); then awake_windows (the clog windows
+// that ran their full length) and, over them, awake_share, awake_height and awake_distance, each
+// with _low/_high. A bound that is not known (fewer than two values) is left empty, and so is a
+// mean over no window. No leading comma.
 std::string diagnostics_interval_header();
 std::string diagnostics_interval_values(const GroupStatistics& g);
 // DIR/distribution.csv: shape,aperture,s,count,fraction (fraction = count / avalanches, censored
