@@ -4,6 +4,7 @@ restitution arm from its committed tables.
 
   scripts/refresh-fidelity-prose.py           rewrite the passages in place
   scripts/refresh-fidelity-prose.py --check   exit 1, naming each passage, if one is out of date
+  ... --tables DIR                            read the tables from DIR (a test's altered copy)
 
 The confirmation (docs/fidelity/confirm/) grows round by round. After its journals are copied back
 and `scripts/refresh-doc-blocks.py` has re-run the report blocks (which also rewrites the CSVs
@@ -23,7 +24,7 @@ import re
 import sys
 
 ROOT = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..")
-TABLES = "docs/fidelity/confirm/"
+TABLES = os.path.join(ROOT, "docs/fidelity/confirm")
 ARM = "restitution-0"
 OTHER_POINTS = [("hexagon", "6"), ("heptagon", "6"), ("triangle", "5.5"), ("square", "5.5")]
 PLURAL = {"hexagon": "hexagons'", "heptagon": "heptagons'", "triangle": "triangles'",
@@ -40,7 +41,7 @@ def claim(ok, what):
 
 
 def read(name):
-    with open(os.path.join(ROOT, TABLES, name), encoding="utf-8") as f:
+    with open(os.path.join(TABLES, name), encoding="utf-8") as f:
         return list(csv.DictReader(f))
 
 
@@ -287,9 +288,15 @@ def passages(t):
 
 
 def main():
-    check = sys.argv[1:] == ["--check"]
-    if sys.argv[1:] not in ([], ["--check"]):
-        sys.exit(__doc__.split("\n\n")[1])
+    global TABLES
+    args = sys.argv[1:]
+    if len(args) >= 2 and args[-2] == "--tables":
+        TABLES, args = args[-1], args[:-2]
+    check = args == ["--check"]
+    if args not in ([], ["--check"]):
+        print(f"refresh-fidelity-prose: unknown arguments {' '.join(args)!r}; it takes:\n" +
+              __doc__.split("\n\n")[1], file=sys.stderr)
+        sys.exit(2)
     try:
         wanted = passages(Tables())
     except NeedsAPerson as e:

@@ -31,4 +31,9 @@ find_program(CLOGBOX_PYTHON3 python3)
 if(CLOGBOX_PYTHON3)
   add_test(NAME FidelityProse.TheRestitutionArmSentencesQuoteTheCommittedTables
            COMMAND ${CLOGBOX_PYTHON3} ${PROJECT_SOURCE_DIR}/scripts/refresh-fidelity-prose.py --check)
+  # The script itself: a changed table is reported, a sentence the numbers no longer support
+  # stops it (naming the claim) and nothing is written.
+  add_test(NAME FidelityProse.TheScriptReportsStaleNumbersAndStopsAtUnsupportedClaims
+           COMMAND ${CLOGBOX_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/test_fidelity_prose.py
+                   ${PROJECT_SOURCE_DIR})
 endif()
