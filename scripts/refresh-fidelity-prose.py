@@ -84,7 +84,11 @@ def f2(x):
 
 def interval(value):
     v, lo, hi = value
-    return f"{f2(v)} [{f2(lo)}, {f2(hi)}]"
+    # A bound that is not 0 but rounds to it gets a third digit: [0.00, 0.15] would read as an
+    # interval that reaches 0, which one that excludes it by 0.002 does not.
+    def bound(x):
+        return f"{round(x, 9):.3f}" if f2(x) == "0.00" and x != 0 else f2(x)
+    return f"{f2(v)} [{bound(lo)}, {bound(hi)}]"
 
 
 def negated(value):
@@ -154,8 +158,11 @@ def other_points_bullet(t):
             for n in ("15", "50"):
                 s = t.shift(shape, aperture, n)
                 if resolved(s) and (s[0] > 0) == (sign > 0):
+                    # The interval and McNemar's exact test can disagree at the edge: say so.
+                    p = float(t.paired[(shape, aperture, n)]["mcnemar_p"])
+                    edge = f" (McNemar's exact p = {p_value(p)}: at the edge)" if p > 0.05 else ""
                     moved.append(f"{PLURAL[shape]} `J_{n}` by "
-                                 f"{interval(negated(s) if sign < 0 else s)}")
+                                 f"{interval(negated(s) if sign < 0 else s)}{edge}")
         if moved:
             found.append(f"the knob {word} " + (", ".join(moved[:-1]) + " and " + moved[-1]
                                                   if len(moved) > 1 else moved[0]))
