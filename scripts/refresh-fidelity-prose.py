@@ -274,9 +274,9 @@ def passages(t):
         (fid, r"- \*\*Heptagons against disks with the restitution threshold at 0:.*?(?=\n- \*\*)",
          heptagon_disk_bullet(t)),
         (fid, r"but nowhere near disks\. With the restitution threshold at 0, over the first \d+"
-              r".*?That arm goes\s+on \(below\)\.", fidelity_top),
+              r".*?That arm goes\s+on\s+\(below\)\.", fidelity_top),
         ("README.md", r"from disks\. With the restitution threshold at 0, over the first \d+"
-                      r".*?\(heptagons' [0-9.]+\)\.", readme_top),
+                      r".*?\(heptagons'\s+[0-9.]+\)\.", readme_top),
         (fid, r"the restitution arm has run \d+ runs at each point\nof heptagons and disks "
               r"\(D = 3.5 and 4.5\) and \d+ runs at each of the other four",
          f"the restitution arm has run {h} runs at each point\nof heptagons and disks (D = 3.5 "
