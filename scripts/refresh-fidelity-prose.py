@@ -327,6 +327,12 @@ def main():
                      "\n  ".join(stale))
         print(f"{len(wanted)} passages are what the committed tables give")
         return
+    # What is written must be found again, whole, by the next run (and by --check): a passage
+    # wrapped so that its pattern no longer matches it is refused here, before anything is written.
+    for doc, pattern, new in wanted:
+        if re.findall(pattern, texts[doc], re.S) != [new]:
+            sys.exit(f"{doc}: the rewritten passage would not be found again by /{pattern[:60]}.../:"
+                     f" mend the pattern; nothing was written")
     for doc, text in texts.items():
         temporary = os.path.join(ROOT, doc + ".tmp")
         with open(temporary, "w", encoding="utf-8") as f:
