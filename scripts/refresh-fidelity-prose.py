@@ -331,8 +331,8 @@ def main():
     # wrapped so that its pattern no longer matches it is refused here, before anything is written.
     for doc, pattern, new in wanted:
         if re.findall(pattern, texts[doc], re.S) != [new]:
-            sys.exit(f"{doc}: the rewritten passage would not be found again by /{pattern[:60]}.../:"
-                     f" mend the pattern; nothing was written")
+            sys.exit(f"{doc}: the rewritten passage would not be found again by "
+                     f"/{pattern[:60]}.../: mend the pattern; nothing was written")
     for doc, text in texts.items():
         temporary = os.path.join(ROOT, doc + ".tmp")
         with open(temporary, "w", encoding="utf-8") as f:
