@@ -36,4 +36,8 @@ if(CLOGBOX_PYTHON3)
   add_test(NAME FidelityProse.TheScriptReportsStaleNumbersAndStopsAtUnsupportedClaims
            COMMAND ${CLOGBOX_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/test_fidelity_prose.py
                    ${PROJECT_SOURCE_DIR})
+  # Landing a resumed study's journals: only grown journals land, all sweeps or none.
+  add_test(NAME StudyJournals.LandOnlyWhenTheyGrewAndAllOrNone
+           COMMAND ${CLOGBOX_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/test_land_study_journals.py
+                   ${PROJECT_SOURCE_DIR})
 endif()
