@@ -12,7 +12,7 @@ A confirmation runs across sittings in a copy of its committed directory; its jo
 back when a round is finished. The committed journals are the record every table and figure of the
 docs is drawn from, so a copy that would rewrite one is refused: each sweep's runs.csv under SOURCE
 must begin with the committed runs.csv byte for byte and end with a whole line, and its batch.json
-must hold the same configuration and sweep. A sweep with a clogbox.lock is refused too: held, a
+must hold the same configuration, shapes, apertures, shard and seed rule (its runs may only grow). A sweep with a clogbox.lock is refused too: held, a
 batch is still writing it; stale, a batch was killed there and its summary may lag its journal. Every sweep is checked before anything is copied: either all the
 grown sweeps land or none does (exit 1, naming the sweep and why). Bad arguments exit 2.
 
@@ -72,8 +72,12 @@ def is_held(lock):
 
 
 def same_setup(old_path, new_path):
+    """Same configuration, shapes, apertures, shard and seed rule; the runs may only grow."""
     old, new = json.loads(read_bytes(old_path)), json.loads(read_bytes(new_path))
-    return all(old.get(k) == new.get(k) for k in ("config", "sweep"))
+    old_sweep, new_sweep = dict(old.get("sweep", {})), dict(new.get("sweep", {}))
+    old_runs, new_runs = old_sweep.pop("runs", 0), new_sweep.pop("runs", 0)
+    return (old_sweep == new_sweep and new_runs >= old_runs and
+            all(old.get(k) == new.get(k) for k in ("config", "shard", "seed_rule")))
 
 
 def check(sweep, committed, source):
@@ -101,7 +105,8 @@ def check(sweep, committed, source):
         raise Refused(f"{sweep}: {', '.join(missing)} missing in {there}")
     if "batch.json" in files and not same_setup(os.path.join(here, "batch.json"),
                                                 os.path.join(there, "batch.json")):
-        raise Refused(f"{sweep}: batch.json's configuration or sweep differs from the committed one")
+        raise Refused(f"{sweep}: batch.json's configuration, sweep or shard differs from the "
+                      "committed one (or its runs went down)")
     return files
 
 

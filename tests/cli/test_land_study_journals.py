@@ -5,7 +5,7 @@
 
 A journal that only grew lands with its sweep's other files and the runs it gained are reported;
 a journal whose earlier line changed, one cut inside a line, a batch.json with another
-configuration, or a lock (held or stale) refuses the whole copy, and nothing of the committed
+configuration or shard or fewer runs, or a lock (held or stale) refuses the whole copy, and nothing of the committed
 directory changes, not even the sweeps that grew correctly. Bad arguments exit 2.
 """
 import fcntl
@@ -51,6 +51,10 @@ def fresh():
             f.write(",".join(last) + "\n")
         with open(os.path.join(source, sweep, "summary.csv"), "a") as f:
             f.write("# written by the resumed batch\n")
+        path = os.path.join(source, sweep, "batch.json")
+        batch = json.load(open(path))
+        batch["sweep"]["runs"] += 1  # what a resumed batch writes
+        json.dump(batch, open(path, "w"), indent=2)
     return committed, source
 
 
@@ -61,15 +65,24 @@ def unchanged(committed):
         for s in (GROWN, ALSO_GROWN))
 
 
+def last_point(sweep):
+    """'shape D=aperture n -> n+1' for the point of the committed journal's last line."""
+    lines = open(os.path.join(confirm, sweep, "runs.csv")).read().splitlines()
+    shape, aperture = lines[-1].split(",")[:2]
+    n = sum(1 for l in lines[1:] if l.startswith(f"{shape},{aperture},") and l.split(",")[3] == "0")
+    return f"{shape} D={aperture} {n} -> {n + 1}"
+
+
 # A journal that grew lands, with the sweep's summary; the report names the point that grew.
 committed, source = fresh()
 r = run(source, "--into", committed)
 expect(r.returncode == 0, f"grown journals refused: {r.stderr}")
 for sweep in (GROWN, ALSO_GROWN):
-    for f in ("runs.csv", "summary.csv"):
+    for f in ("runs.csv", "summary.csv", "batch.json"):
         expect(filecmp.cmp(os.path.join(committed, sweep, f), os.path.join(source, sweep, f),
                            shallow=False), f"{sweep}/{f} did not land")
-expect("heptagon D=4.5 110 -> 111" in r.stdout, f"the grown point is not reported: {r.stdout}")
+for sweep in (GROWN, ALSO_GROWN):
+    expect(last_point(sweep) in r.stdout, f"{last_point(sweep)} is not reported: {r.stdout}")
 expect(f"{os.path.join('default', 'heptagon-disk-small')}: unchanged" in r.stdout,
        f"an unchanged sweep is not reported as such: {r.stdout}")
 expect(not os.path.exists(os.path.join(committed, GROWN, "clogbox.lock")), "a lock landed")
@@ -77,7 +90,7 @@ expect(not os.path.exists(os.path.join(committed, GROWN, "clogbox.lock")), "a lo
 # --dry-run reports and copies nothing.
 committed, source = fresh()
 r = run(source, "--into", committed, "--dry-run")
-expect(r.returncode == 0 and "110 -> 111" in r.stdout and unchanged(committed),
+expect(r.returncode == 0 and last_point(GROWN) in r.stdout and unchanged(committed),
        f"--dry-run copied or did not report: {r.returncode} {r.stdout}")
 
 
@@ -111,6 +124,20 @@ def other_configuration(source):
     json.dump(batch, open(path, "w"), indent=2)
 
 
+def fewer_runs(source):
+    path = os.path.join(source, GROWN, "batch.json")
+    batch = json.load(open(path))
+    batch["sweep"]["runs"] -= 2
+    json.dump(batch, open(path, "w"), indent=2)
+
+
+def another_shard(source):
+    path = os.path.join(source, GROWN, "batch.json")
+    batch = json.load(open(path))
+    batch["shard"] = {"index": 1, "count": 2}
+    json.dump(batch, open(path, "w"), indent=2)
+
+
 def stale_lock(source):
     open(os.path.join(source, GROWN, "clogbox.lock"), "w").write("pid 1 batch\n")
 
@@ -119,6 +146,8 @@ refused(rewrite_earlier_line, [GROWN, "does not begin with the committed journal
         "an earlier line rewritten")
 refused(cut_inside_a_line, [GROWN, "ends inside a line"], "a journal cut inside a line")
 refused(other_configuration, [GROWN, "configuration"], "another configuration")
+refused(fewer_runs, [GROWN, "runs went down"], "a sweep's runs went down")
+refused(another_shard, [GROWN, "shard"], "another shard")
 refused(stale_lock, [GROWN, "killed"], "a stale lock")
 
 # A lock that a running process holds.
