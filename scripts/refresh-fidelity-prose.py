@@ -277,16 +277,22 @@ def passages(t):
               r".*?That arm goes\s+on\s+\(below\)\.", fidelity_top),
         ("README.md", r"from disks\. With the restitution threshold at 0, over the first \d+"
                       r".*?\(heptagons'\s+[0-9.]+\)\.", readme_top),
-        (fid, r"the restitution arm has run \d+ runs at each point\nof heptagons and disks "
-              r"\(D = 3.5 and 4.5\) and \d+ runs at each of the other four",
+        # Three counts of runs: one number where every point of the arm has the same, two
+        # (heptagons and disks, the other four) while the sweeps are at different rounds.
+        (fid, r"the restitution arm has run (?:\d+ runs at each point\nof heptagons and disks "
+              r"\(D = 3.5 and 4.5\) and \d+ runs at each of the other four|\d+ runs at every "
+              r"point\nof its three sweeps)",
+         f"the restitution arm has run {h} runs at every point\nof its three sweeps" if h == k else
          f"the restitution arm has run {h} runs at each point\nof heptagons and disks (D = 3.5 "
          f"and 4.5) and {k} runs at each of the other four"),
-        (fid, r"\d+ pairs a point for heptagons and disks, read\nbelow; \d+ pairs at each of the "
-              r"other four points",
+        (fid, r"(?:\d+ pairs a point for heptagons and disks, read\nbelow; \d+ pairs at each of "
+              r"the other four points, read below too\.|\d+ pairs at every point, read\nbelow\.)",
+         f"{h} pairs at every point, read\nbelow." if h == k else
          f"{h} pairs a point for heptagons and disks, read\nbelow; {k} pairs at each of the other "
-         f"four points"),
-        (fid, r"the restitution arm has \d+ of 200 at\nheptagons and disks and \d+ of 200 "
-              r"elsewhere",
+         f"four points, read below too."),
+        (fid, r"the restitution arm has (?:\d+ of 200 at\nheptagons and disks and \d+ of 200 "
+              r"elsewhere|\d+ of 200 at\nevery point)",
+         f"the restitution arm has {h} of 200 at\nevery point" if h == k else
          f"the restitution arm has {h} of 200 at\nheptagons and disks and {k} of 200 elsewhere"),
         (fid, r"\(none of the \d+ heptagon and \d+ disk clog windows at D = 3.5\)",
          f"(none of the {clogs['heptagon']} heptagon and {clogs['disk']} disk clog windows at "
