@@ -19,7 +19,11 @@ import tempfile
 
 root = sys.argv[1]
 script = os.path.join(root, "scripts", "land-study-journals.py")
-confirm = os.path.join(root, "docs", "fidelity", "confirm")
+# Other tests read the committed directory at the same time (a report holds its clogbox.lock while
+# it runs): every copy below is made from one private snapshot, taken without the locks.
+confirm = os.path.join(tempfile.mkdtemp(prefix="land_journals_ref_"), "confirm")
+shutil.copytree(os.path.join(root, "docs", "fidelity", "confirm"), confirm,
+                ignore=shutil.ignore_patterns("clogbox.lock"))
 GROWN = os.path.join("restitution-0", "heptagon-disk-small")
 ALSO_GROWN = os.path.join("default", "triangle-square-5.5")
 failures = []
@@ -166,6 +170,7 @@ for args, words in (([], "one SOURCE"), ([source, "--bogus"], "--bogus"),
     r = run(*args)
     expect(r.returncode == 2 and words in r.stderr, f"{args}: exit {r.returncode}, '{r.stderr}'")
 
+shutil.rmtree(os.path.dirname(confirm))
 for base in made:
     shutil.rmtree(base)
 for f in failures:
