@@ -39,6 +39,14 @@ def run(*args):
     return subprocess.run([sys.executable, script, *args], capture_output=True, text=True)
 
 
+def edit_batch(source, sweep, change):
+    """Rewrites SOURCE/sweep/batch.json after `change(batch)`."""
+    path = os.path.join(source, sweep, "batch.json")
+    batch = json.load(open(path))
+    change(batch)
+    json.dump(batch, open(path, "w"), indent=2)
+
+
 def fresh():
     """(committed, source): two copies of the confirmation; source's two sweeps gained a run."""
     base = tempfile.mkdtemp(prefix="land_journals_")
@@ -55,10 +63,8 @@ def fresh():
             f.write(",".join(last) + "\n")
         with open(os.path.join(source, sweep, "summary.csv"), "a") as f:
             f.write("# written by the resumed batch\n")
-        path = os.path.join(source, sweep, "batch.json")
-        batch = json.load(open(path))
-        batch["sweep"]["runs"] += 1  # what a resumed batch writes
-        json.dump(batch, open(path, "w"), indent=2)
+        # What a resumed batch writes: the sweep's new run count.
+        edit_batch(source, sweep, lambda b: b["sweep"].update(runs=b["sweep"]["runs"] + 1))
     return committed, source
 
 
@@ -122,24 +128,15 @@ def cut_inside_a_line(source):
 
 
 def other_configuration(source):
-    path = os.path.join(source, GROWN, "batch.json")
-    batch = json.load(open(path))
-    batch["config"]["friction"] = 0.6
-    json.dump(batch, open(path, "w"), indent=2)
+    edit_batch(source, GROWN, lambda b: b["config"].update(friction=0.6))
 
 
 def fewer_runs(source):
-    path = os.path.join(source, GROWN, "batch.json")
-    batch = json.load(open(path))
-    batch["sweep"]["runs"] -= 2
-    json.dump(batch, open(path, "w"), indent=2)
+    edit_batch(source, GROWN, lambda b: b["sweep"].update(runs=b["sweep"]["runs"] - 2))
 
 
 def another_shard(source):
-    path = os.path.join(source, GROWN, "batch.json")
-    batch = json.load(open(path))
-    batch["shard"] = {"index": 1, "count": 2}
-    json.dump(batch, open(path, "w"), indent=2)
+    edit_batch(source, GROWN, lambda b: b.update(shard={"index": 1, "count": 2}))
 
 
 def stale_lock(source):
