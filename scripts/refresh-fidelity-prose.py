@@ -19,6 +19,7 @@ stops with a message naming the claim: that sentence is for a person to rewrite,
 template. Nothing is written unless every passage could be made.
 """
 import csv
+import json
 import os
 import re
 import sys
@@ -26,6 +27,7 @@ import sys
 ROOT = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..")
 TABLES = os.path.join(ROOT, "docs/fidelity/confirm")
 ARM = "restitution-0"
+STUDY = os.path.join(ROOT, "assets/studies/fidelity-confirm.json")
 OTHER_POINTS = [("hexagon", "6"), ("heptagon", "6"), ("triangle", "5.5"), ("square", "5.5")]
 PLURAL = {"hexagon": "hexagons'", "heptagon": "heptagons'", "triangle": "triangles'",
           "square": "squares'", "disk": "disks'"}
@@ -73,6 +75,17 @@ class Tables:
         """J_N(first) - J_N(second) of the sweep's two shapes, as study_shapes.csv lists them."""
         r = self.shapes[(arm, sweep, aperture, n)]
         return float(r["difference"]), float(r["low"]), float(r["high"])
+
+
+def target_runs():
+    """The runs a point the confirmation is planned for: its prose says "so far" until then."""
+    with open(STUDY, encoding="utf-8") as f:
+        return int(json.load(f)["runs"])
+
+
+def so_far(k):
+    claim(k <= target_runs(), f"{k} runs a point, more than the study's {target_runs()}")
+    return " so far" if k < target_runs() else ""
 
 
 def f2(x):
@@ -123,7 +136,7 @@ def other_points_bullet(t):
     k = t.runs(OTHER_POINTS)
     hex50, hept50 = t.shift("hexagon", "6", "50"), t.shift("heptagon", "6", "50")
     text = " ".join([
-        f"**The threshold at 0 at the other four points: {k} runs each so far.**",
+        f"**The threshold at 0 at the other four points: {k} runs each{so_far(k)}.**",
         f"At D = 6 hexagons' `J_50` is {interval(t.j('hexagon', '6', '50'))}",
         f"and heptagons' {interval(t.j('heptagon', '6', '50'))}",
         "(with the default, 200 runs each, 0.60 and 0.485):",
@@ -201,7 +214,7 @@ def heptagon_disk_bullet(t):
     hept45 = t.study[(ARM, "heptagon", "4.5")]
     emptied = int(disk45["avalanches"]) - int(disk45["clogs"])  # silos that emptied: censored
     text = (
-        f"**Heptagons against disks with the restitution threshold at 0: {k} runs each so far.** "
+        f"**Heptagons against disks with the restitution threshold at 0: {k} runs each{so_far(k)}.** "
         f"At D = 3.5 the knob lowers `J_15` for heptagons and disks alike: over the {k} pairs, "
         f"{h15['only_reference']} heptagon runs that clogged before 15 grains with the default "
         f"pass 15 or more at threshold 0, and {h15['only_arm']} go the other way (shift of `J_15` "
@@ -224,9 +237,11 @@ def heptagon_disk_bullet(t):
         f"{k} runs the threshold at 0 lowers both shapes' `J_15` at the paper's small aperture by "
         f"about as much, and heptagons stay above disks, where the paper has them below. From 38 "
         f"to 62 runs the difference was not resolved (at 38: -0.08 [-0.28, 0.14]) while disks' "
-        f"shift grew from -0.03 to -0.19 and heptagons' stayed between -0.24 and -0.29; the arm's "
-        f"200 runs will say how far apart they stay (the interval at {k} runs spans "
-        f"{d15[2] - d15[1]:.2f}).")
+        f"shift grew from -0.03 to -0.19 and heptagons' stayed between -0.24 and -0.29; "
+        + (f"the arm's {target_runs()} runs will say how far apart they stay (the interval at {k} "
+           f"runs spans {d15[2] - d15[1]:.2f})." if so_far(k) else
+           f"at the arm's full {k} runs it is resolved, and its interval spans "
+           f"{d15[2] - d15[1]:.2f}."))
     return wrap("- " + text, "  ")
 
 
@@ -239,20 +254,23 @@ def top_sentences(t):
     claim(resolved(t.shift("hexagon", "6", "50")), "the knob lowers hexagons' J_50 (resolved)")
     hex50, hept50 = t.j("hexagon", "6", "50"), t.j("heptagon", "6", "50")
     d15 = t.difference("heptagon-disk-small", "3.5", "15")
-    hd = (f"With the restitution threshold at 0, over the first {h} of the confirmation's runs, "
+    over = (f"over the first {h} of the confirmation's runs" if so_far(h) else
+            f"over the confirmation's full {h} runs")
+    hd = (f"With the restitution threshold at 0, {over}, "
           f"heptagons' `J_15` at D = 3.5 falls to {f2(t.j('heptagon', '3.5', '15')[0])}, but "
           f"disks' falls as well, to {f2(t.j('disk', '3.5', '15')[0])}: heptagons still clog more")
     fidelity = wrap(" ".join([
         f"but nowhere near disks. {hd} (difference {interval(d15)}),",
         "and at D = 4.5 they stay far apart.",
-        f"At the arm's other four points ({k} runs each so far) the threshold at 0 keeps",
+        f"At the arm's other four points ({k} runs each{so_far(k)}) the threshold at 0 keeps",
         f"triangles below squares (`J_50` {interval(tri)} against {interval(sq)})",
         f"and lowers hexagons' `J_50` at D = 6 from the default's 0.60 to {interval(hex50)}",
-        f"(heptagons' {f2(hept50[0])}, with the default 0.485). That arm goes on (below)."]))
+        f"(heptagons' {f2(hept50[0])}, with the default 0.485).",
+        "That arm goes on (below)." if so_far(min(h, k)) else "Both arms are complete (below)."]))
     readme = wrap(" ".join([
-        f"from disks. {hd} ({interval(d15)}); at D = 4.5 they stay far apart;",
-        "that arm's 200 runs are not done yet.",
-        f"At its other points ({k} runs each so far) triangles stay below squares",
+        f"from disks. {hd} ({interval(d15)}); at D = 4.5 they stay far apart" +
+        (f"; that arm's {target_runs()} runs are not done yet." if so_far(h) else "."),
+        f"At its other points ({k} runs each{so_far(k)}) triangles stay below squares",
         f"(`J_50` {f2(tri[0])} against {f2(sq[0])}) and hexagons' `J_50` at D = 6 falls",
         f"from 0.60 to {f2(hex50[0])} (heptagons' {f2(hept50[0])})."]))
     return fidelity, readme
@@ -273,10 +291,11 @@ def passages(t):
          other_points_bullet(t)),
         (fid, r"- \*\*Heptagons against disks with the restitution threshold at 0:.*?(?=\n- \*\*)",
          heptagon_disk_bullet(t)),
-        (fid, r"but nowhere near disks\. With the restitution threshold at 0, over the first \d+"
-              r".*?That arm goes\s+on\s+\(below\)\.", fidelity_top),
-        ("README.md", r"from disks\. With the restitution threshold at 0, over the first \d+"
-                      r".*?\(heptagons'\s+[0-9.]+\)\.", readme_top),
+        (fid, r"but nowhere near disks\. With the restitution threshold at 0, over the"
+              r"\s+(?:first|confirmation's)\s.*?(?:That arm goes\s+on|Both arms are\s+complete)"
+              r"\s+\(below\)\.", fidelity_top),
+        ("README.md", r"from disks\. With the restitution threshold at 0, over the\s+(?:first|"
+                      r"confirmation's)\s.*?\(heptagons'\s+[0-9.]+\)\.", readme_top),
         # Three counts of runs: one number where every point of the arm has the same, two
         # (heptagons and disks, the other four) while the sweeps are at different rounds.
         (fid, r"the restitution arm has run (?:\d+ runs at each point\nof heptagons and disks "

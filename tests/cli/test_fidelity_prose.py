@@ -6,7 +6,8 @@
 The committed prose passes --check; a table whose number changed makes --check fail naming the
 document; a table that no longer supports a sentence's words (triangles' J_50 no longer resolved
 below squares') makes the script stop naming that claim, in --check and when rewriting, and
-leaves the documents as they were.
+leaves the documents as they were; at the study's planned 200 runs a point the prose takes its
+final form (no "so far"), in a private copy of the documents.
 """
 import csv
 import os
@@ -66,6 +67,56 @@ for args in (["--check"], []):
     r = run(*args, "--tables", unsupported)
     expect(r.returncode == 1 and "triangles stay below squares at J_50" in r.stderr,
            f"{args}: an unsupported claim does not stop the script: {r.returncode} {r.stderr}")
+
+# At the study's planned runs a point the prose is rewritten in its final form: no "so far", no
+# "not done yet", and what was written passes --check. It runs in a private copy of the documents
+# (the script rewrites the documents beside it), on tables whose restitution arm is complete.
+sandbox = tempfile.mkdtemp(prefix="fidelity_prose_root_")
+for d in ("scripts", "docs", os.path.join("assets", "studies")):
+    os.makedirs(os.path.join(sandbox, d), exist_ok=True)
+for f in ("scripts/refresh-fidelity-prose.py", "README.md", "docs/fidelity.md",
+          "assets/studies/fidelity-confirm.json"):
+    shutil.copy(os.path.join(root, f), os.path.join(sandbox, f))
+def arm_at(runs):
+    """A copy of the tables whose restitution arm has run `runs` at every point."""
+    copy = tempfile.mkdtemp(prefix="fidelity_prose_")
+    for f in os.listdir(tables):
+        if f.endswith(".csv"):
+            shutil.copy(os.path.join(tables, f), copy)
+    with open(os.path.join(copy, "study.csv"), newline="") as f:
+        rows = list(csv.DictReader(f))
+    for row in rows:
+        if row["arm"] == "restitution-0":
+            row["runs"] = str(runs)
+    with open(os.path.join(copy, "study.csv"), "w", newline="") as f:
+        w = csv.DictWriter(f, fieldnames=list(rows[0].keys()), lineterminator="\n")
+        w.writeheader()
+        w.writerows(rows)
+    return copy
+
+
+complete = arm_at(200)
+sandboxed = os.path.join(sandbox, "scripts", "refresh-fidelity-prose.py")
+r = subprocess.run([sys.executable, sandboxed, "--tables", complete], capture_output=True,
+                   text=True)
+expect(r.returncode == 0, f"the complete arm's prose is not written: {r.stdout}{r.stderr}")
+final = {d: open(os.path.join(sandbox, d), encoding="utf-8").read()
+         for d in ("README.md", os.path.join("docs", "fidelity.md"))}
+readme_passage = final["README.md"].split("from disks. With the restitution threshold")[1][:600]
+expect("over the confirmation's full 200 runs" in readme_passage and
+       "not done yet" not in readme_passage and "so far" not in readme_passage,
+       f"the README's passage still reads as unfinished: {readme_passage}")
+for phrase in ("at the other four points: 200 runs each.**",
+               "restitution threshold at 0: 200 runs each.**", "Both arms are complete (below).",
+               "the restitution arm has 200 of 200 at\nevery point"):
+    expect(phrase in final[os.path.join("docs", "fidelity.md")],
+           f"docs/fidelity.md lacks the complete arm's {phrase!r}")
+r = subprocess.run([sys.executable, sandboxed, "--check", "--tables", complete],
+                   capture_output=True, text=True)
+expect(r.returncode == 0, f"the complete arm's prose fails --check: {r.stdout}{r.stderr}")
+r = run("--check", "--tables", arm_at(201))
+expect(r.returncode == 1 and "more than the study's 200" in r.stderr,
+       f"more runs than the study plans are not refused: {r.returncode} {r.stderr}")
 
 r = run("--tables")
 expect(r.returncode == 2 and "unknown arguments" in r.stderr, f"bad arguments: {r.stderr}")
