@@ -197,7 +197,11 @@ def heptagon_disk_bullet(t):
     of_shifts = t.differences[("disk", "3.5", "heptagon", "3.5", "15")]
     of_shifts = (float(of_shifts["difference"]), float(of_shifts["low"]),
                  float(of_shifts["high"]))
-    claim(not resolved(of_shifts), "the two shapes' J_15 shifts at D = 3.5 do not differ")
+    # disk's shift - heptagon's: negative where the knob lowers disks' J_15 more. The other way
+    # (heptagons moving towards the paper's "below disks") is for a person to write up.
+    claim(not resolved(of_shifts) or of_shifts[0] < 0,
+          "the knob does not lower heptagons' J_15 at D = 3.5 more than disks' (resolved)")
+    shifts_differ = resolved(of_shifts)
     # study_shapes.csv lists disks first: disk - heptagon, negative where heptagons clog more.
     def diff(aperture, n, arm=ARM):
         return t.difference("heptagon-disk-small", aperture, n, arm)
@@ -215,13 +219,15 @@ def heptagon_disk_bullet(t):
     emptied = int(disk45["avalanches"]) - int(disk45["clogs"])  # silos that emptied: censored
     text = (
         f"**Heptagons against disks with the restitution threshold at 0: {k} runs each{so_far(k)}.** "
-        f"At D = 3.5 the knob lowers `J_15` for heptagons and disks alike: over the {k} pairs, "
+        f"At D = 3.5 the knob lowers both heptagons' and disks' `J_15`: over the {k} pairs, "
         f"{h15['only_reference']} heptagon runs that clogged before 15 grains with the default "
         f"pass 15 or more at threshold 0, and {h15['only_arm']} go the other way (shift of `J_15` "
         f"{interval(hept15)}, McNemar p = {p_value(float(h15['mcnemar_p']))}), where disks move "
         f"{k15['only_reference']} against {k15['only_arm']} ({interval(disk15)}, p = "
         f"{p_value(float(k15['mcnemar_p']))}); the difference of the two shifts, "
-        f"{interval(of_shifts)}, is not resolved. Before 50 grains the knob moves disks as well: "
+        f"{interval(of_shifts)}, " + ("is resolved: the knob lowers disks' `J_15` more than "
+        "heptagons'." if shifts_differ else "is not resolved.") + " Before 50 grains the knob "
+        f"moves disks as well: "
         f"{h50['only_reference']} heptagon and {k50['only_reference']} disk runs pass 50 grains "
         f"that did not with the default, and {h50['only_arm']} and {k50['only_arm']} the other "
         f"way (shifts of `J_50` {interval(hept50)} and {interval(disk50)}). Heptagons' `J_15` is "
@@ -234,8 +240,10 @@ def heptagon_disk_bullet(t):
         f"{interval(t.j('disk', '4.5', '50'))}, difference {interval(d50_45)}; mean avalanche "
         f"{float(hept45['mean_s']):.0f} against {float(disk45['mean_s']):.0f} grains, a lower "
         f"bound for disks, whose silo emptied without a clog in {emptied} of the {k} runs). So at "
-        f"{k} runs the threshold at 0 lowers both shapes' `J_15` at the paper's small aperture by "
-        f"about as much, and heptagons stay above disks, where the paper has them below. From 38 "
+        f"{k} runs the threshold at 0 lowers " + ("disks' `J_15` at the paper's small aperture "
+        "more than heptagons'" if shifts_differ else "both shapes' `J_15` at the paper's small "
+        "aperture by about as much") + ", and heptagons stay above disks, where the paper has "
+        "them below. From 38 "
         f"to 62 runs the difference was not resolved (at 38: -0.08 [-0.28, 0.14]) while disks' "
         f"shift grew from -0.03 to -0.19 and heptagons' stayed between -0.24 and -0.29; "
         + (f"the arm's {target_runs()} runs will say how far apart they stay (the interval at {k} "

@@ -31,8 +31,8 @@ def expect(ok, what):
         failures.append(what)
 
 
-def altered(name, match, column, value):
-    """A copy of the tables with one cell of one row changed."""
+def altered(name, match, changes):
+    """A copy of the tables with cells of one row changed ({column: value})."""
     copy = tempfile.mkdtemp(prefix="fidelity_prose_")
     for f in os.listdir(tables):
         if f.endswith(".csv"):
@@ -42,7 +42,7 @@ def altered(name, match, column, value):
         rows = list(csv.DictReader(f))
     hit = [r for r in rows if all(r[k] == v for k, v in match.items())]
     assert len(hit) == 1, (name, match, len(hit))
-    hit[0][column] = value
+    hit[0].update(changes)
     with open(path, "w", newline="") as f:
         w = csv.DictWriter(f, fieldnames=list(rows[0].keys()), lineterminator="\n")
         w.writeheader()
@@ -56,13 +56,13 @@ docs = {d: open(os.path.join(root, d), encoding="utf-8").read()
 r = run("--check")
 expect(r.returncode == 0, f"the committed prose fails --check: {r.stdout}{r.stderr}")
 
-stale = altered("study.csv", {"arm": "restitution-0", "shape": "hexagon"}, "J_50", "0.5")
+stale = altered("study.csv", {"arm": "restitution-0", "shape": "hexagon"}, {"J_50": "0.5"})
 r = run("--check", "--tables", stale)
 expect(r.returncode == 1 and "docs/fidelity.md" in r.stderr and "README.md" in r.stderr,
        f"a changed J_50 is not reported by --check: {r.returncode} {r.stderr}")
 
 unsupported = altered("study_shapes.csv", {"arm": "restitution-0", "sweep": "triangle-square-5.5",
-                                           "N": "50"}, "high", "0.01")
+                                           "N": "50"}, {"high": "0.01"})
 for args in (["--check"], []):
     r = run(*args, "--tables", unsupported)
     expect(r.returncode == 1 and "triangles stay below squares at J_50" in r.stderr,
@@ -117,6 +117,17 @@ expect(r.returncode == 0, f"the complete arm's prose fails --check: {r.stdout}{r
 r = run("--check", "--tables", arm_at(201))
 expect(r.returncode == 1 and "more than the study's 200" in r.stderr,
        f"more runs than the study plans are not refused: {r.returncode} {r.stderr}")
+
+# The knob's shifts of J_15 at D = 3.5, disks' minus heptagons': resolved with heptagons moving
+# more (towards the paper's heptagons below disks) is a finding for a person to write up.
+towards_paper = altered("study_differences.csv", {"arm": "restitution-0", "N": "15",
+                                                  "first_shape": "disk", "first_aperture": "3.5",
+                                                  "second_shape": "heptagon",
+                                                  "second_aperture": "3.5"},
+                        {"difference": "0.1", "low": "0.01", "high": "0.2"})
+r = run("--check", "--tables", towards_paper)
+expect(r.returncode == 1 and "lower heptagons' J_15 at D = 3.5 more than disks'" in r.stderr,
+       f"heptagons moving more than disks does not stop the script: {r.returncode} {r.stderr}")
 
 r = run("--tables")
 expect(r.returncode == 2 and "unknown arguments" in r.stderr, f"bad arguments: {r.stderr}")
