@@ -248,8 +248,8 @@ def heptagon_disk_bullet(t):
         f"shift grew from -0.03 to -0.19 and heptagons' stayed between -0.24 and -0.29; "
         + (f"the arm's {target_runs()} runs will say how far apart they stay (the interval at {k} "
            f"runs spans {d15[2] - d15[1]:.2f})." if so_far(k) else
-           f"at the arm's full {k} runs it is resolved, and its interval spans "
-           f"{d15[2] - d15[1]:.2f}."))
+           f"at the arm's full {k} runs heptagons' and disks' `J_15` differ by "
+           f"{interval(d15)}."))
     return wrap("- " + text, "  ")
 
 
