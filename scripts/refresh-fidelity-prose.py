@@ -19,6 +19,7 @@ stops with a message naming the claim: that sentence is for a person to rewrite,
 template. Nothing is written unless every passage could be made.
 """
 import csv
+import functools
 import json
 import os
 import re
@@ -77,6 +78,7 @@ class Tables:
         return float(r["difference"]), float(r["low"]), float(r["high"])
 
 
+@functools.lru_cache(maxsize=None)
 def target_runs():
     """The runs a point the confirmation is planned for: its prose says "so far" until then."""
     with open(STUDY, encoding="utf-8") as f:

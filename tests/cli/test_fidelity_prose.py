@@ -31,8 +31,8 @@ def expect(ok, what):
         failures.append(what)
 
 
-def altered(name, match, changes):
-    """A copy of the tables with cells of one row changed ({column: value})."""
+def edited_tables(name, edit):
+    """A copy of the tables with `name`'s rows changed in place by edit(rows)."""
     copy = tempfile.mkdtemp(prefix="fidelity_prose_")
     for f in os.listdir(tables):
         if f.endswith(".csv"):
@@ -40,14 +40,21 @@ def altered(name, match, changes):
     path = os.path.join(copy, name)
     with open(path, newline="") as f:
         rows = list(csv.DictReader(f))
-    hit = [r for r in rows if all(r[k] == v for k, v in match.items())]
-    assert len(hit) == 1, (name, match, len(hit))
-    hit[0].update(changes)
+    edit(rows)
     with open(path, "w", newline="") as f:
         w = csv.DictWriter(f, fieldnames=list(rows[0].keys()), lineterminator="\n")
         w.writeheader()
         w.writerows(rows)
     return copy
+
+
+def altered(name, match, changes):
+    """A copy of the tables with cells of one row changed ({column: value})."""
+    def edit(rows):
+        hit = [r for r in rows if all(r[k] == v for k, v in match.items())]
+        assert len(hit) == 1, (name, match, len(hit))
+        hit[0].update(changes)
+    return edited_tables(name, edit)
 
 
 docs = {d: open(os.path.join(root, d), encoding="utf-8").read()
@@ -79,20 +86,11 @@ for f in ("scripts/refresh-fidelity-prose.py", "README.md", "docs/fidelity.md",
     shutil.copy(os.path.join(root, f), os.path.join(sandbox, f))
 def arm_at(runs):
     """A copy of the tables whose restitution arm has run `runs` at every point."""
-    copy = tempfile.mkdtemp(prefix="fidelity_prose_")
-    for f in os.listdir(tables):
-        if f.endswith(".csv"):
-            shutil.copy(os.path.join(tables, f), copy)
-    with open(os.path.join(copy, "study.csv"), newline="") as f:
-        rows = list(csv.DictReader(f))
-    for row in rows:
-        if row["arm"] == "restitution-0":
-            row["runs"] = str(runs)
-    with open(os.path.join(copy, "study.csv"), "w", newline="") as f:
-        w = csv.DictWriter(f, fieldnames=list(rows[0].keys()), lineterminator="\n")
-        w.writeheader()
-        w.writerows(rows)
-    return copy
+    def edit(rows):
+        for row in rows:
+            if row["arm"] == "restitution-0":
+                row["runs"] = str(runs)
+    return edited_tables("study.csv", edit)
 
 
 complete = arm_at(200)
