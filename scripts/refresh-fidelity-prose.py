@@ -185,7 +185,7 @@ def other_points_bullet(t):
         widths = [t.shift(s, a, n)[2] - t.shift(s, a, n)[1] for s, a in OTHER_POINTS
                   for n in ("15", "50")]
         text += (" Resolved at this sample size: " + "; ".join(found) + f" (an interval of a "
-                 f"shift at {k} pairs spans about {sum(widths) / len(widths):.1f}).")
+                 f"shift at {k} pairs spans about {sum(widths) / len(widths):.2f}).")
     return wrap("- " + text, "  ")
 
 
@@ -250,8 +250,8 @@ def heptagon_disk_bullet(t):
         f"shift grew from -0.03 to -0.19 and heptagons' stayed between -0.24 and -0.29; "
         + (f"the arm's {target_runs()} runs will say how far apart they stay (the interval at {k} "
            f"runs spans {d15[2] - d15[1]:.2f})." if so_far(k) else
-           f"at the arm's full {k} runs heptagons' and disks' `J_15` differ by "
-           f"{interval(d15)}."))
+           f"at the arm's full {k} runs disks' shift is {f2(disk15[0])} and heptagons' "
+           f"{f2(hept15[0])}, a difference of {interval(of_shifts)}."))
     return wrap("- " + text, "  ")
 
 

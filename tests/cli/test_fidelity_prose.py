@@ -106,7 +106,8 @@ expect("over the confirmation's full 200 runs" in readme_passage and
        f"the README's passage still reads as unfinished: {readme_passage}")
 for phrase in ("at the other four points: 200 runs each.**",
                "restitution threshold at 0: 200 runs each.**", "Both arms are complete (below).",
-               "the restitution arm has 200 of 200 at\nevery point"):
+               "the restitution arm has 200 of 200 at\nevery point",
+               "at the arm's full 200 runs disks' shift is"):
     expect(phrase in final[os.path.join("docs", "fidelity.md")],
            f"docs/fidelity.md lacks the complete arm's {phrase!r}")
 r = subprocess.run([sys.executable, sandboxed, "--check", "--tables", complete],
