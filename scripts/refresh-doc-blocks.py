@@ -1,14 +1,16 @@
 #!/usr/bin/python3
-"""Re-runs every study report and plan block of the docs on the committed journals.
+"""Re-runs every study report and plan block, and every validate plan block, of the docs on the
+committed journals.
 
   scripts/refresh-doc-blocks.py [CLOGBOX]     (default: build/headless/clogbox)
 
 After a study's journals under docs/fidelity/ have grown (a confirmation resumed with
 `clogbox study ... --resume` and copied back), the tables that README.md, docs/cli.md and
-docs/fidelity.md show under a `$ clogbox study ... --report` or `... --plan` line are out of date;
+docs/fidelity.md show under a `$ clogbox study ... --report` or `... --plan` line (or a
+`$ clogbox validate ... --plan` line, after a validate run's journal grew) are out of date;
 tests/cli/test_cli_fidelity_journals.cpp fails until they are the program's output again. This
 script puts that output in place, block by block. A block cut short with a last line `...` stays
-cut after the same line. Neither command simulates anything: they read the journals.
+cut after the same line. None of these commands simulates anything: they read the journals.
 
 Files a report writes beside the journals that were not there before (its figure, study.png, and
 pair tables a directory does not keep) are removed again, so the tree holds what it held plus the
@@ -24,10 +26,11 @@ DOCS = ("README.md", "docs/cli.md", "docs/fidelity.md")
 
 
 def is_refreshable(line):
-    if not line.startswith("$ clogbox study "):
-        return False
+    """A study's report or plan, or validate's plan: they read journals and simulate nothing."""
     words = line.split()
-    return "--report" in words or "--plan" in words
+    if line.startswith("$ clogbox study "):
+        return "--report" in words or "--plan" in words
+    return line.startswith("$ clogbox validate ") and "--plan" in words
 
 
 def out_dir(words):

@@ -138,26 +138,45 @@ TEST(FidelityJournals, TheCommittedValidateRunsPrintWhatTheReadmeShows) {
   }
 }
 
-TEST(FidelityJournals, ThePlanOfTheConfirmationIsWhatTheDocsShow) {
-  // docs/cli.md and docs/fidelity.md show the plan of what the confirmation has left, from its
-  // committed journals; the plan reads them and writes nothing, so it runs on them in place.
-  const std::string command =
-      "$ clogbox study assets/studies/fidelity-confirm.json --out docs/fidelity/confirm --plan "
-      "--threads 2";
+TEST(FidelityJournals, EveryPlanOfACommittedJournalIsWhatTheDocsShow) {
+  // The docs show what a committed run cost and has left: the confirmation's plan in
+  // docs/cli.md and docs/fidelity.md, the paper-size validate's in the README. A plan reads the
+  // journals and writes nothing, so it runs on them in place.
+  struct Plan {
+    std::vector<std::string> args;  // after `clogbox`; the journal directory follows --out
+    std::vector<const char*> docs;
+  };
+  const std::vector<Plan> plans = {
+      {{"study", "assets/studies/fidelity-confirm.json", "--out", "docs/fidelity/confirm", "--plan",
+        "--threads", "2"},
+       {"docs/cli.md", "docs/fidelity.md"}},
+      {{"validate", "--out", "docs/validate/paper-100", "--plan", "--threads", "2"},
+       {"README.md"}}};
   const std::string src = std::string(CLOGBOX_SOURCE_DIR) + "/";
-  const Output o = run({"study", src + "assets/studies/fidelity-confirm.json", "--out",
-                        src + "docs/fidelity/confirm", "--plan", "--threads", "2"});
-  ASSERT_EQ(o.code, 0) << o.err;
-  const std::vector<std::string> lines = lines_of(o.out);
-  ASSERT_GT(lines.size(), 3u) << o.out;
-  // The first line names the directory as given: the docs' relative path, the test's absolute.
-  const std::string first = "plan for " + src + "docs/fidelity/confirm:";
-  ASSERT_EQ(lines[0].rfind(first, 0), 0u) << lines[0];
-  for (const char* doc : {"docs/cli.md", "docs/fidelity.md"}) {
-    const std::vector<std::string> shown = doc_output_of(doc, command);
-    ASSERT_EQ(shown.size(), lines.size()) << doc << ": no or another plan block\n" << o.out;
-    EXPECT_EQ(shown[0], "plan for docs/fidelity/confirm:" + lines[0].substr(first.size())) << doc;
-    for (size_t i = 1; i < lines.size(); ++i) EXPECT_EQ(shown[i], lines[i]) << doc;
+  for (const Plan& p : plans) {
+    std::string command = "$ clogbox", journal;
+    std::vector<std::string> args;
+    for (size_t i = 0; i < p.args.size(); ++i) {
+      command += " " + p.args[i];
+      // The study file and the journal are named from the source tree.
+      const bool out = i > 0 && p.args[i - 1] == "--out";
+      args.push_back(out || (i == 1 && p.args[0] == "study") ? src + p.args[i] : p.args[i]);
+      if (out) journal = args.back();
+    }
+    const Output o = run(args);
+    ASSERT_EQ(o.code, 0) << command << ": " << o.err;
+    const std::vector<std::string> lines = lines_of(o.out);
+    ASSERT_GT(lines.size(), 3u) << o.out;
+    // The first line names the directory as given: the docs' relative path, the test's absolute.
+    const std::string first = "plan for " + journal + ":";
+    ASSERT_EQ(lines[0].rfind(first, 0), 0u) << lines[0];
+    const std::string relative = journal.substr(src.size());
+    for (const char* doc : p.docs) {
+      const std::vector<std::string> shown = doc_output_of(doc, command);
+      ASSERT_EQ(shown.size(), lines.size()) << doc << ": no or another plan block\n" << o.out;
+      EXPECT_EQ(shown[0], "plan for " + relative + ":" + lines[0].substr(first.size())) << doc;
+      for (size_t i = 1; i < lines.size(); ++i) EXPECT_EQ(shown[i], lines[i]) << doc;
+    }
   }
 }
 
