@@ -101,8 +101,9 @@ std::vector<std::string> doc_output_of(const std::string& doc, const std::string
 
 TEST(FidelityJournals, TheCommittedValidateRunsPrintWhatTheReadmeShows) {
   // The README's validate runs, resumed from copies of their journals: nothing left to run,
-  // every line of the output the README shows, and exit 1 (claims fail). The last is the
-  // mid-size journal judged by the difference rule.
+  // every line of the output the README shows, and exit 1 (claims fail). The third is the
+  // mid-size journal judged by the difference rule, the last the full run in the paper's silo
+  // (validate's defaults: 2000 grains, 20 x 180 d, 100 runs a point).
   const std::string src = std::string(CLOGBOX_SOURCE_DIR) + "/";
   struct Case {
     std::string dir;
@@ -121,7 +122,8 @@ TEST(FidelityJournals, TheCommittedValidateRunsPrintWhatTheReadmeShows) {
        {"--quick", "--runs", "200"},
        "$ clogbox validate --quick --runs 200 --out docs/validate/quick-200 --threads 2"},
       {"mid-100", mid, mid_command + " --threads 2"},
-      {"mid-100", mid_difference, mid_command + " --resume --rule difference"}};
+      {"mid-100", mid_difference, mid_command + " --resume --rule difference"},
+      {"paper-100", {}, "$ clogbox validate --out docs/validate/paper-100 --threads 2"}};
   for (const Case& c : cases) {
     const std::vector<std::string> shown = doc_output_of("README.md", c.readme_command);
     ASSERT_GT(shown.size(), 20u) << c.readme_command << ": no output block in the README";
@@ -146,12 +148,12 @@ TEST(FidelityJournals, EveryPlanOfACommittedJournalIsWhatTheDocsShow) {
     std::vector<std::string> args;  // after `clogbox`; the journal directory follows --out
     std::vector<const char*> docs;
   };
-  const std::vector<Plan> plans = {
-      {{"study", "assets/studies/fidelity-confirm.json", "--out", "docs/fidelity/confirm", "--plan",
-        "--threads", "2"},
-       {"docs/cli.md", "docs/fidelity.md"}},
-      {{"validate", "--out", "docs/validate/paper-100", "--plan", "--threads", "2"},
-       {"README.md"}}};
+  const std::vector<Plan> plans = {{{"study", "assets/studies/fidelity-confirm.json", "--out",
+                                     "docs/fidelity/confirm", "--plan", "--threads", "2"},
+                                    {"docs/cli.md", "docs/fidelity.md"}},
+                                   {{"validate", "--out", "docs/validate/paper-100", "--plan",
+                                     "--runs", "200", "--threads", "2"},
+                                    {"README.md"}}};
   const std::string src = std::string(CLOGBOX_SOURCE_DIR) + "/";
   for (const Plan& p : plans) {
     std::string command = "$ clogbox", journal;
